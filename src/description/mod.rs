@@ -1,0 +1,259 @@
+//! modelDescription.xml and the GUID, derived from a model's variable table.
+//!
+//! The GUID is a SHA-1 hash of the generated XML with the GUID and the generation tool
+//! left blank, written as a name-based UUID: it changes exactly when the interface does
+//! and is the same on every build.
+
+pub mod html;
+mod xml;
+
+use crate::fmi2::logging::{Category, LOG_ALL};
+use crate::model::{Causality, Initial, ModelSpec, VarType, Variable};
+use serde::Serialize;
+use std::fmt;
+use std::sync::OnceLock;
+
+/// The generator named in generationTool.
+pub const GENERATION_TOOL: &str = concat!("suspension-fmu ", env!("CARGO_PKG_VERSION"));
+
+/// Why the XML could not be written (a bug: every table serialises).
+#[derive(Debug)]
+pub struct DescriptionError(String);
+
+impl fmt::Display for DescriptionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "cannot write modelDescription.xml: {}", self.0)
+    }
+}
+
+impl std::error::Error for DescriptionError {}
+
+/// The complete modelDescription.xml of a model.
+pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
+    render(spec, guid(spec)?, GENERATION_TOOL.to_string())
+}
+
+/// The interface hash of a model, as `{xxxxxxxx-xxxx-5xxx-yxxx-xxxxxxxxxxxx}`.
+pub fn guid(spec: &ModelSpec) -> Result<String, DescriptionError> {
+    let interface = render(spec, String::new(), String::new())?;
+    let digest = sha1_smol::Sha1::from(interface.as_bytes()).digest().bytes();
+    let mut bytes = [0u8; 16];
+    bytes.copy_from_slice(&digest[..16]);
+    bytes[6] = (bytes[6] & 0x0f) | 0x50; // version 5: name-based, SHA-1
+    bytes[8] = (bytes[8] & 0x3f) | 0x80; // RFC 4122 variant
+    let hex: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
+    Ok(format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    ))
+}
+
+/// The GUID of a model, computed once per process.
+pub fn cached_guid(spec: &'static ModelSpec) -> Option<&'static str> {
+    static GUIDS: OnceLock<Vec<(&'static str, String)>> = OnceLock::new();
+    let guids = GUIDS.get_or_init(|| {
+        crate::model::MODELS
+            .iter()
+            .filter_map(|entry| {
+                guid(entry.spec)
+                    .ok()
+                    .map(|g| (entry.spec.model_identifier, g))
+            })
+            .collect()
+    });
+    guids
+        .iter()
+        .find(|(id, _)| *id == spec.model_identifier)
+        .map(|(_, g)| g.as_str())
+}
+
+/// A real number as the XML writes it: shortest round-trip form.
+pub fn format_real(value: f64) -> String {
+    format!("{value:?}")
+}
+
+fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, DescriptionError> {
+    let document = xml::FmiModelDescription {
+        fmi_version: "2.0",
+        model_name: spec.model_name,
+        guid,
+        description: spec.description,
+        generation_tool: tool,
+        variable_naming_convention: "flat",
+        number_of_event_indicators: 0,
+        co_simulation: xml::CoSimulation {
+            model_identifier: spec.model_identifier,
+            needs_execution_tool: false,
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: true,
+            max_output_derivative_order: 0,
+            can_run_asynchronuously: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: false,
+            can_serialize_fmu_state: false,
+            provides_directional_derivative: false,
+        },
+        unit_definitions: xml::UnitDefinitions {
+            units: spec
+                .units
+                .iter()
+                .map(|u| xml::Unit {
+                    name: u.name,
+                    base_unit: xml::BaseUnit {
+                        kg: (u.kg != 0).then_some(u.kg),
+                        m: (u.m != 0).then_some(u.m),
+                        s: (u.s != 0).then_some(u.s),
+                    },
+                })
+                .collect(),
+        },
+        log_categories: xml::LogCategories {
+            categories: Category::ALL
+                .iter()
+                .map(|c| xml::Category {
+                    name: c.name(),
+                    description: c.description(),
+                })
+                .chain(std::iter::once(xml::Category {
+                    name: LOG_ALL,
+                    description: "every category at once",
+                }))
+                .collect(),
+        },
+        default_experiment: xml::DefaultExperiment {
+            start_time: format_real(spec.default_experiment.start_time),
+            stop_time: format_real(spec.default_experiment.stop_time),
+            step_size: format_real(spec.default_experiment.step_size),
+        },
+        model_variables: xml::ModelVariables {
+            variables: spec
+                .variables
+                .iter()
+                .enumerate()
+                .map(|(vr, v)| scalar_variable(vr, v))
+                .collect(),
+        },
+        model_structure: model_structure(spec),
+    };
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let mut serializer = quick_xml::se::Serializer::new(&mut out);
+    serializer.indent(' ', 2);
+    document
+        .serialize(serializer)
+        .map_err(|e| DescriptionError(e.to_string()))?;
+    out.push('\n');
+    Ok(out)
+}
+
+fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
+    let start = v.start.map(|s| match v.var_type {
+        VarType::Real => format_real(s),
+        VarType::Integer => format!("{}", s as i64),
+        VarType::Boolean => (if s != 0.0 { "true" } else { "false" }).to_string(),
+    });
+    let attributes = xml::TypeAttributes {
+        unit: v.unit,
+        start,
+    };
+    xml::ScalarVariable {
+        name: v.name,
+        value_reference: vr as u32,
+        description: v.description,
+        causality: v.causality.xml_name(),
+        variability: v.variability.xml_name(),
+        initial: v.initial.map(Initial::xml_name),
+        type_element: match v.var_type {
+            VarType::Real => xml::TypeElement::Real(attributes),
+            VarType::Integer => xml::TypeElement::Integer(attributes),
+            VarType::Boolean => xml::TypeElement::Boolean(attributes),
+        },
+    }
+}
+
+fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
+    let index_of = |name: &str| spec.variables.iter().position(|v| v.name == name);
+    let outputs = spec
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| {
+            let mut deps: Vec<usize> = v
+                .depends_on_inputs
+                .iter()
+                .filter_map(|name| index_of(name))
+                .map(|i| i + 1)
+                .collect();
+            deps.sort_unstable();
+            xml::Unknown {
+                index: i + 1,
+                dependencies: Some(
+                    deps.iter()
+                        .map(|d| d.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ),
+            }
+        })
+        .collect();
+    // Outputs and calculated parameters that initialization computes, in index order.
+    let initial_unknowns = spec
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            (v.causality == Causality::Output
+                && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|(i, _)| xml::Unknown {
+            index: i + 1,
+            dependencies: None,
+        })
+        .collect();
+    xml::ModelStructure {
+        outputs: xml::Unknowns { unknowns: outputs },
+        initial_unknowns: xml::Unknowns {
+            unknowns: initial_unknowns,
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::quarter_car::SPEC;
+
+    #[test]
+    fn guid_is_stable_and_follows_the_interface() {
+        let first = guid(&SPEC).expect("guid");
+        assert_eq!(first, guid(&SPEC).expect("guid"));
+        assert_eq!(first.len(), 38);
+        let mut variables = SPEC.variables.to_vec();
+        variables[0].description = "changed";
+        let leaked: &'static [Variable] = Box::leak(variables.into_boxed_slice());
+        let changed = ModelSpec {
+            variables: leaked,
+            ..SPEC
+        };
+        assert_ne!(first, guid(&changed).expect("guid"));
+    }
+
+    #[test]
+    fn structure_indices_are_one_based() {
+        let xml = model_description(&SPEC).expect("xml");
+        // zs (vr 12) is the first output: index 13, no direct feedthrough.
+        assert!(
+            xml.contains("<Unknown index=\"13\" dependencies=\"\"/>"),
+            "{xml}"
+        );
+        // acc_s (vr 16) depends on zr (11) and Fa (12).
+        assert!(xml.contains("<Unknown index=\"17\" dependencies=\"11 12\"/>"));
+        assert!(!xml.contains("xmlns"));
+    }
+}

@@ -1,0 +1,751 @@
+//! The exported FMI 2.0 functions. Each one turns its C arguments into Rust values,
+//! runs under `catch_unwind` (a panic becomes fmi2Fatal, never an unwind into C), and
+//! checks the instance's state against its mask before doing anything.
+
+#![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
+
+use super::instance::{Instance, Logger, INSTANCE_MAGIC};
+use super::logging::Category;
+use super::state::StateMask;
+use super::types::*;
+use crate::description::cached_guid;
+use crate::model::{VarType, MODELS};
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+const MODEL_EXCHANGE_REASON: &str =
+    "Model Exchange is not offered by this FMU; use the Co-Simulation interface";
+const FMU_STATE_REASON: &str =
+    "FMU state get/set/serialize is not offered (canGetAndSetFMUstate=\"false\")";
+
+/// The instance behind a handle, if the handle looks like one of ours.
+unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
+    let inst = c.cast::<Instance>();
+    if inst.is_null() || !inst.is_aligned() {
+        return None;
+    }
+    // SAFETY: the importer passes the handle fmi2Instantiate returned; the magic
+    // number catches some misuse (a freed or foreign pointer) cheaply.
+    let inst = unsafe { &mut *inst };
+    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+}
+
+/// Run `body` on the instance behind `c` after the state guard; NULL handles give
+/// fmi2Error, panics give fmi2Fatal.
+unsafe fn with_instance(
+    c: Fmi2Component,
+    function: &str,
+    allowed: StateMask,
+    body: impl FnOnce(&mut Instance) -> Status,
+) -> Fmi2Status {
+    let Some(inst) = (unsafe { instance(c) }) else {
+        return Status::Error.to_c();
+    };
+    let inst_ptr: *mut Instance = inst;
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: inst_ptr was just derived from a live instance.
+        let inst = unsafe { &mut *inst_ptr };
+        match inst.enter(function, allowed) {
+            Ok(()) => body(inst),
+            Err(status) => status,
+        }
+    }));
+    match outcome {
+        Ok(status) => status.to_c(),
+        Err(_) => {
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: as above; the panic left plain data behind.
+                let inst = unsafe { &mut *inst_ptr };
+                inst.fatal(&format!("{function}: internal error (panic caught)"));
+            }));
+            Status::Fatal.to_c()
+        }
+    }
+}
+
+/// A slice from a C array; `None` when the pointer is NULL but `n > 0`.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() || !p.is_aligned() {
+        None
+    } else {
+        // SAFETY: the importer promises n readable elements at p.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// A mutable slice from a C array; `None` when the pointer is NULL but `n > 0`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() || !p.is_aligned() {
+        None
+    } else {
+        // SAFETY: the importer promises n writable elements at p.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+fn null_array(inst: &mut Instance, function: &str, what: &str, n: usize) -> Status {
+    inst.fail(format!("{function}: {what} is NULL while nvr = {n}"))
+}
+
+unsafe fn c_string(p: Fmi2String) -> Option<String> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the importer passes NUL-terminated strings.
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    }
+}
+
+// ----------------------------------------------------------------------------
+// Inquiry and logging
+// ----------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    unsafe {
+        with_instance(c, F, StateMask::SET_DEBUG_LOGGING, |inst| {
+            let Some(pointers) = slice(categories, n_categories) else {
+                return inst.fail(format!(
+                    "{F}: categories is NULL while nCategories = {n_categories}"
+                ));
+            };
+            let mut names = Vec::with_capacity(pointers.len());
+            for &p in pointers {
+                match c_string(p) {
+                    Some(name) => names.push(name),
+                    None => return inst.fail(format!("{F}: a category name is NULL")),
+                }
+            }
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
+        })
+    }
+}
+
+// ----------------------------------------------------------------------------
+// Creation and destruction
+// ----------------------------------------------------------------------------
+
+/// Log through the importer's logger before an instance exists.
+fn log_instantiation_error(logger: Logger, name: &str, message: &str) {
+    let name = CString::new(name.replace('\0', " ")).unwrap_or_default();
+    logger.emit(&name, Status::Error, Category::Error, message);
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: Fmi2String,
+    fmu_type: Fmi2Type,
+    fmu_guid: Fmi2String,
+    _fmu_resource_location: Fmi2String,
+    functions: *const CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    let outcome = catch_unwind(AssertUnwindSafe(|| unsafe {
+        // SAFETY: a non-NULL callbacks pointer points to the importer's struct, which
+        // is valid during this call; copy what we keep.
+        let callbacks = if functions.is_null() || !functions.is_aligned() {
+            None
+        } else {
+            Some(*functions)
+        };
+        let logger = Logger::from_callbacks(callbacks.as_ref());
+        let Some(name) = c_string(instance_name) else {
+            log_instantiation_error(logger, "", "fmi2Instantiate: instanceName is NULL");
+            return ptr::null_mut();
+        };
+        if fmu_type != FMI2_CO_SIMULATION {
+            let message = if fmu_type == FMI2_MODEL_EXCHANGE {
+                format!("fmi2Instantiate: {MODEL_EXCHANGE_REASON}")
+            } else {
+                format!("fmi2Instantiate: fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation")
+            };
+            log_instantiation_error(logger, &name, &message);
+            return ptr::null_mut();
+        }
+        let Some(guid) = c_string(fmu_guid) else {
+            log_instantiation_error(logger, &name, "fmi2Instantiate: fmuGUID is NULL");
+            return ptr::null_mut();
+        };
+        let entry = MODELS
+            .iter()
+            .copied()
+            .find(|entry| cached_guid(entry.spec) == Some(guid.as_str()));
+        let Some(entry) = entry else {
+            let known: Vec<String> = MODELS
+                .iter()
+                .map(|e| {
+                    format!(
+                        "{} {}",
+                        e.spec.model_name,
+                        cached_guid(e.spec).unwrap_or("?")
+                    )
+                })
+                .collect();
+            log_instantiation_error(
+                logger,
+                &name,
+                &format!(
+                    "fmi2Instantiate: GUID {guid} matches no model of this library (it serves {})",
+                    known.join(", ")
+                ),
+            );
+            return ptr::null_mut();
+        };
+        let c_name = CString::new(name).unwrap_or_default();
+        let inst = Box::new(Instance::new(
+            entry,
+            c_name,
+            logger,
+            logging_on != FMI2_FALSE,
+        ));
+        Box::into_raw(inst).cast()
+    }));
+    outcome.unwrap_or(ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    unsafe {
+        if let Some(inst) = instance(c) {
+            if inst
+                .enter("fmi2FreeInstance", StateMask::FREE_INSTANCE)
+                .is_err()
+            {
+                return;
+            }
+            inst.magic = 0;
+            let owned = Box::from_raw(c.cast::<Instance>());
+            let _ = catch_unwind(AssertUnwindSafe(move || drop(owned)));
+        }
+    }
+}
+
+// ----------------------------------------------------------------------------
+// Initialization, termination, reset
+// ----------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    _tolerance_defined: Fmi2Boolean,
+    _tolerance: Fmi2Real,
+    start_time: Fmi2Real,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: Fmi2Real,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2SetupExperiment",
+            StateMask::SETUP_EXPERIMENT,
+            |inst| {
+                let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
+                inst.setup_experiment(start_time, stop)
+            },
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2EnterInitializationMode",
+            StateMask::ENTER_INITIALIZATION_MODE,
+            Instance::enter_initialization_mode,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2ExitInitializationMode",
+            StateMask::EXIT_INITIALIZATION_MODE,
+            Instance::exit_initialization_mode,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2Terminate",
+            StateMask::TERMINATE,
+            Instance::terminate,
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(c, "fmi2Reset", StateMask::RESET, |inst| {
+            inst.reset();
+            Status::Ok
+        })
+    }
+}
+
+// ----------------------------------------------------------------------------
+// Getting and setting values
+// ----------------------------------------------------------------------------
+
+unsafe fn get_values<T>(
+    c: Fmi2Component,
+    function: &'static str,
+    expected: VarType,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    convert: impl Fn(f64) -> T,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, function, StateMask::GET_VALUES, |inst| {
+            let Some(vrs) = slice(vr, nvr) else {
+                return null_array(inst, function, "vr", nvr);
+            };
+            let Some(out) = slice_mut(value, nvr) else {
+                return null_array(inst, function, "value", nvr);
+            };
+            inst.get(function, expected, vrs, out, convert)
+        })
+    }
+}
+
+unsafe fn set_values<T: Copy>(
+    c: Fmi2Component,
+    function: &'static str,
+    expected: VarType,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> f64,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, function, StateMask::SET_VALUES, |inst| {
+            let Some(vrs) = slice(vr, nvr) else {
+                return null_array(inst, function, "vr", nvr);
+            };
+            let Some(input) = slice(value, nvr) else {
+                return null_array(inst, function, "value", nvr);
+            };
+            if nvr <= 16 {
+                let mut buffer = [0.0; 16];
+                for (slot, &v) in buffer.iter_mut().zip(input) {
+                    *slot = convert(v);
+                }
+                inst.set(function, expected, vrs, &buffer[..nvr])
+            } else {
+                let converted: Vec<f64> = input.iter().map(|&v| convert(v)).collect();
+                inst.set(function, expected, vrs, &converted)
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    unsafe { get_values(c, "fmi2GetReal", VarType::Real, vr, nvr, value, |v| v) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    unsafe {
+        get_values(c, "fmi2GetInteger", VarType::Integer, vr, nvr, value, |v| {
+            v as Fmi2Integer
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        get_values(c, "fmi2GetBoolean", VarType::Boolean, vr, nvr, value, |v| {
+            if v != 0.0 {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetString";
+    unsafe {
+        with_instance(c, F, StateMask::GET_VALUES, |inst| {
+            let (Some(vrs), Some(_)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return null_array(inst, F, "vr or value", nvr);
+            };
+            match vrs.first() {
+                None => Status::Ok,
+                Some(vr) => inst.fail(format!(
+                    "{F}: value reference {vr} is not a String variable (this model has none)"
+                )),
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    unsafe { set_values(c, "fmi2SetReal", VarType::Real, vr, nvr, value, |v| v) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
+    unsafe {
+        set_values(c, "fmi2SetInteger", VarType::Integer, vr, nvr, value, |v| {
+            f64::from(v)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        set_values(c, "fmi2SetBoolean", VarType::Boolean, vr, nvr, value, |v| {
+            if v != FMI2_FALSE {
+                1.0
+            } else {
+                0.0
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetString";
+    unsafe {
+        with_instance(c, F, StateMask::SET_VALUES, |inst| {
+            let (Some(vrs), Some(_)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return null_array(inst, F, "vr or value", nvr);
+            };
+            match vrs.first() {
+                None => Status::Ok,
+                Some(vr) => inst.fail(format!(
+                    "{F}: value reference {vr} is not a String variable (this model has none)"
+                )),
+            }
+        })
+    }
+}
+
+// ----------------------------------------------------------------------------
+// FMU state (not offered yet) and directional derivatives (not offered)
+// ----------------------------------------------------------------------------
+
+macro_rules! not_offered {
+    ($name:ident, $mask:expr, $reason:expr, ($($arg:ident : $ty:ty),*)) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: Fmi2Component, $($arg: $ty),*) -> Fmi2Status {
+            $(let _ = $arg;)*
+            unsafe {
+                with_instance(c, stringify!($name), $mask, |inst| {
+                    inst.unsupported(stringify!($name), $reason)
+                })
+            }
+        }
+    };
+}
+
+not_offered!(fmi2GetFMUstate, StateMask::FMU_STATE, FMU_STATE_REASON, (state: *mut Fmi2FmuState));
+not_offered!(fmi2SetFMUstate, StateMask::FMU_STATE, FMU_STATE_REASON, (state: Fmi2FmuState));
+not_offered!(fmi2FreeFMUstate, StateMask::FMU_STATE, FMU_STATE_REASON, (state: *mut Fmi2FmuState));
+not_offered!(
+    fmi2SerializedFMUstateSize,
+    StateMask::FMU_STATE,
+    FMU_STATE_REASON,
+    (state: Fmi2FmuState, size: *mut usize)
+);
+not_offered!(
+    fmi2SerializeFMUstate,
+    StateMask::FMU_STATE,
+    FMU_STATE_REASON,
+    (state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize)
+);
+not_offered!(
+    fmi2DeSerializeFMUstate,
+    StateMask::FMU_STATE,
+    FMU_STATE_REASON,
+    (bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState)
+);
+not_offered!(
+    fmi2GetDirectionalDerivative,
+    StateMask::GET_DIRECTIONAL_DERIVATIVE,
+    "directional derivatives are not offered (providesDirectionalDerivative=\"false\")",
+    (
+        unknown: *const Fmi2ValueReference,
+        n_unknown: usize,
+        known: *const Fmi2ValueReference,
+        n_known: usize,
+        dv_known: *const Fmi2Real,
+        dv_unknown: *mut Fmi2Real
+    )
+);
+
+// ----------------------------------------------------------------------------
+// Model Exchange: exported so that every importer finds the symbols; not offered.
+// ----------------------------------------------------------------------------
+
+not_offered!(
+    fmi2EnterEventMode,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    ()
+);
+not_offered!(
+    fmi2NewDiscreteStates,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (info: *mut EventInfo)
+);
+not_offered!(
+    fmi2EnterContinuousTimeMode,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    ()
+);
+not_offered!(
+    fmi2CompletedIntegratorStep,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (no_set_prior: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate: *mut Fmi2Boolean)
+);
+not_offered!(fmi2SetTime, StateMask::MODEL_EXCHANGE, MODEL_EXCHANGE_REASON, (time: Fmi2Real));
+not_offered!(
+    fmi2SetContinuousStates,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (x: *const Fmi2Real, nx: usize)
+);
+not_offered!(
+    fmi2GetDerivatives,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (derivatives: *mut Fmi2Real, nx: usize)
+);
+not_offered!(
+    fmi2GetEventIndicators,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (indicators: *mut Fmi2Real, ni: usize)
+);
+not_offered!(
+    fmi2GetContinuousStates,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (x: *mut Fmi2Real, nx: usize)
+);
+not_offered!(
+    fmi2GetNominalsOfContinuousStates,
+    StateMask::MODEL_EXCHANGE,
+    MODEL_EXCHANGE_REASON,
+    (x_nominal: *mut Fmi2Real, nx: usize)
+);
+
+// ----------------------------------------------------------------------------
+// Co-Simulation
+// ----------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const Fmi2Integer,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    unsafe {
+        with_instance(c, F, StateMask::SET_REAL_INPUT_DERIVATIVES, |inst| {
+            match (slice(vr, nvr), slice(order, nvr), slice(value, nvr)) {
+                (Some(vrs), Some(orders), Some(values)) => {
+                    inst.set_real_input_derivatives(vrs, orders, values)
+                }
+                _ => null_array(inst, F, "vr, order or value", nvr),
+            }
+        })
+    }
+}
+
+not_offered!(
+    fmi2GetRealOutputDerivatives,
+    StateMask::GET_REAL_OUTPUT_DERIVATIVES,
+    "output derivatives are not offered (maxOutputDerivativeOrder=\"0\")",
+    (vr: *const Fmi2ValueReference, nvr: usize, order: *const Fmi2Integer, value: *mut Fmi2Real)
+);
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    current_communication_point: Fmi2Real,
+    communication_step_size: Fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, "fmi2DoStep", StateMask::DO_STEP, |inst| {
+            inst.do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+not_offered!(
+    fmi2CancelStep,
+    StateMask::CANCEL_STEP,
+    "fmi2DoStep is synchronous: there is never a step in progress to cancel",
+    ()
+);
+
+unsafe fn get_status<T>(
+    c: Fmi2Component,
+    function: &'static str,
+    kind: Fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&Instance, Fmi2StatusKind) -> Option<T>,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(c, function, StateMask::GET_STATUS, |inst| {
+            if value.is_null() || !value.is_aligned() {
+                return inst.fail(format!("{function}: value is NULL"));
+            }
+            match answer(inst, kind) {
+                Some(v) => {
+                    // SAFETY: checked non-NULL and aligned; the importer owns the slot.
+                    *value = v;
+                    Status::Ok
+                }
+                None => inst.status_not_available(function, kind),
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
+    unsafe { get_status(c, "fmi2GetStatus", kind, value, |_, _| None) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    unsafe {
+        get_status(c, "fmi2GetRealStatus", kind, value, |inst, kind| {
+            (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time())
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    unsafe { get_status(c, "fmi2GetIntegerStatus", kind, value, |_, _| None) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        // The slave never asks to end the simulation early.
+        get_status(c, "fmi2GetBooleanStatus", kind, value, |_, kind| {
+            (kind == FMI2_TERMINATED).then_some(FMI2_FALSE)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    unsafe { get_status(c, "fmi2GetStringStatus", kind, value, |_, _| None) }
+}
+
+/// Silence "unused" for status kinds named only for documentation.
+const _: [Fmi2StatusKind; 2] = [FMI2_DO_STEP_STATUS, FMI2_PENDING_STATUS];

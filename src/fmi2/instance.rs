@@ -1,0 +1,547 @@
+//! One FMU instance: its state machine, time, value array, input derivatives, logger
+//! and the model it drives. Every method takes Rust slices; `exports` turns the C
+//! arguments into them.
+
+use super::logging::{Category, CategoryFilter};
+use super::state::{InstanceState, StateMask};
+use super::types::{CallbackFunctions, CallbackLogger, Fmi2ComponentEnvironment, Status};
+use crate::model::{Causality, Model, ModelEntry, ModelError, VarType, Variable};
+use std::ffi::{CStr, CString};
+use std::fmt::Display;
+
+/// Set at creation and cleared at free: a cheap check that a handle is an instance.
+pub const INSTANCE_MAGIC: u64 = 0x5155_4152_5445_5243; // "QUARTERC"
+
+/// How far currentCommunicationPoint may be from the instance's time, relative to
+/// max(1 s, |time|): masters accumulate time in floating point.
+const TIME_RELATIVE_TOLERANCE: f64 = 1e-9;
+
+/// The logger and its environment, copied from the importer's callbacks struct.
+#[derive(Clone, Copy)]
+pub struct Logger {
+    callback: Option<CallbackLogger>,
+    environment: Fmi2ComponentEnvironment,
+}
+
+impl Logger {
+    pub fn none() -> Self {
+        Logger {
+            callback: None,
+            environment: std::ptr::null_mut(),
+        }
+    }
+
+    pub fn from_callbacks(callbacks: Option<&CallbackFunctions>) -> Self {
+        match callbacks {
+            Some(c) => Logger {
+                callback: c.logger,
+                environment: c.component_environment,
+            },
+            None => Self::none(),
+        }
+    }
+
+    /// Pass `message` to the importer's logger as the argument of "%s".
+    pub fn emit(&self, instance_name: &CStr, status: Status, category: Category, message: &str) {
+        let Some(callback) = self.callback else {
+            return;
+        };
+        let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        // SAFETY: the importer gave this logger for this environment; every pointer
+        // passed is a NUL-terminated string that lives until the call returns.
+        unsafe {
+            callback(
+                self.environment,
+                instance_name.as_ptr(),
+                status.to_c(),
+                category.c_name().as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr(),
+            );
+        }
+    }
+}
+
+pub struct Instance {
+    pub magic: u64,
+    entry: &'static ModelEntry,
+    name: CString,
+    logger: Logger,
+    logging_on_at_instantiation: bool,
+    filter: CategoryFilter,
+    state: InstanceState,
+    time: f64,
+    stop_time: Option<f64>,
+    values: Vec<f64>,
+    input_slopes: Vec<f64>,
+    model: Box<dyn Model>,
+    outputs_current: bool,
+}
+
+/// The outcome of checking one value reference for a get or set.
+type Lookup = Result<(usize, &'static Variable), String>;
+
+impl Instance {
+    pub fn new(
+        entry: &'static ModelEntry,
+        name: CString,
+        logger: Logger,
+        logging_on: bool,
+    ) -> Self {
+        Instance {
+            magic: INSTANCE_MAGIC,
+            entry,
+            name,
+            logger,
+            logging_on_at_instantiation: logging_on,
+            filter: CategoryFilter::new(logging_on),
+            state: InstanceState::Instantiated,
+            time: 0.0,
+            stop_time: None,
+            values: entry.spec.start_values(),
+            input_slopes: vec![0.0; entry.spec.variables.len()],
+            model: (entry.create)(),
+            outputs_current: false,
+        }
+    }
+
+    pub fn state(&self) -> InstanceState {
+        self.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn name(&self) -> &CStr {
+        &self.name
+    }
+
+    pub fn logger(&self) -> Logger {
+        self.logger
+    }
+
+    // ----- logging and the state guard -----
+
+    fn log(&self, status: Status, category: Category, message: &str) {
+        if self.filter.enabled(category) {
+            self.logger.emit(&self.name, status, category, message);
+        }
+    }
+
+    /// Log an error, move to the error state and return fmi2Error.
+    pub fn fail(&mut self, message: impl Display) -> Status {
+        self.log(Status::Error, Category::Error, &message.to_string());
+        if self.state != InstanceState::Fatal {
+            self.state = InstanceState::Error;
+        }
+        Status::Error
+    }
+
+    fn fail_model(&mut self, function: &str, error: ModelError) -> Status {
+        self.fail(format!("{function}: {error}"))
+    }
+
+    /// Log a fatal error (a caught panic) and move to the fatal state.
+    pub fn fatal(&mut self, message: &str) -> Status {
+        self.log(Status::Fatal, Category::Fatal, message);
+        self.state = InstanceState::Fatal;
+        Status::Fatal
+    }
+
+    fn discard(&self, message: &str) -> Status {
+        self.log(Status::Discard, Category::Warning, message);
+        Status::Discard
+    }
+
+    /// The guard at the top of every export: trace the call when asked to, and refuse
+    /// it with a logged reason when the state does not allow it.
+    pub fn enter(&mut self, function: &str, allowed: StateMask) -> Result<(), Status> {
+        if self.filter.enabled(Category::Calls) {
+            self.log(Status::Ok, Category::Calls, function);
+        }
+        if allowed.allows(self.state) {
+            Ok(())
+        } else {
+            Err(self.fail(format!(
+                "{function} may not be called in state \"{}\"",
+                self.state.name()
+            )))
+        }
+    }
+
+    // ----- lifecycle -----
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.filter.set_all(logging_on);
+            return Status::Ok;
+        }
+        let mut filter = self.filter;
+        for name in categories {
+            if !filter.set_by_name(name, logging_on) {
+                return self.fail(format!(
+                    "fmi2SetDebugLogging: unknown log category \"{name}\" (see LogCategories)"
+                ));
+            }
+        }
+        self.filter = filter;
+        Status::Ok
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
+        if !start_time.is_finite() {
+            return self.fail(format!(
+                "fmi2SetupExperiment: startTime {start_time} is not finite"
+            ));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return self.fail(format!(
+                    "fmi2SetupExperiment: stopTime {stop} must be finite and >= startTime {start_time}"
+                ));
+            }
+        }
+        self.time = start_time;
+        self.stop_time = stop_time;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.state = InstanceState::InitializationMode;
+        self.outputs_current = false;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(error) = self.model.initialize(&mut self.values) {
+            return self.fail_model("fmi2ExitInitializationMode", error);
+        }
+        self.model
+            .update_outputs(&mut self.values, &self.input_slopes);
+        self.outputs_current = true;
+        self.state = InstanceState::StepComplete;
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.state = InstanceState::Terminated;
+        Status::Ok
+    }
+
+    /// Back to the state right after fmi2Instantiate.
+    pub fn reset(&mut self) {
+        let fresh = Instance::new(
+            self.entry,
+            std::mem::take(&mut self.name),
+            self.logger,
+            self.logging_on_at_instantiation,
+        );
+        *self = fresh;
+    }
+
+    // ----- values -----
+
+    fn lookup(&self, vr: u32, expected: VarType, function: &str) -> Lookup {
+        let spec = self.entry.spec;
+        let variable = spec.variable(vr).ok_or_else(|| {
+            format!(
+                "{function}: unknown value reference {vr} ({} has {} variables)",
+                spec.model_name,
+                spec.variables.len()
+            )
+        })?;
+        if variable.var_type != expected {
+            return Err(format!(
+                "{function}: variable \"{}\" (value reference {vr}) is of type {}, not {}",
+                variable.name,
+                variable.var_type.xml_name(),
+                expected.xml_name()
+            ));
+        }
+        Ok((vr as usize, variable))
+    }
+
+    /// Make outputs and calculated parameters reflect the current parameters, state
+    /// and inputs. In initialization mode this checks the parameters first.
+    fn refresh_outputs(&mut self, function: &str) -> Result<(), Status> {
+        if self.outputs_current {
+            return Ok(());
+        }
+        if self.state == InstanceState::InitializationMode {
+            if let Err(error) = self.model.initialize(&mut self.values) {
+                return Err(self.fail_model(function, error));
+            }
+        }
+        self.model
+            .update_outputs(&mut self.values, &self.input_slopes);
+        self.outputs_current = true;
+        Ok(())
+    }
+
+    /// Read values of type `expected` into `out`, converting each with `convert`.
+    pub fn get<T>(
+        &mut self,
+        function: &str,
+        expected: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        convert: impl Fn(f64) -> T,
+    ) -> Status {
+        let mut computed_needed = false;
+        for &vr in vrs {
+            match self.lookup(vr, expected, function) {
+                Ok((_, v)) => {
+                    computed_needed |= matches!(
+                        v.causality,
+                        Causality::Output | Causality::CalculatedParameter | Causality::Local
+                    )
+                }
+                Err(message) => return self.fail(message),
+            }
+        }
+        if computed_needed {
+            if let Err(status) = self.refresh_outputs(function) {
+                return status;
+            }
+        }
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            *slot = convert(self.values[vr as usize]);
+        }
+        Status::Ok
+    }
+
+    /// Write values of type `expected`; all are checked before any is written.
+    pub fn set(
+        &mut self,
+        function: &str,
+        expected: VarType,
+        vrs: &[u32],
+        new_values: &[f64],
+    ) -> Status {
+        let before_init = matches!(
+            self.state,
+            InstanceState::Instantiated | InstanceState::InitializationMode
+        );
+        for (&vr, &value) in vrs.iter().zip(new_values) {
+            let (_, variable) = match self.lookup(vr, expected, function) {
+                Ok(found) => found,
+                Err(message) => return self.fail(message),
+            };
+            if let Err(message) = Self::check_settable(variable, before_init, value) {
+                return self.fail(format!("{function}: {message}"));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(new_values) {
+            self.values[vr as usize] = value;
+        }
+        if !vrs.is_empty() {
+            self.outputs_current = false;
+        }
+        Status::Ok
+    }
+
+    fn check_settable(variable: &Variable, before_init: bool, value: f64) -> Result<(), String> {
+        let name = variable.name;
+        let allowed = if before_init {
+            variable.settable_before_init()
+        } else {
+            variable.settable_after_init()
+        };
+        if !allowed {
+            return Err(if variable.causality == Causality::Parameter {
+                format!("\"{name}\" is a fixed parameter; it cannot be set after initialization")
+            } else {
+                format!(
+                    "\"{name}\" ({}) cannot be set",
+                    variable.causality.xml_name()
+                )
+            });
+        }
+        if !value.is_finite() {
+            return Err(format!("\"{name}\" = {value} is not finite"));
+        }
+        Ok(())
+    }
+
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Status {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let (_, variable) = match self.lookup(vr, VarType::Real, F) {
+                Ok(found) => found,
+                Err(message) => return self.fail(message),
+            };
+            let name = variable.name;
+            if variable.causality != Causality::Input {
+                return self.fail(format!("{F}: \"{name}\" is not an input"));
+            }
+            if order != 1 {
+                return self.fail(format!(
+                    "{F}: order {order} for \"{name}\" is not supported; this FMU interpolates inputs linearly (order 1)"
+                ));
+            }
+            if !value.is_finite() {
+                return self.fail(format!(
+                    "{F}: derivative of \"{name}\" = {value} is not finite"
+                ));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.input_slopes[vr as usize] = value;
+        }
+        if !vrs.is_empty() {
+            self.outputs_current = false;
+        }
+        Status::Ok
+    }
+
+    // ----- stepping -----
+
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
+        const F: &str = "fmi2DoStep";
+        let tc = current_communication_point;
+        let h = step_size;
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(format!(
+                "{F}: communicationStepSize {h} must be positive and finite"
+            ));
+        }
+        let tolerance = TIME_RELATIVE_TOLERANCE * self.time.abs().max(1.0);
+        if !tc.is_finite() || (tc - self.time).abs() > tolerance {
+            return self.fail(format!(
+                "{F}: currentCommunicationPoint {tc} does not match the instance's time {}",
+                self.time
+            ));
+        }
+        let end = tc + h;
+        if !end.is_finite() {
+            return self.fail(format!("{F}: the step end {tc} + {h} is not finite"));
+        }
+        if let Some(stop) = self.stop_time {
+            if end - stop > TIME_RELATIVE_TOLERANCE * stop.abs().max(1.0) {
+                return self.fail(format!(
+                    "{F}: the step to {end} passes the stop time {stop}"
+                ));
+            }
+        }
+        // Inputs with a derivative move along their ramp; check before committing.
+        let mut advanced = Vec::new();
+        for (i, variable) in self.entry.spec.variables.iter().enumerate() {
+            let slope = self.input_slopes[i];
+            if variable.causality == Causality::Input && slope != 0.0 {
+                let value = self.values[i] + h * slope;
+                if !value.is_finite() {
+                    return self.fail(format!(
+                        "{F}: input \"{}\" would leave the finite range over the step",
+                        variable.name
+                    ));
+                }
+                advanced.push((i, value));
+            }
+        }
+        if let Err(error) = self.model.do_step(&self.values, &self.input_slopes, h) {
+            return self.fail_model(F, error);
+        }
+        for (i, value) in advanced {
+            self.values[i] = value;
+        }
+        self.time = end;
+        self.model
+            .update_outputs(&mut self.values, &self.input_slopes);
+        self.outputs_current = true;
+        Status::Ok
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    /// fmi2Get*Status for kinds this FMU does not answer.
+    pub fn status_not_available(&self, function: &str, kind: i32) -> Status {
+        self.discard(&format!(
+            "{function}: status kind {kind} is not provided by this synchronous FMU"
+        ))
+    }
+
+    /// The mask check for functions this FMU exports but does not offer.
+    pub fn unsupported(&mut self, function: &str, reason: &str) -> Status {
+        self.fail(format!("{function}: {reason}"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::quarter_car::{vr, ENTRY};
+
+    fn instance() -> Instance {
+        Instance::new(&ENTRY, c"test".to_owned(), Logger::none(), false)
+    }
+
+    fn initialized() -> Instance {
+        let mut inst = instance();
+        assert_eq!(inst.setup_experiment(0.0, Some(1.0)), Status::Ok);
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        inst
+    }
+
+    #[test]
+    fn fixed_parameter_refused_after_initialization() {
+        let mut inst = initialized();
+        let status = inst.set("fmi2SetReal", VarType::Real, &[vr::MS as u32], &[300.0]);
+        assert_eq!(status, Status::Error);
+        assert_eq!(inst.state(), InstanceState::Error);
+    }
+
+    #[test]
+    fn non_physical_parameter_refused_at_exit_initialization() {
+        let mut inst = instance();
+        inst.enter_initialization_mode();
+        assert_eq!(
+            inst.set("fmi2SetReal", VarType::Real, &[vr::KT as u32], &[0.0]),
+            Status::Ok
+        );
+        assert_eq!(inst.exit_initialization_mode(), Status::Error);
+    }
+
+    #[test]
+    fn step_checks_time_and_stop_time() {
+        let mut inst = initialized();
+        assert_eq!(inst.do_step(0.0, 0.5), Status::Ok);
+        assert_eq!(inst.do_step(0.5 + 1e-12, 0.5), Status::Ok);
+        assert!((inst.time() - 1.0).abs() < 1e-11);
+        let mut late = initialized();
+        assert_eq!(late.do_step(0.1, 0.1), Status::Error);
+        let mut past = initialized();
+        assert_eq!(past.do_step(0.0, 1.5), Status::Error);
+    }
+
+    #[test]
+    fn failed_set_writes_nothing() {
+        let mut inst = instance();
+        let status = inst.set(
+            "fmi2SetReal",
+            VarType::Real,
+            &[vr::ZR as u32, vr::FIRST_OUTPUT as u32],
+            &[0.1, 1.0],
+        );
+        assert_eq!(status, Status::Error);
+        let mut out = [1.0];
+        inst.reset();
+        inst.enter_initialization_mode();
+        inst.get(
+            "fmi2GetReal",
+            VarType::Real,
+            &[vr::ZR as u32],
+            &mut out,
+            |v| v,
+        );
+        assert_eq!(out[0], 0.0);
+    }
+}

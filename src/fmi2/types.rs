@@ -1,0 +1,84 @@
+//! The C types of the FMI 2.0 headers (fmi2TypesPlatform.h, fmi2FunctionTypes.h).
+//! Enumerations that the importer passes in are taken as plain `c_int` so that an
+//! out-of-range value is an error message, not undefined behaviour.
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+pub type Fmi2Component = *mut c_void;
+pub type Fmi2ComponentEnvironment = *mut c_void;
+pub type Fmi2FmuState = *mut c_void;
+pub type Fmi2ValueReference = c_uint;
+pub type Fmi2Real = f64;
+pub type Fmi2Integer = c_int;
+/// A C `int`, not a Rust `bool`.
+pub type Fmi2Boolean = c_int;
+pub type Fmi2String = *const c_char;
+pub type Fmi2Byte = c_char;
+/// `fmi2Status` as it crosses the ABI.
+pub type Fmi2Status = c_int;
+/// `fmi2Type` as it crosses the ABI.
+pub type Fmi2Type = c_int;
+/// `fmi2StatusKind` as it crosses the ABI.
+pub type Fmi2StatusKind = c_int;
+
+pub const FMI2_TRUE: Fmi2Boolean = 1;
+pub const FMI2_FALSE: Fmi2Boolean = 0;
+pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
+pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
+
+pub const FMI2_DO_STEP_STATUS: Fmi2StatusKind = 0;
+pub const FMI2_PENDING_STATUS: Fmi2StatusKind = 1;
+pub const FMI2_LAST_SUCCESSFUL_TIME: Fmi2StatusKind = 2;
+pub const FMI2_TERMINATED: Fmi2StatusKind = 3;
+
+/// `fmi2Status` on the Rust side; ordered by severity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+impl Status {
+    pub fn to_c(self) -> Fmi2Status {
+        self as Fmi2Status
+    }
+}
+
+/// `fmi2CallbackLogger`: printf-style, so the message always goes as the argument of "%s".
+pub type CallbackLogger = unsafe extern "C" fn(
+    Fmi2ComponentEnvironment,
+    Fmi2String,
+    Fmi2Status,
+    Fmi2String,
+    Fmi2String,
+    ...
+);
+pub type CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
+pub type CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
+pub type StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status);
+
+/// `fmi2CallbackFunctions`; copied at instantiation because the importer's struct is
+/// only valid during fmi2Instantiate (FMI 2.0.5).
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct CallbackFunctions {
+    pub logger: Option<CallbackLogger>,
+    pub allocate_memory: Option<CallbackAllocateMemory>,
+    pub free_memory: Option<CallbackFreeMemory>,
+    pub step_finished: Option<StepFinished>,
+    pub component_environment: Fmi2ComponentEnvironment,
+}
+
+/// `fmi2EventInfo` (Model Exchange only; here for the exported signatures).
+#[repr(C)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: Fmi2Boolean,
+    pub terminate_simulation: Fmi2Boolean,
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    pub next_event_time_defined: Fmi2Boolean,
+    pub next_event_time: Fmi2Real,
+}

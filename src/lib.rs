@@ -1,0 +1,13 @@
+//! suspension-fmu: vehicle-suspension plants behind the FMI 2.0 C ABI.
+//!
+//! Layers: [`fmi2`] (C ABI, state machine) drives a [`model::Model`]; models step
+//! exactly with [`solver`]; [`description`] derives modelDescription.xml and the GUID
+//! from a model's variable table; [`pack`] writes the `.fmu` archive.
+
+#![deny(unsafe_op_in_unsafe_fn)]
+
+pub mod description;
+pub mod fmi2;
+pub mod model;
+pub mod pack;
+pub mod solver;

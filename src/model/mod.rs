@@ -1,0 +1,81 @@
+//! Models: the variable tables, parameters and equations of each plant, and the
+//! registry the FMI layer picks a model from. Plain safe Rust, no C types.
+
+pub mod quarter_car;
+pub mod variable;
+
+pub use variable::{
+    Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType, Variability, Variable,
+};
+
+use std::fmt;
+
+/// Why a model refused a request; `variable` names the culprit when there is one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelError {
+    pub variable: Option<&'static str>,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn new(message: impl Into<String>) -> Self {
+        ModelError {
+            variable: None,
+            message: message.into(),
+        }
+    }
+
+    pub fn for_variable(variable: &'static str, message: impl Into<String>) -> Self {
+        ModelError {
+            variable: Some(variable),
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.variable {
+            Some(name) => write!(f, "{name}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// The behaviour the generic FMI layer needs from a plant.
+///
+/// `values` holds one entry per variable of the model's table, indexed by value
+/// reference; `input_slopes` holds the first time derivative set for each input
+/// (zero elsewhere). The FMI layer owns both; the model owns its internal state.
+pub trait Model: Send {
+    /// Check the parameters and take the initial state from them; called at
+    /// fmi2ExitInitializationMode. On error nothing is changed.
+    fn initialize(&mut self, values: &mut [f64]) -> Result<(), ModelError>;
+
+    /// Advance the internal state over `[t, t + h]`, the inputs starting at their
+    /// current values and changing at `input_slopes` (zero-order hold when all
+    /// slopes are zero). On error the state is unchanged.
+    fn do_step(&mut self, values: &[f64], input_slopes: &[f64], h: f64) -> Result<(), ModelError>;
+
+    /// Write the outputs (and calculated parameters) for the current state and inputs.
+    fn update_outputs(&self, values: &mut [f64], input_slopes: &[f64]);
+}
+
+/// A model the library can instantiate: its static description and a constructor.
+pub struct ModelEntry {
+    pub spec: &'static ModelSpec,
+    pub create: fn() -> Box<dyn Model>,
+}
+
+/// Every model this library serves; a new model is one line here.
+pub static MODELS: &[&ModelEntry] = &[&quarter_car::ENTRY];
+
+/// The model with this model identifier.
+pub fn find(model_identifier: &str) -> Option<&'static ModelEntry> {
+    MODELS
+        .iter()
+        .copied()
+        .find(|entry| entry.spec.model_identifier == model_identifier)
+}

@@ -1,0 +1,230 @@
+//! The variable table: one row per FMI variable, the single source of truth from which
+//! the modelDescription.xml, the get/set dispatch and the documentation are derived.
+
+/// FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl VarType {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        }
+    }
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+impl Causality {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// One row of a model's variable table. The value reference is the row's index, so
+/// get/set dispatch is an array lookup and ModelStructure indices are `vr + 1`.
+#[derive(Debug, Clone, Copy)]
+pub struct Variable {
+    pub name: &'static str,
+    pub var_type: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    /// Start value (integers and booleans are stored as exact f64 values).
+    pub start: Option<f64>,
+    pub unit: Option<&'static str>,
+    pub description: &'static str,
+    /// Names of inputs whose current value directly affects this output (FMI direct
+    /// feedthrough); used for ModelStructure dependencies.
+    pub depends_on_inputs: &'static [&'static str],
+}
+
+impl Variable {
+    /// A fixed parameter with an exact start value.
+    pub const fn parameter(
+        name: &'static str,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Some(start),
+            unit: Some(unit),
+            description,
+            depends_on_inputs: &[],
+        }
+    }
+
+    /// A continuous real input with a start value.
+    pub const fn input(
+        name: &'static str,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            start: Some(start),
+            unit: Some(unit),
+            description,
+            depends_on_inputs: &[],
+        }
+    }
+
+    /// A continuous real output computed by the model.
+    pub const fn output(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        depends_on_inputs: &'static [&'static str],
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            start: None,
+            unit: Some(unit),
+            description,
+            depends_on_inputs,
+        }
+    }
+
+    /// Whether FMI allows setting this variable before initialization (states
+    /// "instantiated" and "initialization mode").
+    pub fn settable_before_init(&self) -> bool {
+        self.variability != Variability::Constant
+            && (self.causality == Causality::Input || self.initial == Some(Initial::Exact))
+            && self.causality != Causality::CalculatedParameter
+    }
+
+    /// Whether FMI allows setting this variable after initialization ("step complete").
+    pub fn settable_after_init(&self) -> bool {
+        self.causality == Causality::Input
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}
+
+/// A unit in UnitDefinitions, as exponents of SI base units.
+#[derive(Debug, Clone, Copy)]
+pub struct UnitDef {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+}
+
+/// DefaultExperiment of a model.
+#[derive(Debug, Clone, Copy)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// Everything the FMI layer and the packager need to know about a model, apart from
+/// its equations.
+#[derive(Debug)]
+pub struct ModelSpec {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub variables: &'static [Variable],
+    pub units: &'static [UnitDef],
+    pub default_experiment: DefaultExperiment,
+    /// HTML fragment for documentation/index.html: equations and sources.
+    pub documentation_html: &'static str,
+}
+
+impl ModelSpec {
+    /// The value reference of the variable with this name.
+    pub fn value_reference(&self, name: &str) -> Option<u32> {
+        self.variables
+            .iter()
+            .position(|v| v.name == name)
+            .and_then(|i| u32::try_from(i).ok())
+    }
+
+    /// The variable with this value reference.
+    pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        self.variables.get(vr as usize)
+    }
+
+    /// Start values of all variables; variables without a start value begin at 0.
+    pub fn start_values(&self) -> Vec<f64> {
+        self.variables
+            .iter()
+            .map(|v| v.start.unwrap_or(0.0))
+            .collect()
+    }
+}

@@ -1,0 +1,252 @@
+//! Exact steps of a linear time-invariant system x' = A x + B u over `[t, t + h]` with
+//! the input linear in time, u(t + s) = u0 + s u1 (u1 = 0 is zero-order hold).
+//!
+//! One matrix exponential of Van Loan's augmented matrix gives the step:
+//! ```text
+//!       [ A  B  0 ]              [ Phi  G0  G1 ]
+//!   M = [ 0  0  I ] ,  e^{M h} = [  0   I   hI ] ,  x(t+h) = Phi x + G0 u0 + G1 u1
+//!       [ 0  0  0 ]              [  0   0   I  ]
+//! ```
+//! The step matrices are cached per step size, so a fixed-step run costs a few small
+//! matrix-vector products per step.
+
+use nalgebra::{DMatrix, SMatrix, SVector};
+use std::fmt;
+
+/// Why a step could not be taken.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolverError {
+    /// The step size is not a positive finite number.
+    InvalidStepSize(f64),
+    /// The matrix exponential or the stepped state is not finite.
+    NonFinite,
+}
+
+impl fmt::Display for SolverError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolverError::InvalidStepSize(h) => {
+                write!(f, "step size {h} is not a positive finite number")
+            }
+            SolverError::NonFinite => f.write_str("the step result is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for SolverError {}
+
+/// The discrete-time step of one step size `h`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepMatrices<const N: usize, const M: usize> {
+    pub step_size: f64,
+    /// State transition e^{A h}.
+    pub phi: SMatrix<f64, N, N>,
+    /// Response to the input held at its start value over the step.
+    pub g0: SMatrix<f64, N, M>,
+    /// Response to the input's slope over the step.
+    pub g1: SMatrix<f64, N, M>,
+}
+
+impl<const N: usize, const M: usize> StepMatrices<N, M> {
+    /// The exact step matrices of x' = A x + B u for step size `h`.
+    pub fn new(
+        a: &SMatrix<f64, N, N>,
+        b: &SMatrix<f64, N, M>,
+        h: f64,
+    ) -> Result<Self, SolverError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(SolverError::InvalidStepSize(h));
+        }
+        if a.iter().any(|v: &f64| !v.is_finite()) || b.iter().any(|v: &f64| !v.is_finite()) {
+            return Err(SolverError::NonFinite);
+        }
+        let size = N + 2 * M;
+        let mut augmented = DMatrix::<f64>::zeros(size, size);
+        for i in 0..N {
+            for j in 0..N {
+                augmented[(i, j)] = a[(i, j)] * h;
+            }
+            for j in 0..M {
+                augmented[(i, N + j)] = b[(i, j)] * h;
+            }
+        }
+        for j in 0..M {
+            augmented[(N + j, N + M + j)] = h;
+        }
+        let exponential = augmented.exp();
+        let mut step: Self = StepMatrices {
+            step_size: h,
+            phi: SMatrix::zeros(),
+            g0: SMatrix::zeros(),
+            g1: SMatrix::zeros(),
+        };
+        for i in 0..N {
+            for j in 0..N {
+                step.phi[(i, j)] = exponential[(i, j)];
+            }
+            for j in 0..M {
+                step.g0[(i, j)] = exponential[(i, N + j)];
+                step.g1[(i, j)] = exponential[(i, N + M + j)];
+            }
+        }
+        let finite = step.phi.iter().all(|v: &f64| v.is_finite())
+            && step.g0.iter().all(|v: &f64| v.is_finite())
+            && step.g1.iter().all(|v: &f64| v.is_finite());
+        if finite {
+            Ok(step)
+        } else {
+            Err(SolverError::NonFinite)
+        }
+    }
+
+    /// x(t + h) for the state x(t), input start value u0 and input slope u1.
+    pub fn apply(
+        &self,
+        x: &SVector<f64, N>,
+        u0: &SVector<f64, M>,
+        u1: &SVector<f64, M>,
+    ) -> SVector<f64, N> {
+        self.phi * x + self.g0 * u0 + self.g1 * u1
+    }
+}
+
+/// How many step sizes the cache remembers; masters alternate between a few at most
+/// (a regular step and a shorter last step, say).
+const CACHE_SLOTS: usize = 4;
+
+/// A linear system with its step matrices cached per step size.
+#[derive(Debug, Clone)]
+pub struct ExactStepper<const N: usize, const M: usize> {
+    a: SMatrix<f64, N, N>,
+    b: SMatrix<f64, N, M>,
+    cache: [Option<StepMatrices<N, M>>; CACHE_SLOTS],
+    next_slot: usize,
+}
+
+impl<const N: usize, const M: usize> ExactStepper<N, M> {
+    pub fn new(a: SMatrix<f64, N, N>, b: SMatrix<f64, N, M>) -> Self {
+        ExactStepper {
+            a,
+            b,
+            cache: std::array::from_fn(|_| None),
+            next_slot: 0,
+        }
+    }
+
+    pub fn a(&self) -> &SMatrix<f64, N, N> {
+        &self.a
+    }
+
+    pub fn b(&self) -> &SMatrix<f64, N, M> {
+        &self.b
+    }
+
+    /// The step matrices for `h`, from the cache or freshly computed.
+    pub fn matrices(&mut self, h: f64) -> Result<&StepMatrices<N, M>, SolverError> {
+        let slot = match self.cached_slot(h) {
+            Some(slot) => slot,
+            None => {
+                let step = StepMatrices::new(&self.a, &self.b, h)?;
+                let slot = self.next_slot;
+                self.cache[slot] = Some(step);
+                self.next_slot = (slot + 1) % CACHE_SLOTS;
+                slot
+            }
+        };
+        self.cache[slot].as_ref().ok_or(SolverError::NonFinite)
+    }
+
+    fn cached_slot(&self, h: f64) -> Option<usize> {
+        self.cache.iter().position(|entry| {
+            entry
+                .as_ref()
+                .is_some_and(|m| m.step_size.to_bits() == h.to_bits())
+        })
+    }
+
+    /// x(t + h) exactly; errors leave nothing changed and report why.
+    pub fn step(
+        &mut self,
+        x: &SVector<f64, N>,
+        u0: &SVector<f64, M>,
+        u1: &SVector<f64, M>,
+        h: f64,
+    ) -> Result<SVector<f64, N>, SolverError> {
+        let next = self.matrices(h)?.apply(x, u0, u1);
+        if next.iter().all(|v| v.is_finite()) {
+            Ok(next)
+        } else {
+            Err(SolverError::NonFinite)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix1, Matrix2, Matrix2x1, Vector1};
+
+    #[test]
+    fn first_order_lag_matches_closed_form() {
+        // x' = -x/tau + u/tau: x(h) = e^{-h/tau} x0 + (1 - e^{-h/tau}) u0
+        // + (h - tau (1 - e^{-h/tau})) u1.
+        let tau = 0.3;
+        let h = 0.07;
+        let step = StepMatrices::new(&Matrix1::new(-1.0 / tau), &Matrix1::new(1.0 / tau), h)
+            .expect("valid step");
+        let decay = (-h / tau).exp();
+        let x = step.apply(&Vector1::new(2.0), &Vector1::new(0.5), &Vector1::new(3.0));
+        let expected = decay * 2.0 + (1.0 - decay) * 0.5 + (h - tau * (1.0 - decay)) * 3.0;
+        assert!((x[0] - expected).abs() < 1e-15, "{} vs {expected}", x[0]);
+    }
+
+    #[test]
+    fn undamped_oscillator_matches_rotation() {
+        // x'' = -w^2 x + u: Phi is a rotation; G0 = [(1 - cos wh)/w^2, sin(wh)/w].
+        let w = 7.0;
+        let h = 0.2;
+        let a = Matrix2::new(0.0, 1.0, -w * w, 0.0);
+        let b = Matrix2x1::new(0.0, 1.0);
+        let step = StepMatrices::new(&a, &b, h).expect("valid step");
+        let (s, c) = (w * h).sin_cos();
+        assert!((step.phi[(0, 0)] - c).abs() < 1e-14);
+        assert!((step.phi[(0, 1)] - s / w).abs() < 1e-14);
+        assert!((step.phi[(1, 0)] + w * s).abs() < 1e-13);
+        assert!((step.g0[(0, 0)] - (1.0 - c) / (w * w)).abs() < 1e-15);
+        assert!((step.g0[(1, 0)] - s / w).abs() < 1e-15);
+        // G1 for x: integral of (1 - cos ws)/w^2 over [0, h] = (h - sin(wh)/w)/w^2.
+        assert!((step.g1[(0, 0)] - (h - s / w) / (w * w)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn cache_reuses_and_replaces_step_sizes() {
+        let mut stepper = ExactStepper::new(Matrix1::new(-1.0), Matrix1::new(1.0));
+        let x = Vector1::new(1.0);
+        let u = Vector1::new(0.0);
+        let first = stepper.step(&x, &u, &u, 0.1).expect("step");
+        for h in [0.2, 0.3, 0.4, 0.5, 0.1] {
+            stepper.step(&x, &u, &u, h).expect("step");
+        }
+        assert_eq!(stepper.step(&x, &u, &u, 0.1).expect("step"), first);
+        assert!((first[0] - (-0.1f64).exp()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_step_sizes_are_refused() {
+        let mut stepper = ExactStepper::new(Matrix1::new(-1.0), Matrix1::new(1.0));
+        let v = Vector1::new(0.0);
+        for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                stepper.step(&v, &v, &v, h),
+                Err(SolverError::InvalidStepSize(_))
+            ));
+        }
+        let unstable = ExactStepper::new(Matrix1::new(1e4), Matrix1::new(1.0)).step(
+            &Vector1::new(1.0),
+            &v,
+            &v,
+            1.0,
+        );
+        assert_eq!(unstable, Err(SolverError::NonFinite));
+    }
+}
