@@ -1,1 +1,133 @@
-//! pack
+//! The `.fmu` archive: modelDescription.xml, the shared library under
+//! `binaries/<platform>/<modelIdentifier>.so` and `documentation/index.html`, zipped
+//! with deflate and a fixed timestamp so that equal inputs give equal archives.
+
+use crate::description::{html::documentation_page, model_description};
+use crate::model::ModelSpec;
+use std::fmt;
+use std::fs::{self, File};
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::time::SystemTime;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// The FMI platform folder of the library this build produces.
+pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_pointer_width = "64")) {
+    "linux64"
+} else if cfg!(all(target_os = "linux", target_pointer_width = "32")) {
+    "linux32"
+} else if cfg!(all(target_os = "macos")) {
+    "darwin64"
+} else if cfg!(all(target_os = "windows", target_pointer_width = "64")) {
+    "win64"
+} else {
+    "unknown"
+};
+
+/// The shared-library file suffix of this platform.
+pub const LIBRARY_SUFFIX: &str = std::env::consts::DLL_SUFFIX;
+
+/// Why packing failed, in words for the command line.
+#[derive(Debug)]
+pub struct PackError(pub String);
+
+impl fmt::Display for PackError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PackError {}
+
+fn io_error(what: &str, path: &Path, e: io::Error) -> PackError {
+    PackError(format!("{what} {}: {e}", path.display()))
+}
+
+/// The newest modification time among the files under `paths` (recursively).
+pub fn newest_modification(paths: &[PathBuf]) -> Option<SystemTime> {
+    let mut newest = None;
+    let mut pending: Vec<PathBuf> = paths.to_vec();
+    while let Some(path) = pending.pop() {
+        let Ok(meta) = fs::metadata(&path) else {
+            continue;
+        };
+        if meta.is_dir() {
+            if let Ok(entries) = fs::read_dir(&path) {
+                pending.extend(entries.filter_map(|e| e.ok().map(|e| e.path())));
+            }
+        } else if let Ok(modified) = meta.modified() {
+            newest = Some(newest.map_or(modified, |n: SystemTime| n.max(modified)));
+        }
+    }
+    newest
+}
+
+/// Refuse a library that is missing or older than the sources it is built from.
+pub fn check_library(library: &Path, sources: &[PathBuf]) -> Result<(), PackError> {
+    let meta = fs::metadata(library).map_err(|_| {
+        PackError(format!(
+            "the library {} is missing: run `cargo build --release` first (scripts/build-fmu does both)",
+            library.display()
+        ))
+    })?;
+    let built = meta
+        .modified()
+        .map_err(|e| io_error("cannot read the time of", library, e))?;
+    if let Some(newest) = newest_modification(sources) {
+        if newest > built {
+            return Err(PackError(format!(
+                "the library {} is older than the sources: run `cargo build --release` again (scripts/build-fmu does both)",
+                library.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` for one model; returns its path and size.
+pub fn write_fmu(
+    spec: &ModelSpec,
+    library: &Path,
+    out_dir: &Path,
+) -> Result<(PathBuf, u64), PackError> {
+    let binary = fs::read(library).map_err(|e| io_error("cannot read", library, e))?;
+    let xml = model_description(spec).map_err(|e| PackError(e.to_string()))?;
+    let documentation = documentation_page(spec);
+    fs::create_dir_all(out_dir).map_err(|e| io_error("cannot create", out_dir, e))?;
+    let path = out_dir.join(format!("{}.fmu", spec.model_identifier));
+    let file = File::create(&path).map_err(|e| io_error("cannot create", &path, e))?;
+    let mut zip = ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default());
+    let entries: [(String, &[u8], u32); 3] = [
+        ("modelDescription.xml".to_string(), xml.as_bytes(), 0o644),
+        (
+            format!(
+                "binaries/{PLATFORM}/{}{LIBRARY_SUFFIX}",
+                spec.model_identifier
+            ),
+            &binary,
+            0o755,
+        ),
+        (
+            "documentation/index.html".to_string(),
+            documentation.as_bytes(),
+            0o644,
+        ),
+    ];
+    let zip_error =
+        |e: zip::result::ZipError| PackError(format!("cannot write {}: {e}", path.display()));
+    for (name, bytes, mode) in entries {
+        zip.start_file(name, options.unix_permissions(mode))
+            .map_err(zip_error)?;
+        zip.write_all(bytes)
+            .map_err(|e| io_error("cannot write", &path, e))?;
+    }
+    zip.finish().map_err(zip_error)?;
+    let size = fs::metadata(&path)
+        .map_err(|e| io_error("cannot read", &path, e))?
+        .len();
+    Ok((path, size))
+}

@@ -1,0 +1,132 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{880e3c4a-eb1d-5f4b-ab1d-c0393bcbaf80}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="a trace of every FMI call (debug logging)"/>
+    <Category name="logAll" description="every category at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="Ms" valueReference="0" description="sprung mass M_s (body corner)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="250.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="35.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="16000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs" valueReference="3" description="suspension damping coefficient B_s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Kt" valueReference="4" description="tire vertical stiffness K_t" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="160000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bt" valueReference="5" description="tire damping coefficient B_t (0 in the seeds)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zs0" valueReference="6" description="initial sprung-mass displacement Z_s(t0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs0" valueReference="7" description="initial sprung-mass velocity Z_s'(t0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu0" valueReference="8" description="initial unsprung-mass displacement Z_u(t0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu0" valueReference="9" description="initial unsprung-mass velocity Z_u'(t0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr" valueReference="10" description="road displacement Z_r under the tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa" valueReference="11" description="actuator force F_a between the masses; + pushes the body up and the wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zs" valueReference="12" description="sprung-mass displacement Z_s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu" valueReference="13" description="unsprung-mass displacement Z_u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs" valueReference="14" description="sprung-mass velocity Z_s'" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu" valueReference="15" description="unsprung-mass velocity Z_u'" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s" valueReference="16" description="sprung-mass acceleration Z_s'' (ride comfort, seed 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u" valueReference="17" description="unsprung-mass acceleration Z_u''" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl" valueReference="18" description="suspension deflection Z_s - Z_u (rattle space)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl" valueReference="19" description="tire deflection Z_u - Z_r (road holding)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force" valueReference="20" description="suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force" valueReference="21" description="dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="11"/>
+      <Unknown index="17" dependencies="11 12"/>
+      <Unknown index="18" dependencies="11 12"/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies="11"/>
+      <Unknown index="21" dependencies="11"/>
+      <Unknown index="22" dependencies="11"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

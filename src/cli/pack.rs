@@ -1,0 +1,83 @@
+//! `suspension pack`, `describe` and `variables`: the FMU archives and the files derived
+//! from the variable tables.
+
+use super::{options, CliError};
+use crate::description::{html::markdown_table, model_description};
+use crate::model::{self, MODELS};
+use crate::pack::{check_library, write_fmu, LIBRARY_SUFFIX};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// Where the running binary was built: `<target>/<profile>/`.
+fn profile_dir() -> Result<PathBuf, CliError> {
+    let exe = std::env::current_exe()
+        .map_err(|e| CliError::usage(format!("cannot locate the suspension binary: {e}")))?;
+    exe.parent()
+        .map(Path::to_path_buf)
+        .ok_or_else(|| CliError::usage("cannot locate the suspension binary's folder"))
+}
+
+/// The source tree: two levels above the profile folder when that holds Cargo.toml,
+/// else the tree this binary was compiled from.
+fn source_root(profile: &Path) -> PathBuf {
+    profile
+        .parent()
+        .and_then(Path::parent)
+        .filter(|root| root.join("Cargo.toml").is_file() && root.join("src").is_dir())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")))
+}
+
+pub fn pack(args: &[String]) -> Result<String, CliError> {
+    let profile = profile_dir()?;
+    let mut library = profile.join(format!("libsuspension_fmu{LIBRARY_SUFFIX}"));
+    let mut out_dir = profile
+        .parent()
+        .map(|target| target.join("fmu"))
+        .unwrap_or_else(|| profile.join("fmu"));
+    for (name, value) in options(args, &["--lib", "--out"])? {
+        match name {
+            "--lib" => library = PathBuf::from(value),
+            _ => out_dir = PathBuf::from(value),
+        }
+    }
+    let root = source_root(&profile);
+    let sources = [
+        root.join("src"),
+        root.join("Cargo.toml"),
+        root.join("Cargo.lock"),
+    ];
+    check_library(&library, &sources).map_err(|e| CliError::usage(e.to_string()))?;
+    let mut report = String::new();
+    for entry in MODELS {
+        let (path, size) = write_fmu(entry.spec, &library, &out_dir)
+            .map_err(|e| CliError::usage(e.to_string()))?;
+        report.push_str(&format!("wrote {} ({size} bytes)\n", path.display()));
+    }
+    Ok(report)
+}
+
+pub fn describe(args: &[String]) -> Result<String, CliError> {
+    let mut out_dir = source_root(&profile_dir()?).join("modelDescription");
+    for (_, value) in options(args, &["--out"])? {
+        out_dir = PathBuf::from(value);
+    }
+    fs::create_dir_all(&out_dir)
+        .map_err(|e| CliError::usage(format!("cannot create {}: {e}", out_dir.display())))?;
+    let mut report = String::new();
+    for entry in MODELS {
+        let xml = model_description(entry.spec).map_err(|e| CliError::usage(e.to_string()))?;
+        let path = out_dir.join(format!("{}.xml", entry.spec.model_identifier));
+        fs::write(&path, xml)
+            .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
+        report.push_str(&format!("wrote {}\n", path.display()));
+    }
+    Ok(report)
+}
+
+pub fn variables(args: &[String]) -> Result<String, CliError> {
+    let name = args.first().map(String::as_str).unwrap_or("QuarterCar");
+    let entry =
+        model::find(name).ok_or_else(|| CliError::usage(format!("unknown model \"{name}\"")))?;
+    Ok(markdown_table(entry.spec))
+}

@@ -1,0 +1,28 @@
+"""Shared fixtures: where the built FMU, library and headers are."""
+
+import pathlib
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+FMU_DIR = ROOT / "target" / "fmu"
+QUARTER_CAR_FMU = FMU_DIR / "QuarterCar.fmu"
+LIBRARY = ROOT / "target" / "release" / "libsuspension_fmu.so"
+HEADERS = ROOT / "fmi-headers"
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+
+
+@pytest.fixture(scope="session")
+def quarter_car_fmu():
+    if not QUARTER_CAR_FMU.is_file():
+        pytest.fail(f"{QUARTER_CAR_FMU} is missing: run scripts/build-fmu (scripts/test does)")
+    return str(QUARTER_CAR_FMU)
+
+
+@pytest.fixture(scope="session")
+def quarter_car_description(quarter_car_fmu):
+    import fmpy
+
+    return fmpy.read_model_description(quarter_car_fmu)
