@@ -562,56 +562,56 @@ not_offered!(
 
 not_offered!(
     fmi2EnterEventMode,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     ()
 );
 not_offered!(
     fmi2NewDiscreteStates,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (info: *mut EventInfo)
 );
 not_offered!(
     fmi2EnterContinuousTimeMode,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     ()
 );
 not_offered!(
     fmi2CompletedIntegratorStep,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (no_set_prior: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate: *mut Fmi2Boolean)
 );
-not_offered!(fmi2SetTime, StateMask::MODEL_EXCHANGE, MODEL_EXCHANGE_REASON, (time: Fmi2Real));
+not_offered!(fmi2SetTime, StateMask::NEVER_OFFERED, MODEL_EXCHANGE_REASON, (time: Fmi2Real));
 not_offered!(
     fmi2SetContinuousStates,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (x: *const Fmi2Real, nx: usize)
 );
 not_offered!(
     fmi2GetDerivatives,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (derivatives: *mut Fmi2Real, nx: usize)
 );
 not_offered!(
     fmi2GetEventIndicators,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (indicators: *mut Fmi2Real, ni: usize)
 );
 not_offered!(
     fmi2GetContinuousStates,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (x: *mut Fmi2Real, nx: usize)
 );
 not_offered!(
     fmi2GetNominalsOfContinuousStates,
-    StateMask::MODEL_EXCHANGE,
+    StateMask::NEVER_OFFERED,
     MODEL_EXCHANGE_REASON,
     (x_nominal: *mut Fmi2Real, nx: usize)
 );
@@ -664,7 +664,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 
 not_offered!(
     fmi2CancelStep,
-    StateMask::CANCEL_STEP,
+    StateMask::NEVER_OFFERED,
     "fmi2DoStep is synchronous: there is never a step in progress to cancel",
     ()
 );

@@ -59,7 +59,6 @@ const fn mask(states: &[InstanceState]) -> StateMask {
 use InstanceState::*;
 
 impl StateMask {
-    pub const NONE: StateMask = mask(&[]);
     pub const SET_DEBUG_LOGGING: StateMask = mask(&[
         Instantiated,
         InitializationMode,
@@ -97,11 +96,18 @@ impl StateMask {
     pub const GET_REAL_OUTPUT_DERIVATIVES: StateMask =
         mask(&[StepComplete, StepFailed, Terminated, Error]);
     pub const DO_STEP: StateMask = mask(&[StepComplete]);
-    /// fmi2CancelStep is for stepInProgress, which a synchronous FMU never enters.
-    pub const CANCEL_STEP: StateMask = Self::NONE;
+    /// Functions this FMU never offers (fmi2CancelStep, which is for stepInProgress, a
+    /// state a synchronous FMU never enters; Model Exchange): the guard lets them through
+    /// in every live state so that the refusal names the reason, not the state.
+    pub const NEVER_OFFERED: StateMask = mask(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const GET_STATUS: StateMask = mask(&[StepComplete, StepFailed, Terminated]);
-    /// Model Exchange functions: this FMU offers Co-Simulation only.
-    pub const MODEL_EXCHANGE: StateMask = Self::NONE;
 
     pub fn allows(self, state: InstanceState) -> bool {
         self.0 & state.bit() != 0

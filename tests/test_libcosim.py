@@ -1,0 +1,57 @@
+"""libcosim (through libcosimpy), a second and independent importer: it loads the FMU,
+drives zr through an override manipulator, and agrees with fmpy."""
+
+import numpy as np
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimManipulator import CosimManipulator
+from libcosimpy.CosimObserver import CosimObserver
+from libcosimpy.CosimSlave import CosimLocalSlave
+
+import drive
+
+STEP_NS = 1_000_000  # 1 ms
+STEPS = 2000
+OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl", "tire_force"]
+PARAMS = {"Ms": 300.0, "Bs": 1700.0}
+
+
+def road(t):
+    """A 3 cm step at 0.3 s plus a 4 Hz ripple of 5 mm from 1 s on."""
+    return 0.03 * (t >= 0.3 - 1e-12) + np.where(t >= 1.0, 0.005 * np.sin(2 * np.pi * 4 * (t - 1.0)), 0.0)
+
+
+def run_libcosim(fmu_path, zr):
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_step_size(step_size=STEP_NS)
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=fmu_path, instance_name="quarter_car"))
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    for name, value in PARAMS.items():
+        assert execution.real_initial_value(index, refs[name], value)
+    manipulator = CosimManipulator.create_override()
+    observer = CosimObserver.create_last_value()
+    assert execution.add_manipulator(manipulator)
+    assert execution.add_observer(observer)
+    out_refs = [refs[n] for n in OUTPUTS]
+    samples = np.empty((STEPS, len(OUTPUTS)))
+    for k in range(STEPS):
+        assert manipulator.slave_real_values(index, [refs["zr"]], [float(zr[k])])
+        assert execution.step(), f"libcosim step {k} failed"
+        samples[k] = observer.last_real_values(index, out_refs)
+    status = execution.status()
+    assert status.current_time == STEPS * STEP_NS
+    return samples
+
+
+def test_libcosim_agrees_with_fmpy(quarter_car_fmu):
+    grid = np.arange(STEPS + 1) * (STEP_NS * 1e-9)
+    zr = road(grid)
+    cosim = run_libcosim(quarter_car_fmu, zr)
+    fmpy_run = drive.run(quarter_car_fmu, PARAMS, grid, zr, outputs=OUTPUTS)
+    for i, name in enumerate(OUTPUTS):
+        expected = fmpy_run[name][1:]
+        peak = np.max(np.abs(expected))
+        assert peak > 0
+        error = np.max(np.abs(cosim[:, i] - expected)) / peak
+        print(f"libcosim vs fmpy {name}: {error:.1e}")
+        assert error <= 1e-12, (name, error)

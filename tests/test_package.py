@@ -1,0 +1,81 @@
+"""Section 6: the archive's contents, the library's exports and dependencies, and the
+packer's refusals."""
+
+import os
+import re
+import shutil
+import subprocess
+import zipfile
+
+import pytest
+
+from conftest import LIBRARY, ROOT
+
+PACKER = ROOT / "target" / "release" / "suspension"
+ALLOWED_LIBRARIES = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "linux-vdso.so.1"}
+
+
+def test_archive_layout(quarter_car_fmu):
+    with zipfile.ZipFile(quarter_car_fmu) as z:
+        names = set(z.namelist())
+        assert names == {"modelDescription.xml", "binaries/linux64/QuarterCar.so", "documentation/index.html"}
+        assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in z.infolist())
+        assert z.read("binaries/linux64/QuarterCar.so") == LIBRARY.read_bytes()
+        assert z.read("modelDescription.xml") == (ROOT / "modelDescription" / "QuarterCar.xml").read_bytes()
+        page = z.read("documentation/index.html").decode()
+    for text in ["Ms zs'' = Ks (zu - zs)", "Van Loan", "<code>tire_force</code>", "250.0", "passenger-car corner"]:
+        assert text in page
+
+
+def test_library_exports_fmi2_functions_only():
+    out = subprocess.run(["nm", "-D", "--defined-only", str(LIBRARY)], capture_output=True, text=True, check=True).stdout
+    symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    assert symbols, "no exported symbols"
+    assert all(s.startswith("fmi2") for s in symbols), sorted(s for s in symbols if not s.startswith("fmi2"))
+    header = (ROOT / "fmi-headers" / "fmi2Functions.h").read_text()
+    declared = set(re.findall(r"FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+);", header))
+    assert len(declared) >= 44
+    assert declared == symbols
+
+
+def test_library_needs_only_libc_libm_libgcc():
+    out = subprocess.run(["ldd", str(LIBRARY)], capture_output=True, text=True, check=True).stdout
+    needed = {os.path.basename(line.split()[0]) for line in out.splitlines() if line.strip()}
+    assert needed <= ALLOWED_LIBRARIES, needed - ALLOWED_LIBRARIES
+
+
+def pack(*args, cwd):
+    return subprocess.run([str(PACKER), "pack", *args], capture_output=True, text=True, cwd=cwd)
+
+
+def test_pack_works_from_any_directory_and_reports(tmp_path):
+    run = pack("--out", str(tmp_path / "out"), cwd="/")
+    assert run.returncode == 0, run.stderr
+    fmu = tmp_path / "out" / "QuarterCar.fmu"
+    size = os.path.getsize(fmu)
+    assert f"wrote {fmu} ({size} bytes)" in run.stdout
+    # Equal inputs give an equal archive.
+    again = pack("--out", str(tmp_path / "again"), cwd=tmp_path)
+    assert again.returncode == 0
+    assert (tmp_path / "again" / "QuarterCar.fmu").read_bytes() == fmu.read_bytes()
+
+
+def test_pack_refuses_a_missing_library(tmp_path):
+    run = pack("--lib", str(tmp_path / "nothing.so"), "--out", str(tmp_path), cwd=tmp_path)
+    assert run.returncode == 2
+    assert "is missing" in run.stderr and "cargo build --release" in run.stderr
+    assert not (tmp_path / "QuarterCar.fmu").exists()
+
+
+def test_pack_refuses_a_library_older_than_the_sources(tmp_path):
+    old = tmp_path / "old.so"
+    shutil.copyfile(LIBRARY, old)
+    os.utime(old, (0, 0))
+    run = pack("--lib", str(old), "--out", str(tmp_path), cwd=tmp_path)
+    assert run.returncode == 2
+    assert "older than the sources" in run.stderr
+
+
+def test_pack_refuses_unknown_arguments(tmp_path):
+    run = pack("--bogus", "1", cwd=tmp_path)
+    assert run.returncode == 2 and "unknown argument" in run.stderr
