@@ -1,0 +1,18 @@
+"""The README's fmpy example runs as written and shows a real response."""
+
+import re
+import runpy
+
+from conftest import ROOT
+
+
+def test_readme_fmpy_example_runs(tmp_path, monkeypatch, capsys):
+    readme = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
+    assert blocks, "README has no Python example"
+    script = tmp_path / "example.py"
+    script.write_text(blocks[0])
+    monkeypatch.chdir(ROOT)
+    runpy.run_path(str(script))
+    low, high = map(float, capsys.readouterr().out.split()[-2:])
+    assert low < -1.0 and high > 1.0  # a 4 cm bump shakes the body by more than 1 m/s2
