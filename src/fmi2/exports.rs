@@ -229,7 +229,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-    unsafe {
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
         if let Some(inst) = instance(c) {
             if inst
                 .enter("fmi2FreeInstance", StateMask::FREE_INSTANCE)
@@ -238,10 +238,10 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
                 return;
             }
             inst.magic = 0;
-            let owned = Box::from_raw(c.cast::<Instance>());
-            let _ = catch_unwind(AssertUnwindSafe(move || drop(owned)));
+            // SAFETY: c came from Box::into_raw in fmi2Instantiate and is freed once.
+            drop(Box::from_raw(c.cast::<Instance>()));
         }
-    }
+    }));
 }
 
 // ----------------------------------------------------------------------------
@@ -749,3 +749,58 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 
 /// Silence "unused" for status kinds named only for documentation.
 const _: [Fmi2StatusKind; 2] = [FMI2_DO_STEP_STATUS, FMI2_PENDING_STATUS];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::state::InstanceState;
+    use crate::model::quarter_car::SPEC;
+
+    fn instantiate() -> Fmi2Component {
+        let guid = CString::new(cached_guid(&SPEC).unwrap_or_default()).unwrap_or_default();
+        // SAFETY: valid strings; NULL callbacks and resource location are tolerated.
+        unsafe {
+            fmi2Instantiate(
+                c"test".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                ptr::null(),
+                ptr::null(),
+                FMI2_FALSE,
+                FMI2_FALSE,
+            )
+        }
+    }
+
+    #[test]
+    fn a_panic_inside_an_export_becomes_fmi2_fatal() {
+        let c = instantiate();
+        assert!(!c.is_null());
+        // SAFETY: c is a live instance until fmi2FreeInstance below.
+        unsafe {
+            let status = with_instance(c, "test", StateMask::SETUP_EXPERIMENT, |_| {
+                panic!("deliberate panic for the test")
+            });
+            assert_eq!(status, Status::Fatal.to_c());
+            assert_eq!(instance(c).map(|i| i.state()), Some(InstanceState::Fatal));
+            assert_eq!(
+                fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+                Status::Error.to_c()
+            );
+            fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn null_handles_are_refused() {
+        // SAFETY: NULL is a valid (refused) argument everywhere.
+        unsafe {
+            assert_eq!(
+                fmi2DoStep(ptr::null_mut(), 0.0, 1.0, 0),
+                Status::Error.to_c()
+            );
+            assert_eq!(fmi2Terminate(ptr::null_mut()), Status::Error.to_c());
+            fmi2FreeInstance(ptr::null_mut());
+        }
+    }
+}
