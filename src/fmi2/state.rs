@@ -59,7 +59,8 @@ const fn mask(states: &[InstanceState]) -> StateMask {
 use InstanceState::*;
 
 impl StateMask {
-    pub const SET_DEBUG_LOGGING: StateMask = mask(&[
+    /// Every state but fatal.
+    const LIVE: StateMask = mask(&[
         Instantiated,
         InitializationMode,
         StepComplete,
@@ -67,16 +68,9 @@ impl StateMask {
         Terminated,
         Error,
     ]);
+    pub const SET_DEBUG_LOGGING: StateMask = Self::LIVE;
     /// fmi2FreeInstance; also after a fatal error, so that memory is not lost.
-    pub const FREE_INSTANCE: StateMask = mask(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-        Fatal,
-    ]);
+    pub const FREE_INSTANCE: StateMask = mask(&InstanceState::ALL);
     pub const RESET: StateMask = Self::SET_DEBUG_LOGGING;
     pub const SETUP_EXPERIMENT: StateMask = mask(&[Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: StateMask = mask(&[Instantiated]);
@@ -99,14 +93,7 @@ impl StateMask {
     /// Functions this FMU never offers (fmi2CancelStep, which is for stepInProgress, a
     /// state a synchronous FMU never enters; Model Exchange): the guard lets them through
     /// in every live state so that the refusal names the reason, not the state.
-    pub const NEVER_OFFERED: StateMask = mask(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
+    pub const NEVER_OFFERED: StateMask = Self::LIVE;
     pub const GET_STATUS: StateMask = mask(&[StepComplete, StepFailed, Terminated]);
 
     pub fn allows(self, state: InstanceState) -> bool {
