@@ -6,6 +6,7 @@
 
 #![deny(unsafe_op_in_unsafe_fn)]
 
+pub mod analysis;
 pub mod cli;
 pub mod description;
 pub mod fmi2;
