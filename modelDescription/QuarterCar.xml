@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{880e3c4a-eb1d-5f4b-ab1d-c0393bcbaf80}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{8f2bf5fb-882f-5aec-b7a1-9740373374e4}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -25,6 +25,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -102,6 +105,18 @@
     <ScalarVariable name="tire_force" valueReference="21" description="dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="body_freq_hz" valueReference="22" description="undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_freq_hz" valueReference="23" description="undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_damping_ratio" valueReference="24" description="damping ratio of the body-bounce mode (above 1 when overdamped)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_damping_ratio" valueReference="25" description="damping ratio of the wheel-hop mode (above 1 when overdamped)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -127,6 +142,10 @@
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -183,8 +183,17 @@ pub fn transfer_function(
         adjugate,
     } = resolvent(a);
     let mut num: Vec<f64> = characteristic.iter().map(|q| d * q).collect();
+    // Each coefficient's rounding bound: a sum smaller than that is zero.
+    let mut bound: Vec<f64> = characteristic.iter().map(|q| (d * q).abs()).collect();
+    let (c_abs, b_abs) = (c.abs(), b.abs());
     for (k, m) in adjugate.iter().enumerate() {
         num[k + 1] += (c * m * b)[(0, 0)];
+        bound[k + 1] += (&c_abs * m.abs() * &b_abs)[(0, 0)];
+    }
+    for (value, bound) in num.iter_mut().zip(bound) {
+        if value.abs() <= 64.0 * f64::EPSILON * bound {
+            *value = 0.0;
+        }
     }
     TransferFunction {
         num,

@@ -1,6 +1,7 @@
 //! The `suspension` command line: argument parsing and the subcommands. Errors are
 //! one line on stderr and exit status 2.
 
+mod analyze;
 mod pack;
 
 use std::fmt;
@@ -31,6 +32,8 @@ pub const USAGE: &str = "usage: suspension <command> [options]
 
 commands:
   pack [--lib FILE] [--out DIR]   write target/fmu/<Model>.fmu for every model
+  analyze [--param NAME=VALUE]... [--json] [--bode FILE.csv [--fmin HZ] [--fmax HZ] [--points N]]
+                                  seed 1's analyses of the quarter car (NAME: Ms Mu Ks Bs Kt Bt)
   describe [--out DIR]            write modelDescription/<Model>.xml for every model
   variables [MODEL]               print the variable table as Markdown
   help                            print this text";
@@ -42,6 +45,7 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
     };
     match command.as_str() {
         "pack" => pack::pack(rest),
+        "analyze" => analyze::analyze(rest),
         "describe" => pack::describe(rest),
         "variables" => pack::variables(rest),
         "help" | "--help" | "-h" => Ok(format!("{USAGE}\n")),

@@ -160,6 +160,25 @@ impl Variable {
         }
     }
 
+    /// A fixed quantity the model computes from the parameters when initialization ends.
+    pub const fn calculated_parameter(
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Real,
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Calculated),
+            start: None,
+            unit,
+            description,
+            depends_on_inputs: &[],
+        }
+    }
+
     /// Whether FMI allows setting this variable before initialization (states
     /// "instantiated" and "initialization mode").
     pub fn settable_before_init(&self) -> bool {

@@ -26,13 +26,16 @@ pub mod vr {
     pub const FA: usize = 11;
     /// First output; the outputs follow in the order of `equations::OUTPUT_NAMES`.
     pub const FIRST_OUTPUT: usize = 12;
+    /// First calculated parameter: body_freq_hz, wheel_freq_hz, body_damping_ratio,
+    /// wheel_damping_ratio.
+    pub const FIRST_CALCULATED: usize = 22;
 }
 
 const ROAD: &[&str] = &["zr"];
 const ROAD_AND_FORCE: &[&str] = &["zr", "Fa"];
 
 /// The variable table. Order is value-reference order.
-pub static VARIABLES: [Variable; 22] = [
+pub static VARIABLES: [Variable; 26] = [
     Variable::parameter("Ms", 250.0, "kg", "sprung mass M_s (body corner)"),
     Variable::parameter(
         "Mu",
@@ -105,9 +108,29 @@ pub static VARIABLES: [Variable; 22] = [
         "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')",
         ROAD,
     ),
+    Variable::calculated_parameter(
+        "body_freq_hz",
+        Some("Hz"),
+        "undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)",
+    ),
+    Variable::calculated_parameter(
+        "wheel_freq_hz",
+        Some("Hz"),
+        "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)",
+    ),
+    Variable::calculated_parameter(
+        "body_damping_ratio",
+        None,
+        "damping ratio of the body-bounce mode (above 1 when overdamped)",
+    ),
+    Variable::calculated_parameter(
+        "wheel_damping_ratio",
+        None,
+        "damping ratio of the wheel-hop mode (above 1 when overdamped)",
+    ),
 ];
 
-static UNITS: [UnitDef; 8] = [
+static UNITS: [UnitDef; 9] = [
     UnitDef {
         name: "kg",
         kg: 1,
@@ -156,6 +179,12 @@ static UNITS: [UnitDef; 8] = [
         m: 0,
         s: 1,
     },
+    UnitDef {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+    },
 ];
 
 pub static SPEC: ModelSpec = ModelSpec {
@@ -195,6 +224,8 @@ struct Prepared {
     stepper: ExactStepper<STATES, INPUTS>,
     /// x = (zs, vs, zu, vu - (Bt/Mu) zr).
     state: SVector<f64, STATES>,
+    /// The calculated parameters, in value-reference order.
+    modal: [f64; 4],
 }
 
 /// The parameters in a value array.
@@ -232,11 +263,20 @@ impl Model for QuarterCar {
             values[vr::VU0],
             values[vr::ZR],
         );
+        let modes = crate::analysis::quarter_car::modes(&state_space)
+            .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
+        let modal = [
+            modes[0].natural_frequency_hz,
+            modes[1].natural_frequency_hz,
+            modes[0].damping_ratio,
+            modes[1].damping_ratio,
+        ];
         let stepper = ExactStepper::new(state_space.a, state_space.b);
         self.prepared = Some(Prepared {
             state_space,
             stepper,
             state,
+            modal,
         });
         Ok(())
     }
@@ -263,6 +303,8 @@ impl Model for QuarterCar {
                 .state_space
                 .outputs(&prepared.state, &inputs(values), &inputs(input_slopes));
         values[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y.len()].copy_from_slice(y.as_slice());
+        values[vr::FIRST_CALCULATED..vr::FIRST_CALCULATED + prepared.modal.len()]
+            .copy_from_slice(&prepared.modal);
     }
 }
 
@@ -292,7 +334,9 @@ mod tests {
         for (i, name) in equations::OUTPUT_NAMES.iter().enumerate() {
             assert_eq!(VARIABLES[vr::FIRST_OUTPUT + i].name, *name);
         }
-        assert_eq!(VARIABLES.len(), vr::FIRST_OUTPUT + equations::OUTPUTS);
+        assert_eq!(vr::FIRST_CALCULATED, vr::FIRST_OUTPUT + equations::OUTPUTS);
+        assert_eq!(VARIABLES[vr::FIRST_CALCULATED].name, "body_freq_hz");
+        assert_eq!(VARIABLES.len(), vr::FIRST_CALCULATED + 4);
     }
 
     #[test]
@@ -310,7 +354,10 @@ mod tests {
             .expect("defaults are physical");
         model.do_step(&values, &slopes, 0.5).expect("step");
         model.update_outputs(&mut values, &slopes);
-        assert!(values[vr::FIRST_OUTPUT..].iter().all(|v| *v == 0.0));
+        assert!(values[vr::FIRST_OUTPUT..vr::FIRST_CALCULATED]
+            .iter()
+            .all(|v| *v == 0.0));
+        assert!((values[vr::FIRST_CALCULATED] - 1.2417).abs() < 1e-3);
         // A 0.05 m road step: after 20 s both masses sit 0.05 m up, all forces zero.
         values[vr::ZR] = 0.05;
         for _ in 0..200 {
