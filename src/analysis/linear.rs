@@ -119,23 +119,32 @@ struct Resolvent {
     characteristic: Vec<f64>,
     /// M_1 .. M_n: the coefficient of s^(n-k) in adj(sI - A).
     adjugate: Vec<DMatrix<f64>>,
+    /// The same recursion in absolute values: a bound on the size of every term that
+    /// went into each M_k, hence on its rounding error (a running error bound).
+    adjugate_bound: Vec<DMatrix<f64>>,
 }
 
 fn resolvent(a: &DMatrix<f64>) -> Resolvent {
     let n = a.nrows();
     let identity = DMatrix::<f64>::identity(n, n);
+    let a_abs = a.abs();
     let mut characteristic = vec![1.0];
     let mut adjugate = Vec::with_capacity(n);
+    let mut adjugate_bound = Vec::with_capacity(n);
     let mut m = DMatrix::<f64>::zeros(n, n);
+    let mut m_abs = DMatrix::<f64>::zeros(n, n);
     for k in 1..=n {
         m = a * &m + &identity * characteristic[k - 1];
+        m_abs = &a_abs * &m_abs + &identity * characteristic[k - 1].abs();
         let am = a * &m;
         characteristic.push(-am.trace() / k as f64);
         adjugate.push(m.clone());
+        adjugate_bound.push(m_abs.clone());
     }
     Resolvent {
         characteristic,
         adjugate,
+        adjugate_bound,
     }
 }
 
@@ -181,17 +190,19 @@ pub fn transfer_function(
     let Resolvent {
         characteristic,
         adjugate,
+        adjugate_bound,
     } = resolvent(a);
     let mut num: Vec<f64> = characteristic.iter().map(|q| d * q).collect();
     // Each coefficient's rounding bound: a sum smaller than that is zero.
     let mut bound: Vec<f64> = characteristic.iter().map(|q| (d * q).abs()).collect();
     let (c_abs, b_abs) = (c.abs(), b.abs());
-    for (k, m) in adjugate.iter().enumerate() {
+    for (k, (m, m_abs)) in adjugate.iter().zip(&adjugate_bound).enumerate() {
         num[k + 1] += (c * m * b)[(0, 0)];
-        bound[k + 1] += (&c_abs * m.abs() * &b_abs)[(0, 0)];
+        bound[k + 1] += (&c_abs * m_abs * &b_abs)[(0, 0)];
     }
+    let n = a.nrows() as f64;
     for (value, bound) in num.iter_mut().zip(bound) {
-        if value.abs() <= 64.0 * f64::EPSILON * bound {
+        if value.abs() <= 4.0 * n * n * f64::EPSILON * bound {
             *value = 0.0;
         }
     }

@@ -67,7 +67,7 @@ fn parse(args: &[String]) -> Result<Request, CliError> {
             request.json = true;
             continue;
         }
-        let Some(value) = iter.next() else {
+        let Some(value) = iter.next().filter(|v| !v.starts_with("--")) else {
             return Err(CliError::usage(format!("{arg} needs a value")));
         };
         match arg.as_str() {
