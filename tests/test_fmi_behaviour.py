@@ -181,17 +181,12 @@ def test_cancel_step_is_an_error(slave):
     assert "synchronous" in errors(slave)[-1]
 
 
-def test_model_exchange_and_fmu_state_functions_say_why(slave):
+def test_model_exchange_functions_say_why(slave):
     initialized(slave)
     enter_event_mode = slave.fmu.dll.fmi2EnterEventMode
     enter_event_mode.argtypes = [ctypes.c_void_p]
     assert enter_event_mode(slave.fmu.component) == ERROR
     assert "Model Exchange is not offered" in errors(slave)[-1]
-    state = ctypes.c_void_p()
-    get_state = slave.fmu.dll.fmi2GetFMUstate
-    get_state.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]
-    assert get_state(slave.fmu.component, ctypes.byref(state)) == ERROR
-    assert "canGetAndSetFMUstate" in errors(slave)[-1]
 
 
 def test_reset_gives_the_same_results_as_a_fresh_instance(slave):

@@ -5,6 +5,7 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
+use super::fmu_state::Snapshot;
 use super::instance::{Instance, Logger, INSTANCE_MAGIC};
 use super::logging::Category;
 use super::state::StateMask;
@@ -17,8 +18,6 @@ use std::ptr;
 
 const MODEL_EXCHANGE_REASON: &str =
     "Model Exchange is not offered by this FMU; use the Co-Simulation interface";
-const FMU_STATE_REASON: &str =
-    "FMU state get/set/serialize is not offered (canGetAndSetFMUstate=\"false\")";
 
 /// The instance behind a handle, if the handle looks like one of ours.
 unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
@@ -504,7 +503,7 @@ pub unsafe extern "C" fn fmi2SetString(
 }
 
 // ----------------------------------------------------------------------------
-// FMU state (not offered yet) and directional derivatives (not offered)
+// FMU state, and directional derivatives (not offered)
 // ----------------------------------------------------------------------------
 
 macro_rules! not_offered {
@@ -521,27 +520,177 @@ macro_rules! not_offered {
     };
 }
 
-not_offered!(fmi2GetFMUstate, StateMask::FMU_STATE, FMU_STATE_REASON, (state: *mut Fmi2FmuState));
-not_offered!(fmi2SetFMUstate, StateMask::FMU_STATE, FMU_STATE_REASON, (state: Fmi2FmuState));
-not_offered!(fmi2FreeFMUstate, StateMask::FMU_STATE, FMU_STATE_REASON, (state: *mut Fmi2FmuState));
-not_offered!(
-    fmi2SerializedFMUstateSize,
-    StateMask::FMU_STATE,
-    FMU_STATE_REASON,
-    (state: Fmi2FmuState, size: *mut usize)
-);
-not_offered!(
-    fmi2SerializeFMUstate,
-    StateMask::FMU_STATE,
-    FMU_STATE_REASON,
-    (state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize)
-);
-not_offered!(
-    fmi2DeSerializeFMUstate,
-    StateMask::FMU_STATE,
-    FMU_STATE_REASON,
-    (bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState)
-);
+/// The snapshot behind an FMU state pointer, if this instance made it.
+unsafe fn owned_snapshot<'a>(inst: &Instance, state: Fmi2FmuState) -> Option<&'a mut Snapshot> {
+    let pointer = state.cast::<Snapshot>();
+    if inst.owns_state(pointer) {
+        // SAFETY: the instance made this snapshot and has not freed it.
+        Some(unsafe { &mut *pointer })
+    } else {
+        None
+    }
+}
+
+/// Hand a snapshot to the importer: into the state it passed for reuse, or new.
+unsafe fn deliver(inst: &mut Instance, slot: *mut Fmi2FmuState, snapshot: Snapshot) {
+    unsafe {
+        match owned_snapshot(inst, *slot) {
+            Some(existing) => *existing = snapshot,
+            None => *slot = inst.adopt_state(snapshot).cast(),
+        }
+    }
+}
+
+fn foreign_state(inst: &mut Instance, function: &str) -> Status {
+    inst.fail(format!(
+        "{function}: FMUstate was not made by this instance (or was freed)"
+    ))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    unsafe {
+        with_instance(c, F, StateMask::FMU_STATE, |inst| {
+            if state.is_null() || !state.is_aligned() {
+                return inst.fail(format!("{F}: FMUstate is NULL"));
+            }
+            if !(*state).is_null() && owned_snapshot(inst, *state).is_none() {
+                return foreign_state(inst, F);
+            }
+            let snapshot = inst.snapshot();
+            deliver(inst, state, snapshot);
+            Status::Ok
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    unsafe {
+        with_instance(c, F, StateMask::FMU_STATE, |inst| {
+            match owned_snapshot(inst, state) {
+                Some(snapshot) => {
+                    let snapshot = snapshot.clone();
+                    inst.restore(&snapshot)
+                }
+                None => inst.refuse(format!(
+                    "{F}: FMUstate was not made by this instance (or was freed)"
+                )),
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    unsafe {
+        with_instance(c, F, StateMask::FMU_STATE, |inst| {
+            if state.is_null() || !state.is_aligned() {
+                return inst.fail(format!("{F}: FMUstate is NULL"));
+            }
+            if (*state).is_null() {
+                return Status::Ok;
+            }
+            if inst.free_state((*state).cast()) {
+                *state = ptr::null_mut();
+                Status::Ok
+            } else {
+                foreign_state(inst, F)
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    unsafe {
+        with_instance(c, F, StateMask::FMU_STATE, |inst| {
+            if size.is_null() || !size.is_aligned() {
+                return inst.fail(format!("{F}: size is NULL"));
+            }
+            match owned_snapshot(inst, state) {
+                Some(snapshot) => {
+                    *size = snapshot.serialized_size();
+                    Status::Ok
+                }
+                None => foreign_state(inst, F),
+            }
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    unsafe {
+        with_instance(c, F, StateMask::FMU_STATE, |inst| {
+            let Some(snapshot) = owned_snapshot(inst, state) else {
+                return foreign_state(inst, F);
+            };
+            let serialized = snapshot.to_bytes();
+            if size < serialized.len() {
+                return inst.fail(format!(
+                    "{F}: the buffer has {size} bytes; the state needs {} (fmi2SerializedFMUstateSize)",
+                    serialized.len()
+                ));
+            }
+            let Some(out) = slice_mut(bytes.cast::<u8>(), serialized.len()) else {
+                return inst.fail(format!("{F}: serializedState is NULL"));
+            };
+            out.copy_from_slice(&serialized);
+            Status::Ok
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    unsafe {
+        with_instance(c, F, StateMask::FMU_STATE, |inst| {
+            if state.is_null() || !state.is_aligned() {
+                return inst.refuse(format!("{F}: FMUstate is NULL"));
+            }
+            if !(*state).is_null() && owned_snapshot(inst, *state).is_none() {
+                return inst.refuse(format!(
+                    "{F}: FMUstate was not made by this instance (or was freed)"
+                ));
+            }
+            let Some(serialized) = slice(bytes.cast::<u8>(), size) else {
+                return inst.refuse(format!("{F}: serializedState is NULL while size = {size}"));
+            };
+            match Snapshot::from_bytes(serialized, inst.guid()) {
+                Ok(snapshot) => {
+                    deliver(inst, state, snapshot);
+                    Status::Ok
+                }
+                Err(reason) => inst.refuse(format!("{F}: {reason}")),
+            }
+        })
+    }
+}
+
 not_offered!(
     fmi2GetDirectionalDerivative,
     StateMask::GET_DIRECTIONAL_DERIVATIVE,
@@ -641,12 +790,26 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     }
 }
 
-not_offered!(
-    fmi2GetRealOutputDerivatives,
-    StateMask::GET_REAL_OUTPUT_DERIVATIVES,
-    "output derivatives are not offered (maxOutputDerivativeOrder=\"0\")",
-    (vr: *const Fmi2ValueReference, nvr: usize, order: *const Fmi2Integer, value: *mut Fmi2Real)
-);
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const Fmi2Integer,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    unsafe {
+        with_instance(c, F, StateMask::GET_REAL_OUTPUT_DERIVATIVES, |inst| match (
+            slice(vr, nvr),
+            slice(order, nvr),
+            slice_mut(value, nvr),
+        ) {
+            (Some(vrs), Some(orders), Some(out)) => inst.get_output_derivatives(vrs, orders, out),
+            _ => null_array(inst, F, "vr, order or value", nvr),
+        })
+    }
+}
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(

@@ -2,6 +2,7 @@
 //! and the model it drives. Every method takes Rust slices; `exports` turns the C
 //! arguments into them.
 
+use super::fmu_state::{Snapshot, SNAPSHOT_MAGIC};
 use super::logging::{Category, CategoryFilter};
 use super::state::{InstanceState, StateMask};
 use super::types::{CallbackFunctions, CallbackLogger, Fmi2ComponentEnvironment, Status};
@@ -76,6 +77,19 @@ pub struct Instance {
     input_slopes: Vec<f64>,
     model: Box<dyn Model>,
     outputs_current: bool,
+    /// FMU states made by fmi2GetFMUstate / fmi2DeSerializeFMUstate and not yet freed;
+    /// fmi2FreeInstance frees what the importer left.
+    owned_states: Vec<*mut Snapshot>,
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        for state in self.owned_states.drain(..) {
+            // SAFETY: every pointer here came from Box::into_raw in `adopt_state` and
+            // was removed from the list when the importer freed it.
+            drop(unsafe { Box::from_raw(state) });
+        }
+    }
 }
 
 /// The outcome of checking one value reference for a get or set.
@@ -102,6 +116,7 @@ impl Instance {
             input_slopes: vec![0.0; entry.spec.variables.len()],
             model: (entry.create)(),
             outputs_current: false,
+            owned_states: Vec::new(),
         }
     }
 
@@ -229,14 +244,15 @@ impl Instance {
         Status::Ok
     }
 
-    /// Back to the state right after fmi2Instantiate.
+    /// Back to the state right after fmi2Instantiate; FMU states stay valid.
     pub fn reset(&mut self) {
-        let fresh = Instance::new(
+        let mut fresh = Instance::new(
             self.entry,
             std::mem::take(&mut self.name),
             self.logger,
             self.logging_on_at_instantiation,
         );
+        fresh.owned_states = std::mem::take(&mut self.owned_states);
         *self = fresh;
     }
 
@@ -454,6 +470,128 @@ impl Instance {
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
         self.outputs_current = true;
+        Status::Ok
+    }
+
+    // ----- FMU state -----
+
+    /// The model's GUID, as fmi2Instantiate checked it.
+    pub fn guid(&self) -> &'static str {
+        crate::description::cached_guid(self.entry.spec).unwrap_or("")
+    }
+
+    /// Everything needed to continue from here bit-exactly.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            magic: SNAPSHOT_MAGIC,
+            guid: self.guid().to_string(),
+            state: self.state,
+            time: self.time,
+            stop_time: self.stop_time,
+            outputs_current: self.outputs_current,
+            values: self.values.clone(),
+            input_slopes: self.input_slopes.clone(),
+            model_state: self.model.save_state(),
+        }
+    }
+
+    /// Continue from a snapshot; a snapshot of another model is refused and nothing
+    /// changes.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
+        const F: &str = "fmi2SetFMUstate";
+        let n = self.values.len();
+        if snapshot.guid != self.guid() {
+            return self.refuse(format!(
+                "{F}: the state belongs to the model with GUID {}, not {}",
+                snapshot.guid,
+                self.guid()
+            ));
+        }
+        if snapshot.values.len() != n || snapshot.input_slopes.len() != n {
+            return self.refuse(format!(
+                "{F}: the state holds {} values, expected {n}",
+                snapshot.values.len()
+            ));
+        }
+        let mut model = (self.entry.create)();
+        if let Err(error) = model.restore_state(&snapshot.values, &snapshot.model_state) {
+            return self.refuse(format!("{F}: {error}"));
+        }
+        self.model = model;
+        self.values.copy_from_slice(&snapshot.values);
+        self.input_slopes.copy_from_slice(&snapshot.input_slopes);
+        self.state = snapshot.state;
+        self.time = snapshot.time;
+        self.stop_time = snapshot.stop_time;
+        self.outputs_current = snapshot.outputs_current;
+        Status::Ok
+    }
+
+    /// Keep a new FMU state on the instance's books and hand out its pointer.
+    pub fn adopt_state(&mut self, snapshot: Snapshot) -> *mut Snapshot {
+        let pointer = Box::into_raw(Box::new(snapshot));
+        self.owned_states.push(pointer);
+        pointer
+    }
+
+    /// Whether this instance made the state behind `pointer` and has not freed it.
+    pub fn owns_state(&self, pointer: *mut Snapshot) -> bool {
+        self.owned_states.contains(&pointer)
+    }
+
+    /// Free a state this instance made; false (and nothing freed) for any other pointer.
+    pub fn free_state(&mut self, pointer: *mut Snapshot) -> bool {
+        match self.owned_states.iter().position(|&p| p == pointer) {
+            Some(i) => {
+                self.owned_states.swap_remove(i);
+                // SAFETY: the pointer came from `adopt_state` and was still on the books.
+                drop(unsafe { Box::from_raw(pointer) });
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Log an error and return fmi2Error without changing the instance: for refused
+    /// FMU states, which leave the instance as it was.
+    pub fn refuse(&self, message: impl Display) -> Status {
+        self.log(Status::Error, Category::Error, &message.to_string());
+        Status::Error
+    }
+
+    /// fmi2GetRealOutputDerivatives: first derivatives of outputs only.
+    pub fn get_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Status {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let (_, variable) = match self.lookup(vr, VarType::Real, F) {
+                Ok(found) => found,
+                Err(message) => return self.fail(message),
+            };
+            if variable.causality != Causality::Output {
+                return self.fail(format!("{F}: \"{}\" is not an output", variable.name));
+            }
+            if order != 1 {
+                return self.fail(format!(
+                    "{F}: order {order} for \"{}\" is not provided (maxOutputDerivativeOrder=\"1\")",
+                    variable.name
+                ));
+            }
+        }
+        let mut derivatives = vec![0.0; self.values.len()];
+        if let Err(error) =
+            self.model
+                .output_derivatives(&self.values, &self.input_slopes, &mut derivatives)
+        {
+            return self.fail_model(F, error);
+        }
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            *slot = derivatives[vr as usize];
+        }
         Status::Ok
     }
 

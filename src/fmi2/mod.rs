@@ -3,6 +3,7 @@
 //! knows nothing about suspensions.
 
 pub mod exports;
+pub mod fmu_state;
 pub mod instance;
 pub mod logging;
 pub mod state;

@@ -61,6 +61,21 @@ pub trait Model: Send {
 
     /// Write the outputs (and calculated parameters) for the current state and inputs.
     fn update_outputs(&self, values: &mut [f64], input_slopes: &[f64]);
+
+    /// First time derivatives of the outputs, written at the outputs' value references
+    /// of `out` (same length as `values`), from the state equations and input slopes.
+    fn output_derivatives(
+        &self,
+        values: &[f64],
+        input_slopes: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ModelError>;
+
+    /// The internal state as numbers, enough to continue bit-exactly.
+    fn save_state(&self) -> Vec<f64>;
+
+    /// Take back a state from [`Model::save_state`] for the parameters in `values`.
+    fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError>;
 }
 
 /// A model the library can instantiate: its static description and a constructor.

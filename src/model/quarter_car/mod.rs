@@ -244,25 +244,12 @@ fn inputs(values: &[f64]) -> SVector<f64, INPUTS> {
     SVector::<f64, INPUTS>::new(values[vr::ZR], values[vr::FA])
 }
 
-impl Model for QuarterCar {
-    fn initialize(&mut self, values: &mut [f64]) -> Result<(), ModelError> {
+impl Prepared {
+    /// Matrices, modes and stepper for the (validated) parameters in `values`.
+    fn new(values: &[f64], state: SVector<f64, STATES>) -> Result<Self, ModelError> {
         let params = parameters(values);
         params.validate()?;
-        let initial = [vr::ZS0, vr::VS0, vr::ZU0, vr::VU0];
-        if let Some(&bad) = initial.iter().find(|&&i| !values[i].is_finite()) {
-            return Err(ModelError::for_variable(
-                VARIABLES[bad].name,
-                "the initial state is not finite",
-            ));
-        }
         let state_space = params.state_space();
-        let state = params.state_from_physical(
-            values[vr::ZS0],
-            values[vr::VS0],
-            values[vr::ZU0],
-            values[vr::VU0],
-            values[vr::ZR],
-        );
         let modes = crate::analysis::quarter_car::modes(&state_space)
             .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
         let modal = [
@@ -272,12 +259,36 @@ impl Model for QuarterCar {
             modes[1].damping_ratio,
         ];
         let stepper = ExactStepper::new(state_space.a, state_space.b);
-        self.prepared = Some(Prepared {
+        Ok(Prepared {
             state_space,
             stepper,
             state,
             modal,
-        });
+        })
+    }
+}
+
+/// Marks a saved state that was taken after initialization.
+const SAVED_PREPARED: f64 = 1.0;
+
+impl Model for QuarterCar {
+    fn initialize(&mut self, values: &mut [f64]) -> Result<(), ModelError> {
+        parameters(values).validate()?;
+        let initial = [vr::ZS0, vr::VS0, vr::ZU0, vr::VU0];
+        if let Some(&bad) = initial.iter().find(|&&i| !values[i].is_finite()) {
+            return Err(ModelError::for_variable(
+                VARIABLES[bad].name,
+                "the initial state is not finite",
+            ));
+        }
+        let state = parameters(values).state_from_physical(
+            values[vr::ZS0],
+            values[vr::VS0],
+            values[vr::ZU0],
+            values[vr::VU0],
+            values[vr::ZR],
+        );
+        self.prepared = Some(Prepared::new(values, state)?);
         Ok(())
     }
 
@@ -305,6 +316,52 @@ impl Model for QuarterCar {
         values[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y.len()].copy_from_slice(y.as_slice());
         values[vr::FIRST_CALCULATED..vr::FIRST_CALCULATED + prepared.modal.len()]
             .copy_from_slice(&prepared.modal);
+    }
+
+    fn output_derivatives(
+        &self,
+        values: &[f64],
+        input_slopes: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let prepared = self
+            .prepared
+            .as_ref()
+            .ok_or_else(|| ModelError::new("the model is not initialized"))?;
+        // y' = C x' + D u' with x' = A x + B u; u'' = 0 under first-order hold.
+        let ss = &prepared.state_space;
+        let x_dot = ss.a * prepared.state + ss.b * inputs(values);
+        let y_dot = ss.c * x_dot + ss.d * inputs(input_slopes);
+        out[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y_dot.len()].copy_from_slice(y_dot.as_slice());
+        Ok(())
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        match &self.prepared {
+            Some(p) => std::iter::once(SAVED_PREPARED)
+                .chain(p.state.iter().copied())
+                .collect(),
+            None => vec![0.0],
+        }
+    }
+
+    fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError> {
+        match saved {
+            [flag] if *flag != SAVED_PREPARED => {
+                self.prepared = None;
+                Ok(())
+            }
+            [flag, x @ ..] if *flag == SAVED_PREPARED && x.len() == STATES => {
+                let state = SVector::<f64, STATES>::from_column_slice(x);
+                self.prepared = Some(Prepared::new(values, state)?);
+                Ok(())
+            }
+            _ => Err(ModelError::new(format!(
+                "the saved model state has {} numbers, expected 1 or {}",
+                saved.len(),
+                STATES + 1
+            ))),
+        }
     }
 }
 
