@@ -520,23 +520,14 @@ macro_rules! not_offered {
     };
 }
 
-/// The snapshot behind an FMU state pointer, if this instance made it.
-unsafe fn owned_snapshot<'a>(inst: &Instance, state: Fmi2FmuState) -> Option<&'a mut Snapshot> {
-    let pointer = state.cast::<Snapshot>();
-    if inst.owns_state(pointer) {
-        // SAFETY: the instance made this snapshot and has not freed it.
-        Some(unsafe { &mut *pointer })
-    } else {
-        None
-    }
-}
-
 /// Hand a snapshot to the importer: into the state it passed for reuse, or new.
 unsafe fn deliver(inst: &mut Instance, slot: *mut Fmi2FmuState, snapshot: Snapshot) {
     unsafe {
-        match owned_snapshot(inst, *slot) {
-            Some(existing) => *existing = snapshot,
-            None => *slot = inst.adopt_state(snapshot).cast(),
+        let previous = (*slot).cast::<Snapshot>();
+        if let Some(existing) = inst.owned_state(previous) {
+            *existing = snapshot;
+        } else {
+            *slot = inst.adopt_state(snapshot).cast();
         }
     }
 }
@@ -555,7 +546,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             if state.is_null() || !state.is_aligned() {
                 return inst.fail(format!("{F}: FMUstate is NULL"));
             }
-            if !(*state).is_null() && owned_snapshot(inst, *state).is_none() {
+            if !(*state).is_null() && inst.owned_state((*state).cast()).is_none() {
                 return foreign_state(inst, F);
             }
             let snapshot = inst.snapshot();
@@ -570,11 +561,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
     const F: &str = "fmi2SetFMUstate";
     unsafe {
         with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            match owned_snapshot(inst, state) {
-                Some(snapshot) => {
-                    let snapshot = snapshot.clone();
-                    inst.restore(&snapshot)
-                }
+            match inst.owned_state(state.cast()).cloned() {
+                Some(snapshot) => inst.restore(&snapshot),
                 None => inst.refuse(format!(
                     "{F}: FMUstate was not made by this instance (or was freed)"
                 )),
@@ -619,9 +607,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             if size.is_null() || !size.is_aligned() {
                 return inst.fail(format!("{F}: size is NULL"));
             }
-            match owned_snapshot(inst, state) {
-                Some(snapshot) => {
-                    *size = snapshot.serialized_size();
+            match inst.owned_state(state.cast()).map(|s| s.serialized_size()) {
+                Some(needed) => {
+                    *size = needed;
                     Status::Ok
                 }
                 None => foreign_state(inst, F),
@@ -640,10 +628,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     const F: &str = "fmi2SerializeFMUstate";
     unsafe {
         with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            let Some(snapshot) = owned_snapshot(inst, state) else {
+            let Some(serialized) = inst.owned_state(state.cast()).map(|s| s.to_bytes()) else {
                 return foreign_state(inst, F);
             };
-            let serialized = snapshot.to_bytes();
             if size < serialized.len() {
                 return inst.fail(format!(
                     "{F}: the buffer has {size} bytes; the state needs {} (fmi2SerializedFMUstateSize)",
@@ -672,7 +659,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             if state.is_null() || !state.is_aligned() {
                 return inst.refuse(format!("{F}: FMUstate is NULL"));
             }
-            if !(*state).is_null() && owned_snapshot(inst, *state).is_none() {
+            if !(*state).is_null() && inst.owned_state((*state).cast()).is_none() {
                 return inst.refuse(format!(
                     "{F}: FMUstate was not made by this instance (or was freed)"
                 ));

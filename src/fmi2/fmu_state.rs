@@ -22,13 +22,10 @@ use super::state::InstanceState;
 
 pub const MAGIC: [u8; 8] = *b"SFMUSTAT";
 pub const FORMAT_VERSION: u32 = 1;
-/// Set on every live snapshot, cleared when it is freed.
-pub const SNAPSHOT_MAGIC: u64 = 0x534E_4150_5348_4F54; // "SNAPSHOT"
 
 /// Everything needed to continue an instance bit-exactly.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot {
-    pub magic: u64,
     pub guid: String,
     pub state: InstanceState,
     pub time: f64,
@@ -152,7 +149,6 @@ impl Snapshot {
             return Err("the serialized state has trailing bytes".into());
         }
         Ok(Snapshot {
-            magic: SNAPSHOT_MAGIC,
             guid,
             state,
             time,
@@ -220,7 +216,6 @@ mod tests {
 
     fn sample() -> Snapshot {
         Snapshot {
-            magic: SNAPSHOT_MAGIC,
             guid: "{guid}".into(),
             state: InstanceState::StepComplete,
             time: 1.25,

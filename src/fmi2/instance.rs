@@ -2,7 +2,7 @@
 //! and the model it drives. Every method takes Rust slices; `exports` turns the C
 //! arguments into them.
 
-use super::fmu_state::{Snapshot, SNAPSHOT_MAGIC};
+use super::fmu_state::Snapshot;
 use super::logging::{Category, CategoryFilter};
 use super::state::{InstanceState, StateMask};
 use super::types::{CallbackFunctions, CallbackLogger, Fmi2ComponentEnvironment, Status};
@@ -78,18 +78,8 @@ pub struct Instance {
     model: Box<dyn Model>,
     outputs_current: bool,
     /// FMU states made by fmi2GetFMUstate / fmi2DeSerializeFMUstate and not yet freed;
-    /// fmi2FreeInstance frees what the importer left.
-    owned_states: Vec<*mut Snapshot>,
-}
-
-impl Drop for Instance {
-    fn drop(&mut self) {
-        for state in self.owned_states.drain(..) {
-            // SAFETY: every pointer here came from Box::into_raw in `adopt_state` and
-            // was removed from the list when the importer freed it.
-            drop(unsafe { Box::from_raw(state) });
-        }
-    }
+    /// the importer holds pointers to them, and fmi2FreeInstance frees what it left.
+    owned_states: Vec<Box<Snapshot>>,
 }
 
 /// The outcome of checking one value reference for a get or set.
@@ -483,7 +473,6 @@ impl Instance {
     /// Everything needed to continue from here bit-exactly.
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
-            magic: SNAPSHOT_MAGIC,
             guid: self.guid().to_string(),
             state: self.state,
             time: self.time,
@@ -527,25 +516,32 @@ impl Instance {
         Status::Ok
     }
 
-    /// Keep a new FMU state on the instance's books and hand out its pointer.
+    /// Keep a new FMU state on the instance's books and hand out its address (a boxed
+    /// snapshot does not move when the list grows).
     pub fn adopt_state(&mut self, snapshot: Snapshot) -> *mut Snapshot {
-        let pointer = Box::into_raw(Box::new(snapshot));
-        self.owned_states.push(pointer);
+        let mut boxed = Box::new(snapshot);
+        let pointer: *mut Snapshot = &mut *boxed;
+        self.owned_states.push(boxed);
         pointer
     }
 
-    /// Whether this instance made the state behind `pointer` and has not freed it.
-    pub fn owns_state(&self, pointer: *mut Snapshot) -> bool {
-        self.owned_states.contains(&pointer)
+    /// The state at `pointer` if this instance made it and has not freed it.
+    pub fn owned_state(&mut self, pointer: *const Snapshot) -> Option<&mut Snapshot> {
+        self.owned_states
+            .iter_mut()
+            .find(|b| std::ptr::eq(&***b, pointer))
+            .map(|b| &mut **b)
     }
 
     /// Free a state this instance made; false (and nothing freed) for any other pointer.
-    pub fn free_state(&mut self, pointer: *mut Snapshot) -> bool {
-        match self.owned_states.iter().position(|&p| p == pointer) {
+    pub fn free_state(&mut self, pointer: *const Snapshot) -> bool {
+        match self
+            .owned_states
+            .iter()
+            .position(|b| std::ptr::eq(&**b, pointer))
+        {
             Some(i) => {
                 self.owned_states.swap_remove(i);
-                // SAFETY: the pointer came from `adopt_state` and was still on the books.
-                drop(unsafe { Box::from_raw(pointer) });
                 true
             }
             None => false,
