@@ -79,6 +79,8 @@ pub struct Instance {
     outputs_current: bool,
     /// FMU states made by fmi2GetFMUstate / fmi2DeSerializeFMUstate and not yet freed;
     /// the importer holds pointers to them, and fmi2FreeInstance frees what it left.
+    /// Boxed so that their addresses stay put when the list grows.
+    #[allow(clippy::vec_box)]
     owned_states: Vec<Box<Snapshot>>,
 }
 
