@@ -8,10 +8,9 @@ pub mod html;
 mod xml;
 
 use crate::fmi2::logging::{Category, LOG_ALL};
-use crate::model::{Causality, Initial, ModelSpec, VarType, Variable};
+use crate::model::{Causality, Initial, ModelEntry, ModelSpec, VarType, Variable};
 use serde::Serialize;
 use std::fmt;
-use std::sync::OnceLock;
 
 /// The generator named in generationTool.
 pub const GENERATION_TOOL: &str = concat!("suspension-fmu ", env!("CARGO_PKG_VERSION"));
@@ -52,23 +51,24 @@ pub fn guid(spec: &ModelSpec) -> Result<String, DescriptionError> {
     ))
 }
 
-/// The GUID of a model, computed once per process.
-pub fn cached_guid(spec: &'static ModelSpec) -> Option<&'static str> {
-    static GUIDS: OnceLock<Vec<(&'static str, String)>> = OnceLock::new();
-    let guids = GUIDS.get_or_init(|| {
-        crate::model::MODELS
-            .iter()
-            .filter_map(|entry| {
-                guid(entry.spec)
-                    .ok()
-                    .map(|g| (entry.spec.model_identifier, g))
-            })
-            .collect()
+/// Length of a GUID in braces: `{` 36 characters `}`.
+pub const GUID_LENGTH: usize = 38;
+
+/// The GUID of a model, computed once per process and kept in the model's entry
+/// (no heap: a library that is unloaded leaves nothing behind).
+pub fn cached_guid(entry: &'static ModelEntry) -> Option<&'static str> {
+    let bytes = entry.guid_cache.get_or_init(|| {
+        let mut out = [0u8; GUID_LENGTH];
+        if let Ok(g) = guid(entry.spec) {
+            if g.len() == GUID_LENGTH {
+                out.copy_from_slice(g.as_bytes());
+            }
+        }
+        out
     });
-    guids
-        .iter()
-        .find(|(id, _)| *id == spec.model_identifier)
-        .map(|(_, g)| g.as_str())
+    std::str::from_utf8(bytes)
+        .ok()
+        .filter(|g| g.starts_with('{'))
 }
 
 /// A real number as the XML writes it: shortest round-trip form.

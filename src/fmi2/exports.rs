@@ -192,17 +192,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let entry = MODELS
             .iter()
             .copied()
-            .find(|entry| cached_guid(entry.spec) == Some(guid.as_str()));
+            .find(|entry| cached_guid(entry) == Some(guid.as_str()));
         let Some(entry) = entry else {
             let known: Vec<String> = MODELS
                 .iter()
-                .map(|e| {
-                    format!(
-                        "{} {}",
-                        e.spec.model_name,
-                        cached_guid(e.spec).unwrap_or("?")
-                    )
-                })
+                .map(|e| format!("{} {}", e.spec.model_name, cached_guid(e).unwrap_or("?")))
                 .collect();
             log_instantiation_error(
                 logger,
@@ -904,10 +898,10 @@ const _: [Fmi2StatusKind; 2] = [FMI2_DO_STEP_STATUS, FMI2_PENDING_STATUS];
 mod tests {
     use super::*;
     use crate::fmi2::state::InstanceState;
-    use crate::model::quarter_car::SPEC;
+    use crate::model::quarter_car::ENTRY;
 
     fn instantiate() -> Fmi2Component {
-        let guid = CString::new(cached_guid(&SPEC).unwrap_or_default()).unwrap_or_default();
+        let guid = CString::new(cached_guid(&ENTRY).unwrap_or_default()).unwrap_or_default();
         // SAFETY: valid strings; NULL callbacks and resource location are tolerated.
         unsafe {
             fmi2Instantiate(

@@ -469,7 +469,7 @@ impl Instance {
 
     /// The model's GUID, as fmi2Instantiate checked it.
     pub fn guid(&self) -> &'static str {
-        crate::description::cached_guid(self.entry.spec).unwrap_or("")
+        crate::description::cached_guid(self.entry).unwrap_or("")
     }
 
     /// Everything needed to continue from here bit-exactly.

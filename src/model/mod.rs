@@ -82,6 +82,8 @@ pub trait Model: Send {
 pub struct ModelEntry {
     pub spec: &'static ModelSpec,
     pub create: fn() -> Box<dyn Model>,
+    /// The GUID, filled on first use (see `description::cached_guid`).
+    pub guid_cache: std::sync::OnceLock<[u8; 38]>,
 }
 
 /// Every model this library serves; a new model is one line here.

@@ -205,6 +205,7 @@ pub static SPEC: ModelSpec = ModelSpec {
 pub static ENTRY: ModelEntry = ModelEntry {
     spec: &SPEC,
     create: create_boxed,
+    guid_cache: std::sync::OnceLock::new(),
 };
 
 fn create_boxed() -> Box<dyn Model> {

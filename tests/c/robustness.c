@@ -1,0 +1,492 @@
+/*
+ * Robustness of the QuarterCar library, compiled against the official FMI 2.0 headers:
+ *
+ *   robustness LIBRARY GUID hostile        the hostile-input catalogue
+ *   robustness LIBRARY GUID cycles N       N instantiate/initialize/step/free cycles
+ *   robustness LIBRARY GUID threads N      N threads, each its own instance, against serial
+ *   robustness LIBRARY GUID instances N    N live instances stepped round robin
+ *
+ * Each mode prints one summary line and exits non-zero on any failed check. Meant to
+ * run under valgrind memcheck as well as on its own.
+ */
+#include <dlfcn.h>
+#include <limits.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+
+#define FUNCTIONS(X)                                                                   \
+    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) \
+    X(SetupExperiment) X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) \
+    X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal)            \
+    X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate)             \
+    X(FreeFMUstate) X(SerializedFMUstateSize) X(SerializeFMUstate)                     \
+    X(DeSerializeFMUstate) X(GetDirectionalDerivative) X(EnterEventMode)               \
+    X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep)         \
+    X(SetTime) X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)          \
+    X(GetContinuousStates) X(GetNominalsOfContinuousStates)                            \
+    X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep) X(CancelStep)     \
+    X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) X(GetBooleanStatus)              \
+    X(GetStringStatus)
+
+#define DECLARE(name) static fmi2##name##TYPE *name;
+FUNCTIONS(DECLARE)
+
+static const char *guid;
+static int cases = 0, failed = 0;
+static _Thread_local int logged = 0;
+static _Thread_local char last_message[1024];
+
+static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    (void)env; (void)instance; (void)status; (void)category;
+    va_list args;
+    va_start(args, message);
+    vsnprintf(last_message, sizeof last_message, message, args);
+    va_end(args);
+    logged++;
+}
+
+static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
+
+/* One catalogue case: the status must be as expected, and a refusal must be logged. */
+static void expect(const char *what, int line, fmi2Status got, fmi2Status want, int logs_before) {
+    cases++;
+    int needs_log = want == fmi2Error && logs_before >= 0;
+    if (got != want || (needs_log && logged == logs_before)) {
+        failed++;
+        fprintf(stderr, "FAIL line %d: %s returned %d, expected %d%s\n", line, what, (int)got,
+                (int)want, (needs_log && logged == logs_before) ? " (and nothing was logged)" : "");
+    }
+}
+#define EXPECT(call, want)                                  \
+    do {                                                    \
+        int before_ = logged;                               \
+        fmi2Status got_ = (call);                           \
+        expect(#call, __LINE__, got_, (want), before_);     \
+    } while (0)
+/* For a NULL instance there is no logger to log to. */
+#define EXPECT_SILENT(call, want) expect(#call, __LINE__, (call), (want), -1)
+#define CHECK(cond)                                                            \
+    do {                                                                       \
+        cases++;                                                               \
+        if (!(cond)) {                                                         \
+            failed++;                                                          \
+            fprintf(stderr, "FAIL line %d: %s\n", __LINE__, #cond);            \
+        }                                                                      \
+    } while (0)
+
+enum { VR_MS = 0, VR_KT = 4, VR_BS = 3, VR_ZR = 10, VR_FA = 11, VR_ZS = 12, N_OUT = 10 };
+
+static fmi2Component make(const char *name) {
+    return Instantiate(name, fmi2CoSimulation, guid, NULL, &callbacks, fmi2False, fmi2False);
+}
+
+/* Instantiated, set up with stop time 10 s, initialized: step complete at t = 0. */
+static fmi2Component ready(void) {
+    fmi2Component c = make("ready");
+    if (!c) return NULL;
+    SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 10.0);
+    EnterInitializationMode(c);
+    ExitInitializationMode(c);
+    return c;
+}
+
+static double road(int k, int variant) { return 0.01 * (1 + variant) * sin(0.01 * k * (1 + variant)); }
+
+/* n steps of h with a road input; outputs after the last step into y. */
+static int run(fmi2Component c, int n, double h, int variant, double *y) {
+    const fmi2ValueReference zr = VR_ZR;
+    const fmi2ValueReference out[N_OUT] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+    for (int k = 0; k < n; k++) {
+        double value = road(k, variant);
+        if (SetReal(c, &zr, 1, &value) != fmi2OK) return 0;
+        if (DoStep(c, k * h, h, fmi2True) != fmi2OK) return 0;
+    }
+    return GetReal(c, out, N_OUT, y) == fmi2OK;
+}
+
+static void hostile(void) {
+    fmi2ValueReference vr[3] = {VR_ZS, VR_ZS, VR_ZS};
+    fmi2Real real[3] = {0};
+    fmi2Integer integer[3] = {0};
+    fmi2Boolean boolean[3] = {0};
+    fmi2String string[3] = {0};
+    fmi2FMUstate state = NULL;
+    size_t size = 0;
+    fmi2Status status_value;
+    fmi2Real real_status;
+    fmi2Integer integer_status;
+    fmi2Boolean boolean_status;
+    fmi2String string_status;
+    fmi2EventInfo info;
+
+    /* NULL instance: every function refuses without crashing. */
+    EXPECT_SILENT(SetDebugLogging(NULL, fmi2True, 0, NULL), fmi2Error);
+    EXPECT_SILENT(SetupExperiment(NULL, fmi2False, 0, 0, fmi2False, 0), fmi2Error);
+    EXPECT_SILENT(EnterInitializationMode(NULL), fmi2Error);
+    EXPECT_SILENT(ExitInitializationMode(NULL), fmi2Error);
+    EXPECT_SILENT(Terminate(NULL), fmi2Error);
+    EXPECT_SILENT(Reset(NULL), fmi2Error);
+    EXPECT_SILENT(GetReal(NULL, vr, 1, real), fmi2Error);
+    EXPECT_SILENT(SetReal(NULL, vr, 1, real), fmi2Error);
+    EXPECT_SILENT(GetInteger(NULL, vr, 1, integer), fmi2Error);
+    EXPECT_SILENT(SetBoolean(NULL, vr, 1, boolean), fmi2Error);
+    EXPECT_SILENT(GetString(NULL, vr, 1, string), fmi2Error);
+    EXPECT_SILENT(GetFMUstate(NULL, &state), fmi2Error);
+    EXPECT_SILENT(DoStep(NULL, 0, 0.1, fmi2True), fmi2Error);
+    EXPECT_SILENT(CancelStep(NULL), fmi2Error);
+    EXPECT_SILENT(GetRealStatus(NULL, fmi2LastSuccessfulTime, &real_status), fmi2Error);
+    EXPECT_SILENT(EnterEventMode(NULL), fmi2Error);
+    EXPECT_SILENT(NewDiscreteStates(NULL, &info), fmi2Error);
+    FreeInstance(NULL);
+
+    /* Instantiation. */
+    CHECK(Instantiate("x", fmi2CoSimulation, "{wrong}", NULL, &callbacks, 0, 0) == NULL);
+    CHECK(Instantiate("x", fmi2CoSimulation, NULL, NULL, &callbacks, 0, 0) == NULL);
+    CHECK(Instantiate("x", fmi2ModelExchange, guid, NULL, &callbacks, 0, 0) == NULL);
+    CHECK(Instantiate("x", (fmi2Type)7, guid, NULL, &callbacks, 0, 0) == NULL);
+    CHECK(Instantiate(NULL, fmi2CoSimulation, guid, NULL, &callbacks, 0, 0) == NULL);
+    CHECK(strstr(last_message, "instanceName is NULL") != NULL);
+    {
+        static char long_name[10001];
+        memset(long_name, 'q', sizeof long_name - 1);
+        const char *names[] = {"", long_name, "Fahrwerk \xc3\xbc \xe2\x88\x9e", "tab\tand\nnewline"};
+        const char *locations[] = {NULL, "", "file:///tmp/a%20b/resources", "not a uri", "file://host/share/x"};
+        fmi2CallbackFunctions no_logger = {NULL, NULL, NULL, NULL, NULL};
+        for (int i = 0; i < 4; i++) {
+            for (int j = 0; j < 5; j++) {
+                fmi2Component c = Instantiate(names[i], fmi2CoSimulation, guid, locations[j],
+                                              j % 2 ? &no_logger : &callbacks, fmi2True, j == 4);
+                CHECK(c != NULL);
+                if (c) FreeInstance(c);
+            }
+        }
+        fmi2Component c = Instantiate("null callbacks", fmi2CoSimulation, guid, NULL, NULL, 0, 0);
+        CHECK(c != NULL);
+        if (c) {
+            EXPECT_SILENT(DoStep(c, 0, 0.1, fmi2True), fmi2Error); /* nobody to log to */
+            FreeInstance(c);
+        }
+    }
+
+    fmi2Component c = ready();
+    CHECK(c != NULL);
+    if (!c) return;
+
+    /* NULL arrays with nvr > 0; NULL arrays with nvr = 0 are fine. */
+    EXPECT(GetReal(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(SetReal(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(GetInteger(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(SetInteger(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(GetBoolean(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(SetBoolean(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(GetString(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(SetString(c, NULL, 0, NULL), fmi2OK);
+    EXPECT(SetRealInputDerivatives(c, NULL, 0, NULL, NULL), fmi2OK);
+    EXPECT(GetRealOutputDerivatives(c, NULL, 0, NULL, NULL), fmi2OK);
+    /* Repeated value references: each read gets the value; the last write wins. */
+    EXPECT(GetReal(c, vr, 3, real), fmi2OK);
+    CHECK(real[0] == real[1] && real[1] == real[2]);
+    {
+        fmi2ValueReference twice[2] = {VR_ZR, VR_ZR};
+        fmi2Real values[2] = {0.1, 0.2}, back = 0;
+        fmi2ValueReference zr = VR_ZR;
+        EXPECT(SetReal(c, twice, 2, values), fmi2OK);
+        EXPECT(GetReal(c, &zr, 1, &back), fmi2OK);
+        CHECK(back == 0.2);
+    }
+    FreeInstance(c);
+
+    struct { const char *label; int kind; } refusals[] = {
+        {"GetReal NULL vr", 0}, {"GetReal NULL value", 1}, {"SetReal NULL value", 2},
+        {"GetInteger NULL", 3}, {"SetBoolean NULL", 4}, {"GetString NULL", 5},
+        {"SetString NULL", 6}, {"SetRealInputDerivatives NULL", 7},
+        {"GetRealOutputDerivatives NULL", 8}, {"unknown vr 26", 9}, {"unknown vr UINT_MAX", 10},
+        {"GetInteger on Real", 11}, {"SetInteger on Real", 12}, {"GetBoolean on Real", 13},
+        {"SetBoolean on Real", 14}, {"GetString on Real", 15}, {"NaN input", 16},
+        {"+inf input", 17}, {"-inf input", 18}, {"fixed parameter after init", 19},
+        {"output set", 20}, {"communication point mismatch", 21}, {"step 0", 22},
+        {"step -1", 23}, {"step NaN", 24}, {"step inf", 25}, {"step huge", 26},
+        {"past stop time", 27}, {"derivative order 0", 28}, {"derivative order 2", 29},
+        {"output derivative order 2", 30}, {"SetFMUstate NULL", 31}, {"FreeFMUstate NULL slot", 32},
+        {"status NULL value", 33}, {"unknown log category", 34}, {"NULL categories", 35},
+        {"Model Exchange call", 36}, {"CancelStep", 37}, {"directional derivative", 38},
+        {"serialize into a short buffer", 39}, {"NaN communication point", 40},
+    };
+    for (size_t i = 0; i < sizeof refusals / sizeof refusals[0]; i++) {
+        fmi2Component r = ready();
+        fmi2ValueReference one = VR_ZR, bad = 26, worst = UINT_MAX, out = VR_ZS, ms = VR_MS;
+        fmi2Integer order0 = 0, order2 = 2;
+        fmi2Real nan_ = NAN, inf_ = INFINITY, ninf = -INFINITY, value = 1.0;
+        const char *unknown_category = "logNonsense";
+        fmi2Status got = fmi2OK;
+        int before = logged;
+        switch (refusals[i].kind) {
+        case 0: got = GetReal(r, NULL, 2, real); break;
+        case 1: got = GetReal(r, vr, 2, NULL); break;
+        case 2: got = SetReal(r, &one, 1, NULL); break;
+        case 3: got = GetInteger(r, NULL, 1, integer); break;
+        case 4: got = SetBoolean(r, &one, 1, NULL); break;
+        case 5: got = GetString(r, NULL, 1, string); break;
+        case 6: got = SetString(r, &one, 1, NULL); break;
+        case 7: got = SetRealInputDerivatives(r, &one, 1, NULL, &value); break;
+        case 8: got = GetRealOutputDerivatives(r, &out, 1, &order0, NULL); break;
+        case 9: got = GetReal(r, &bad, 1, real); break;
+        case 10: got = SetReal(r, &worst, 1, &value); break;
+        case 11: got = GetInteger(r, &out, 1, integer); break;
+        case 12: got = SetInteger(r, &one, 1, integer); break;
+        case 13: got = GetBoolean(r, &out, 1, boolean); break;
+        case 14: got = SetBoolean(r, &one, 1, boolean); break;
+        case 15: got = GetString(r, &out, 1, string); break;
+        case 16: got = SetReal(r, &one, 1, &nan_); break;
+        case 17: got = SetReal(r, &one, 1, &inf_); break;
+        case 18: got = SetReal(r, &one, 1, &ninf); break;
+        case 19: got = SetReal(r, &ms, 1, &value); break;
+        case 20: got = SetReal(r, &out, 1, &value); break;
+        case 21: got = DoStep(r, 0.5, 0.1, fmi2True); break;
+        case 22: got = DoStep(r, 0.0, 0.0, fmi2True); break;
+        case 23: got = DoStep(r, 0.0, -1.0, fmi2True); break;
+        case 24: got = DoStep(r, 0.0, NAN, fmi2True); break;
+        case 25: got = DoStep(r, 0.0, INFINITY, fmi2True); break;
+        case 26: got = DoStep(r, 0.0, 1e300, fmi2True); break;
+        case 27: got = DoStep(r, 0.0, 10.5, fmi2True); break;
+        case 28: got = SetRealInputDerivatives(r, &one, 1, &order0, &value); break;
+        case 29: got = SetRealInputDerivatives(r, &one, 1, &order2, &value); break;
+        case 30: got = GetRealOutputDerivatives(r, &out, 1, &order2, real); break;
+        case 31: got = SetFMUstate(r, NULL); break;
+        case 32: got = FreeFMUstate(r, NULL); break;
+        case 33: got = GetRealStatus(r, fmi2LastSuccessfulTime, NULL); break;
+        case 34: got = SetDebugLogging(r, fmi2True, 1, &unknown_category); break;
+        case 35: got = SetDebugLogging(r, fmi2True, 2, NULL); break;
+        case 36: got = GetDerivatives(r, real, 3); break;
+        case 37: got = CancelStep(r); break;
+        case 38: got = GetDirectionalDerivative(r, &out, 1, &one, 1, &value, real); break;
+        case 39: {
+            char tiny[4];
+            GetFMUstate(r, &state);
+            got = SerializeFMUstate(r, state, tiny, sizeof tiny);
+            break;
+        }
+        case 40: got = DoStep(r, NAN, 0.1, fmi2True); break;
+        }
+        expect(refusals[i].label, __LINE__, got, fmi2Error, before);
+        FreeInstance(r); /* also frees any FMU state it made */
+        state = NULL;
+    }
+
+    /* Non-physical parameters are refused when initialization ends. */
+    {
+        struct { fmi2ValueReference vr; double value; } bad_params[] = {
+            {VR_MS, 0.0}, {VR_MS, -250.0}, {1, 0.0}, {2, 0.0}, {VR_BS, -1.0}, {VR_KT, 0.0}, {5, -2.0}};
+        for (size_t i = 0; i < sizeof bad_params / sizeof bad_params[0]; i++) {
+            fmi2Component p = make("params");
+            SetupExperiment(p, fmi2False, 0, 0, fmi2False, 0);
+            EXPECT(SetReal(p, &bad_params[i].vr, 1, &bad_params[i].value), fmi2OK);
+            EXPECT(EnterInitializationMode(p), fmi2OK);
+            EXPECT(ExitInitializationMode(p), fmi2Error);
+            FreeInstance(p);
+        }
+    }
+
+    /* Status getters, terminate twice, calls after terminate. */
+    c = ready();
+    EXPECT(GetStatus(c, fmi2DoStepStatus, &status_value), fmi2Discard);
+    EXPECT(GetStatus(c, (fmi2StatusKind)99, &status_value), fmi2Discard);
+    EXPECT(GetIntegerStatus(c, fmi2PendingStatus, &integer_status), fmi2Discard);
+    EXPECT(GetStringStatus(c, fmi2PendingStatus, &string_status), fmi2Discard);
+    EXPECT(GetBooleanStatus(c, fmi2Terminated, &boolean_status), fmi2OK);
+    CHECK(boolean_status == fmi2False);
+    EXPECT(DoStep(c, 0.0, 0.25, fmi2True), fmi2OK);
+    EXPECT(GetRealStatus(c, fmi2LastSuccessfulTime, &real_status), fmi2OK);
+    CHECK(real_status == 0.25);
+    EXPECT(Terminate(c), fmi2OK);
+    EXPECT(GetReal(c, vr, 1, real), fmi2OK);
+    EXPECT(Terminate(c), fmi2Error);
+    EXPECT(DoStep(c, 0.25, 0.25, fmi2True), fmi2Error);
+    EXPECT(Reset(c), fmi2OK);
+    FreeInstance(c);
+
+    /* Reset and reuse gives the same results as a fresh instance. */
+    {
+        double fresh[N_OUT], reused[N_OUT];
+        fmi2Component a = ready(), b = ready();
+        CHECK(run(a, 300, 1e-3, 2, fresh));
+        CHECK(run(b, 120, 1e-3, 5, reused));
+        EXPECT(Reset(b), fmi2OK);
+        SetupExperiment(b, fmi2False, 0.0, 0.0, fmi2True, 10.0);
+        EnterInitializationMode(b);
+        ExitInitializationMode(b);
+        CHECK(run(b, 300, 1e-3, 2, reused));
+        CHECK(memcmp(fresh, reused, sizeof fresh) == 0);
+        FreeInstance(a);
+        FreeInstance(b);
+    }
+
+    /* FMU state: garbage bytes are refused and the instance steps on; a state made by
+       one instance is refused by another. */
+    {
+        fmi2Component a = ready(), b = ready();
+        char garbage[64];
+        memset(garbage, 0x5a, sizeof garbage);
+        fmi2FMUstate s = NULL, other = NULL;
+        EXPECT(DeSerializeFMUstate(a, garbage, sizeof garbage, &s), fmi2Error);
+        EXPECT(DeSerializeFMUstate(a, NULL, 10, &s), fmi2Error);
+        EXPECT(DoStep(a, 0.0, 0.1, fmi2True), fmi2OK);
+        EXPECT(GetFMUstate(b, &other), fmi2OK);
+        EXPECT(SetFMUstate(a, other), fmi2Error);
+        EXPECT(DoStep(a, 0.1, 0.1, fmi2True), fmi2OK);
+        EXPECT(FreeFMUstate(b, &other), fmi2OK);
+        CHECK(other == NULL);
+        EXPECT(FreeFMUstate(b, &other), fmi2OK); /* freeing NULL is a no-op */
+        EXPECT(GetFMUstate(a, &s), fmi2OK);
+        EXPECT(SerializedFMUstateSize(a, s, &size), fmi2OK);
+        char *bytes = malloc(size);
+        EXPECT(SerializeFMUstate(a, s, bytes, size), fmi2OK);
+        fmi2FMUstate copy = NULL;
+        EXPECT(DeSerializeFMUstate(b, bytes, size, &copy), fmi2OK);
+        EXPECT(SetFMUstate(b, copy), fmi2OK);
+        double ya[N_OUT], yb[N_OUT];
+        const fmi2ValueReference outs[N_OUT] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+        for (int k = 2; k < 50; k++) {
+            DoStep(a, k * 0.1, 0.1, fmi2True);
+            DoStep(b, k * 0.1, 0.1, fmi2True);
+        }
+        GetReal(a, outs, N_OUT, ya);
+        GetReal(b, outs, N_OUT, yb);
+        CHECK(memcmp(ya, yb, sizeof ya) == 0);
+        free(bytes);
+        FreeInstance(a); /* frees s */
+        FreeInstance(b); /* frees copy */
+    }
+    printf("hostile: %d cases, %d passed, %d failed\n", cases, cases - failed, failed);
+}
+
+static void cycles(int n) {
+    for (int i = 0; i < n; i++) {
+        fmi2Component c = ready();
+        double y[N_OUT];
+        fmi2FMUstate s = NULL;
+        size_t size = 0;
+        if (!c || !run(c, 10, 1e-3, i % 4, y) || GetFMUstate(c, &s) != fmi2OK ||
+            SerializedFMUstateSize(c, s, &size) != fmi2OK) {
+            failed++;
+            continue;
+        }
+        char *bytes = malloc(size);
+        if (SerializeFMUstate(c, s, bytes, size) != fmi2OK) failed++;
+        free(bytes);
+        if (i % 2) FreeFMUstate(c, &s); /* the other half is left for FreeInstance */
+        if (Terminate(c) != fmi2OK) failed++;
+        FreeInstance(c);
+        cases++;
+    }
+    printf("cycles: %d instantiate/free cycles, %d failed\n", cases, failed);
+}
+
+struct job {
+    int variant;
+    double y[N_OUT];
+    int ok;
+};
+
+static void *drive_job(void *arg) {
+    struct job *job = arg;
+    fmi2Component c = ready();
+    job->ok = c && run(c, 3000, 1e-3 * (1 + job->variant % 3), job->variant, job->y);
+    if (c) FreeInstance(c);
+    return NULL;
+}
+
+static void threads(int n) {
+    struct job *parallel = calloc((size_t)n, sizeof *parallel);
+    struct job *serial = calloc((size_t)n, sizeof *serial);
+    pthread_t *ids = calloc((size_t)n, sizeof *ids);
+    for (int i = 0; i < n; i++) {
+        serial[i].variant = parallel[i].variant = i;
+        drive_job(&serial[i]);
+    }
+    for (int i = 0; i < n; i++) pthread_create(&ids[i], NULL, drive_job, &parallel[i]);
+    for (int i = 0; i < n; i++) pthread_join(ids[i], NULL);
+    for (int i = 0; i < n; i++) {
+        cases++;
+        if (!parallel[i].ok || !serial[i].ok || memcmp(parallel[i].y, serial[i].y, sizeof serial[i].y) != 0) {
+            failed++;
+            fprintf(stderr, "FAIL: thread %d differs from the serial run\n", i);
+        }
+    }
+    printf("threads: %d threads, %d bit-identical to the serial run, %d failed\n", n, cases - failed, failed);
+    free(parallel);
+    free(serial);
+    free(ids);
+}
+
+static void instances(int n) {
+    fmi2Component *all = calloc((size_t)n, sizeof *all);
+    const fmi2ValueReference zr = VR_ZR;
+    const fmi2ValueReference out[N_OUT] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+    int live = 0;
+    for (int i = 0; i < n; i++) {
+        all[i] = ready();
+        live += all[i] != NULL;
+    }
+    const int steps = 20;
+    for (int k = 0; k < steps; k++) {
+        for (int i = 0; i < n; i++) {
+            double value = road(k, i % 7);
+            if (SetReal(all[i], &zr, 1, &value) != fmi2OK || DoStep(all[i], k * 1e-3, 1e-3, fmi2True) != fmi2OK) failed++;
+        }
+    }
+    /* Each instance equals a lone instance driven the same way. */
+    for (int variant = 0; variant < 7 && variant < n; variant++) {
+        double together[N_OUT], alone[N_OUT];
+        fmi2Component solo = ready();
+        cases++;
+        if (GetReal(all[variant], out, N_OUT, together) != fmi2OK || !run(solo, steps, 1e-3, variant, alone) ||
+            memcmp(together, alone, sizeof alone) != 0) {
+            failed++;
+            fprintf(stderr, "FAIL: instance %d differs from a lone instance\n", variant);
+        }
+        FreeInstance(solo);
+    }
+    for (int i = 0; i < n; i++) FreeInstance(all[i]);
+    free(all);
+    printf("instances: %d live instances, %d steps each, %d failed\n", live, steps, failed);
+    if (live != n) failed++;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 4) {
+        fprintf(stderr, "usage: %s LIBRARY GUID hostile|cycles N|threads N|instances N\n", argv[0]);
+        return 2;
+    }
+    void *library = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!library) {
+        fprintf(stderr, "dlopen: %s\n", dlerror());
+        return 2;
+    }
+#define RESOLVE(name)                                                                  \
+    name = (fmi2##name##TYPE *)dlsym(library, "fmi2" #name);                          \
+    if (!name) {                                                                       \
+        fprintf(stderr, "missing fmi2" #name "\n");                                    \
+        return 2;                                                                      \
+    }
+    FUNCTIONS(RESOLVE)
+    guid = argv[2];
+    int n = argc > 4 ? atoi(argv[4]) : 0;
+    if (strcmp(argv[3], "hostile") == 0) hostile();
+    else if (strcmp(argv[3], "cycles") == 0) cycles(n);
+    else if (strcmp(argv[3], "threads") == 0) threads(n);
+    else if (strcmp(argv[3], "instances") == 0) instances(n);
+    else {
+        fprintf(stderr, "unknown mode %s\n", argv[3]);
+        return 2;
+    }
+    dlclose(library);
+    return failed ? 1 : 0;
+}

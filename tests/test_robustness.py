@@ -1,0 +1,82 @@
+"""Issue 4: the C robustness program (tests/c/robustness.c) against the built library:
+the hostile-input catalogue, instantiate/free cycles, threads against a serial run,
+10,000 live instances; the catalogue and the cycles again under valgrind memcheck."""
+
+import os
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import HEADERS, LIBRARY, ROOT
+
+SOURCE = ROOT / "tests" / "c" / "robustness.c"
+
+
+@pytest.fixture(scope="module")
+def robustness(tmp_path_factory, quarter_car_description):
+    if not (HEADERS / "fmi2Functions.h").is_file():
+        pytest.fail(f"{HEADERS} has no FMI headers: run scripts/copy-fmi-headers (scripts/test does)")
+    exe = tmp_path_factory.mktemp("c") / "robustness"
+    subprocess.run(["gcc", "-std=c11", "-D_GNU_SOURCE", "-Wall", "-Wextra", "-Werror", "-pthread", "-g",
+                    f"-I{HEADERS}", str(SOURCE), "-o", str(exe), "-ldl", "-lm"], check=True)
+
+    def run(*mode, valgrind=False):
+        command = [str(exe), str(LIBRARY), quarter_car_description.guid, *map(str, mode)]
+        if valgrind:
+            command = ["valgrind", "--tool=memcheck", "--leak-check=full",
+                       "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=99"] + command
+        return subprocess.run(command, capture_output=True, text=True, timeout=1200)
+
+    return run
+
+
+def summary(run):
+    assert run.returncode == 0, run.stdout + run.stderr
+    print(run.stdout.strip())
+    return run.stdout
+
+
+def test_hostile_input_catalogue(robustness):
+    out = summary(robustness("hostile"))
+    cases, passed, failed = map(int, re.search(r"hostile: (\d+) cases, (\d+) passed, (\d+) failed", out).groups())
+    assert failed == 0 and passed == cases and cases >= 150
+
+
+def test_instantiate_free_cycles(robustness):
+    assert "cycles: 1000 instantiate/free cycles, 0 failed" in summary(robustness("cycles", 1000))
+
+
+def test_threads_match_a_serial_run(robustness):
+    assert "threads: 8 threads, 8 bit-identical to the serial run, 0 failed" in summary(robustness("threads", 8))
+
+
+def test_ten_thousand_live_instances(robustness):
+    assert "instances: 10000 live instances, 20 steps each, 0 failed" in summary(robustness("instances", 10000))
+
+
+def valgrind_or_skip():
+    reason = os.environ.get("SUSPENSION_NO_VALGRIND")
+    if reason:
+        pytest.skip(f"VALGRIND NOT RUN: {reason}")
+    if shutil.which("valgrind") is None:
+        pytest.fail("valgrind is not installed (scripts/test installs it from Debian)")
+
+
+def leak_report(run):
+    assert run.returncode == 0, run.stderr[-3000:]
+    report = {kind: int(n.replace(",", "")) for kind, n in
+              re.findall(r"(definitely|indirectly) lost: ([\d,]+) bytes", run.stderr)}
+    errors = int(re.search(r"ERROR SUMMARY: (\d+) errors", run.stderr).group(1))
+    print(f"valgrind: {errors} errors, definitely lost {report.get('definitely', 0)} bytes, "
+          f"indirectly lost {report.get('indirectly', 0)} bytes")
+    return errors, report
+
+
+@pytest.mark.parametrize("mode", [("hostile",), ("cycles", 1000)], ids=["hostile", "cycles"])
+def test_valgrind_memcheck_is_clean(robustness, mode):
+    valgrind_or_skip()
+    errors, report = leak_report(robustness(*mode, valgrind=True))
+    assert errors == 0
+    assert report.get("definitely", 0) == 0 and report.get("indirectly", 0) == 0
