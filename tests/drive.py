@@ -47,6 +47,17 @@ class Slave:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
+def initialize(slave, params=None, stop=None):
+    """Set up at t = 0, set parameters in initialization mode, end initialization."""
+    fmu = slave.fmu
+    fmu.setupExperiment(startTime=0.0, stopTime=stop)
+    fmu.enterInitializationMode()
+    for name, value in (params or {}).items():
+        fmu.setReal(slave.refs([name]), [value])
+    fmu.exitInitializationMode()
+    return fmu
+
+
 def run(fmu_path, params, grid, zr, zr_slope=None, fa=None, outputs=("zs", "zu", "vs", "vu", "acc_s")):
     """Step on `grid` with zr (and Fa) set at each point; with `zr_slope` also set
     the input derivative. Returns output arrays sampled at the grid points."""

@@ -213,12 +213,7 @@ def test_fmu_calculated_parameters_match_analyze(quarter_car_fmu, name):
     j = analyze_json(params)
     slave = drive.Slave(quarter_car_fmu)
     try:
-        fmu = slave.fmu
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
-        for k, v in params.items():
-            fmu.setReal(slave.refs([k]), [v])
-        fmu.exitInitializationMode()
+        fmu = drive.initialize(slave, params)
         names = ["body_freq_hz", "wheel_freq_hz", "body_damping_ratio", "wheel_damping_ratio"]
         got = fmu.getReal(slave.refs(names))
     finally:

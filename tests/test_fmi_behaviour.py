@@ -35,11 +35,7 @@ def slave(quarter_car_fmu):
 
 
 def initialized(s, stop=None, **params):
-    s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-    s.fmu.enterInitializationMode()
-    for name, value in params.items():
-        s.fmu.setReal(s.refs([name]), [value])
-    s.fmu.exitInitializationMode()
+    drive.initialize(s, params, stop)
     return s
 
 

@@ -17,13 +17,7 @@ H = 0.002
 
 
 def start(slave, params=PARAMS):
-    fmu = slave.fmu
-    fmu.setupExperiment(startTime=0.0)
-    fmu.enterInitializationMode()
-    for k, v in params.items():
-        fmu.setReal(slave.refs([k]), [v])
-    fmu.exitInitializationMode()
-    return fmu
+    return drive.initialize(slave, params)
 
 
 def road(k):

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
+#include "fmi2_resolve.h"
 
 static int failures = 0;
 static int log_lines = 0;
@@ -41,34 +41,6 @@ static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status
     } while (0)
 
 /* Every function of fmi2Functions.h, resolved by name into its header type. */
-#define FUNCTIONS(X)                                                                   \
-    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) \
-    X(SetupExperiment) X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) \
-    X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal)            \
-    X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate)             \
-    X(FreeFMUstate) X(SerializedFMUstateSize) X(SerializeFMUstate)                     \
-    X(DeSerializeFMUstate) X(GetDirectionalDerivative) X(EnterEventMode)               \
-    X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep)         \
-    X(SetTime) X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)          \
-    X(GetContinuousStates) X(GetNominalsOfContinuousStates)                            \
-    X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep) X(CancelStep)     \
-    X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) X(GetBooleanStatus)              \
-    X(GetStringStatus)
-
-#define DECLARE(name) static fmi2##name##TYPE *name;
-FUNCTIONS(DECLARE)
-
-static int resolve(void *library) {
-    int missing = 0;
-#define RESOLVE(name)                                                                  \
-    name = (fmi2##name##TYPE *)dlsym(library, "fmi2" #name);                          \
-    if (!name) {                                                                       \
-        fprintf(stderr, "missing export fmi2" #name "\n");                             \
-        missing++;                                                                     \
-    }
-    FUNCTIONS(RESOLVE)
-    return missing;
-}
 
 int main(int argc, char **argv) {
     if (argc != 4) {
@@ -81,7 +53,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
-    if (resolve(library) != 0) return 1;
+    if (fmi2_resolve(library) != 0) return 1;
     if (strcmp(GetVersion(), fmi2Version) != 0 || strcmp(GetTypesPlatform(), fmi2TypesPlatform) != 0) {
         fprintf(stderr, "version or platform mismatch\n");
         return 1;

@@ -18,24 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2Functions.h"
+#include "fmi2_resolve.h"
 
-#define FUNCTIONS(X)                                                                   \
-    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) \
-    X(SetupExperiment) X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) \
-    X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal)            \
-    X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate)             \
-    X(FreeFMUstate) X(SerializedFMUstateSize) X(SerializeFMUstate)                     \
-    X(DeSerializeFMUstate) X(GetDirectionalDerivative) X(EnterEventMode)               \
-    X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep)         \
-    X(SetTime) X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)          \
-    X(GetContinuousStates) X(GetNominalsOfContinuousStates)                            \
-    X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep) X(CancelStep)     \
-    X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) X(GetBooleanStatus)              \
-    X(GetStringStatus)
-
-#define DECLARE(name) static fmi2##name##TYPE *name;
-FUNCTIONS(DECLARE)
 
 static const char *guid;
 static int cases = 0, failed = 0;
@@ -470,13 +454,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
-#define RESOLVE(name)                                                                  \
-    name = (fmi2##name##TYPE *)dlsym(library, "fmi2" #name);                          \
-    if (!name) {                                                                       \
-        fprintf(stderr, "missing fmi2" #name "\n");                                    \
-        return 2;                                                                      \
-    }
-    FUNCTIONS(RESOLVE)
+    if (fmi2_resolve(library) != 0) return 2;
     guid = argv[2];
     int n = argc > 4 ? atoi(argv[4]) : 0;
     if (strcmp(argv[3], "hostile") == 0) hostile();
