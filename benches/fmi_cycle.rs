@@ -13,13 +13,22 @@ use suspension_fmu::model::quarter_car::equations::Parameters;
 use suspension_fmu::model::quarter_car::ENTRY;
 
 type Component = *mut c_void;
-type Instantiate = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const c_void, c_int, c_int) -> Component;
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_void,
+    c_int,
+    c_int,
+) -> Component;
 type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
 type Unary = unsafe extern "C" fn(Component) -> c_int;
 type Free = unsafe extern "C" fn(Component);
 type GetSetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_int;
 type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
-type InputDerivatives = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> c_int;
+type InputDerivatives =
+    unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> c_int;
 
 struct Fmu {
     instantiate: Instantiate,
@@ -37,7 +46,10 @@ struct Fmu {
 fn library_path() -> std::path::PathBuf {
     // target/release/deps/fmi_cycle-* -> target/release/libsuspension_fmu.so
     let exe = std::env::current_exe().expect("bench executable");
-    let release = exe.parent().and_then(|d| d.parent()).expect("target/release");
+    let release = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("target/release");
     release.join(format!("libsuspension_fmu{}", std::env::consts::DLL_SUFFIX))
 }
 
@@ -56,13 +68,17 @@ fn load() -> Fmu {
         Fmu {
             instantiate: std::mem::transmute::<*mut c_void, Instantiate>(sym("fmi2Instantiate")),
             setup: std::mem::transmute::<*mut c_void, Setup>(sym("fmi2SetupExperiment")),
-            enter_init: std::mem::transmute::<*mut c_void, Unary>(sym("fmi2EnterInitializationMode")),
+            enter_init: std::mem::transmute::<*mut c_void, Unary>(sym(
+                "fmi2EnterInitializationMode",
+            )),
             exit_init: std::mem::transmute::<*mut c_void, Unary>(sym("fmi2ExitInitializationMode")),
             free: std::mem::transmute::<*mut c_void, Free>(sym("fmi2FreeInstance")),
             get_real: std::mem::transmute::<*mut c_void, GetSetReal>(sym("fmi2GetReal")),
             set_real: std::mem::transmute::<*mut c_void, GetSetReal>(sym("fmi2SetReal")),
             do_step: std::mem::transmute::<*mut c_void, DoStep>(sym("fmi2DoStep")),
-            input_derivatives: std::mem::transmute::<*mut c_void, InputDerivatives>(sym("fmi2SetRealInputDerivatives")),
+            input_derivatives: std::mem::transmute::<*mut c_void, InputDerivatives>(sym(
+                "fmi2SetRealInputDerivatives",
+            )),
             guid: CString::new(cached_guid(&ENTRY).expect("guid")).expect("guid"),
         }
     }
@@ -75,7 +91,15 @@ impl Fmu {
     fn ready(&self) -> Component {
         // SAFETY: valid arguments for a fresh instance; NULL callbacks are tolerated.
         unsafe {
-            let c = (self.instantiate)(c"bench".as_ptr(), 1, self.guid.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0);
+            let c = (self.instantiate)(
+                c"bench".as_ptr(),
+                1,
+                self.guid.as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            );
             assert!(!c.is_null());
             (self.setup)(c, 0, 0.0, 0.0, 0, 0.0);
             (self.enter_init)(c);
@@ -135,6 +159,7 @@ extern "C" fn empty_call(state: *mut FloorState) -> c_int {
     0
 }
 
+#[allow(clippy::needless_range_loop)] // the plainest loops are the point
 fn floor_step(s: &mut FloorState, call: extern "C" fn(*mut FloorState) -> c_int) {
     call(s);
     let mut x = [0.0; 4];
@@ -162,6 +187,7 @@ fn floor_step(s: &mut FloorState, call: extern "C" fn(*mut FloorState) -> c_int)
 }
 
 /// Classic RK4 of the quarter car in physical states (zs, zu, vs, vu), zero-order hold.
+#[allow(clippy::needless_range_loop)]
 fn rk4_step(p: &Parameters, x: &mut [f64; 4], zr: f64, fa: f64, h: f64, substeps: usize) {
     let f = |x: &[f64; 4]| {
         let susp = p.ks * (x[1] - x[0]) + p.bs * (x[3] - x[2]);
@@ -170,7 +196,14 @@ fn rk4_step(p: &Parameters, x: &mut [f64; 4], zr: f64, fa: f64, h: f64, substeps
     };
     let dt = h / substeps as f64;
     for _ in 0..substeps {
-        let add = |a: &[f64; 4], k: &[f64; 4], s: f64| [a[0] + s * k[0], a[1] + s * k[1], a[2] + s * k[2], a[3] + s * k[3]];
+        let add = |a: &[f64; 4], k: &[f64; 4], s: f64| {
+            [
+                a[0] + s * k[0],
+                a[1] + s * k[1],
+                a[2] + s * k[2],
+                a[3] + s * k[3],
+            ]
+        };
         let k1 = f(x);
         let k2 = f(&add(x, &k1, dt / 2.0));
         let k3 = f(&add(x, &k2, dt / 2.0));
@@ -206,61 +239,106 @@ fn rk4_error(p: &Parameters, exact: &[[f64; 4]], h: f64, substeps: usize) -> f64
 
 fn rss_kib() -> f64 {
     let status = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
-    let pages: f64 = status.split_whitespace().nth(1).and_then(|v| v.parse().ok()).unwrap_or(0.0);
+    let pages: f64 = status
+        .split_whitespace()
+        .nth(1)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0.0);
     pages * 4.0
 }
 
 fn main() {
     let fmu = load();
     let h = 1e-3;
-    println!("suspension-fmu benchmark: {} (nproc {})", cpu_model(), std::thread::available_parallelism().map_or(0, |n| n.get()));
+    println!(
+        "suspension-fmu benchmark: {} (nproc {})",
+        cpu_model(),
+        std::thread::available_parallelism().map_or(0, |n| n.get())
+    );
     println!();
 
     // Fixed-step cycle.
     let c = fmu.ready();
     let mut out = [0.0; 10];
     let mut t = 0.0;
-    let cycle = report("cycle: SetReal(zr, Fa) + DoStep + GetReal(10 outputs)", measure(200_000, |n| {
-        for k in 0..n {
+    let cycle = report(
+        "cycle: SetReal(zr, Fa) + DoStep + GetReal(10 outputs)",
+        measure(200_000, |n| {
+            for k in 0..n {
+                fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
+                t += h;
+            }
+            black_box(&out);
+        }),
+    );
+    if std::env::var_os("BENCH_PROFILE_CYCLE").is_some() {
+        // For a profiler: nothing but the fixed-step cycle, for a few seconds.
+        let count: u64 = std::env::var("BENCH_PROFILE_CYCLE")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(30_000_000);
+        for k in 0..count {
             fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
             t += h;
         }
-        black_box(&out);
-    }));
-    // First-order hold.
-    let slope_vr: [c_uint; 1] = [10];
-    let order = [1 as c_int];
-    let foh = report("cycle with fmi2SetRealInputDerivatives (first-order hold)", measure(200_000, |n| {
-        for k in 0..n {
-            let slope = [0.001 * (k % 5) as f64];
-            // SAFETY: live instance, arrays of length 1.
-            unsafe { (fmu.input_derivatives)(c, slope_vr.as_ptr(), 1, order.as_ptr(), slope.as_ptr()) };
-            fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
-            t += h;
-        }
-        black_box(&out);
-    }));
-    // A new step size every step: the matrix-exponential path.
-    let mut k_total = 0u64;
-    let variable = report("cycle with a new step size every step (exp path)", measure(2_000, |n| {
-        for _ in 0..n {
-            k_total += 1;
-            let step = 1e-3 * (1.0 + ((k_total as f64) * 0.618_033_988_749_895).fract());
+        return;
+    }
+    if let Some(count) = std::env::var("BENCH_PROFILE_VARIABLE")
+        .ok()
+        .and_then(|v| v.parse::<u64>().ok())
+    {
+        for k in 0..count {
+            let step = 1e-3 * (1.0 + ((k as f64) * 0.618_033_988_749_895).fract());
             fmu.cycle(c, t, step, 0.01, &mut out);
             t += step;
         }
-        black_box(&out);
-    }));
+        return;
+    }
+    // First-order hold.
+    let slope_vr: [c_uint; 1] = [10];
+    let order = [1 as c_int];
+    let foh = report(
+        "cycle with fmi2SetRealInputDerivatives (first-order hold)",
+        measure(200_000, |n| {
+            for k in 0..n {
+                let slope = [0.001 * (k % 5) as f64];
+                // SAFETY: live instance, arrays of length 1.
+                unsafe {
+                    (fmu.input_derivatives)(c, slope_vr.as_ptr(), 1, order.as_ptr(), slope.as_ptr())
+                };
+                fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
+                t += h;
+            }
+            black_box(&out);
+        }),
+    );
+    // A new step size every step: the matrix-exponential path.
+    let mut k_total = 0u64;
+    let variable = report(
+        "cycle with a new step size every step (exp path)",
+        measure(2_000, |n| {
+            for _ in 0..n {
+                k_total += 1;
+                let step = 1e-3 * (1.0 + ((k_total as f64) * 0.618_033_988_749_895).fract());
+                fmu.cycle(c, t, step, 0.01, &mut out);
+                t += step;
+            }
+            black_box(&out);
+        }),
+    );
     // SAFETY: c is live and not used afterwards.
     unsafe { (fmu.free)(c) };
 
-    let lifecycle = report("instantiate + setup + initialization + free", measure(5_000, |n| {
-        for _ in 0..n {
-            let c = fmu.ready();
-            // SAFETY: fresh instance, freed once.
-            unsafe { (fmu.free)(c) };
-        }
-    }));
+    let lifecycle = report(
+        "instantiate + setup + initialization + free",
+        measure(5_000, |n| {
+            for _ in 0..n {
+                let c = fmu.ready();
+                // SAFETY: fresh instance, freed once.
+                unsafe { (fmu.free)(c) };
+            }
+        }),
+    );
 
     // Round robin over N instances.
     println!();
@@ -279,12 +357,19 @@ fn main() {
                 t += h;
             }
         });
-        let per = (cost.0 / n_instances as f64, cost.1 / n_instances as f64, cost.2 / n_instances as f64);
+        let per = (
+            cost.0 / n_instances as f64,
+            cost.1 / n_instances as f64,
+            cost.2 / n_instances as f64,
+        );
         let label = format!("round robin, N = {n_instances}: per instance-step");
         per_instance.push(report(&label, per));
         if n_instances == 100_000 {
             let bytes = (rss_after - rss_before) * 1024.0 / n_instances as f64;
-            println!("{:<58} {bytes:>10.0} bytes (RSS growth over {n_instances} instances)", "memory per live instance");
+            println!(
+                "{:<58} {bytes:>10.0} bytes (RSS growth over {n_instances} instances)",
+                "memory per live instance"
+            );
         }
         for c in instances {
             // SAFETY: each instance is freed once.
@@ -296,7 +381,7 @@ fn main() {
     println!();
     let p = Parameters::default();
     let ss = p.state_space();
-    let steps = suspension_fmu::solver::StepMatrices::new(&ss.a, &ss.b, h).expect("step");
+    let steps = suspension_fmu::solver::StepMatrices::new::<8>(&ss.a, &ss.b, h).expect("step");
     let mut floor_state = FloorState {
         phi: std::array::from_fn(|i| std::array::from_fn(|j| steps.phi[(i, j)])),
         g0: std::array::from_fn(|i| std::array::from_fn(|j| steps.g0[(i, j)])),
@@ -307,21 +392,26 @@ fn main() {
         y: [0.0; 10],
     };
     let call = black_box(empty_call as extern "C" fn(*mut FloorState) -> c_int);
-    let floor = report("floor: empty extern \"C\" call + Phi x + G0 u + C x + D u", measure(1_000_000, |n| {
-        for _ in 0..n {
-            floor_step(&mut floor_state, call);
-        }
-        black_box(&floor_state.y);
-    }));
+    let floor = report(
+        "floor: empty extern \"C\" call + Phi x + G0 u + C x + D u",
+        measure(1_000_000, |n| {
+            for _ in 0..n {
+                floor_step(&mut floor_state, call);
+            }
+            black_box(&floor_state.y);
+        }),
+    );
 
     // RK4 at the accuracy of the exact step on the road-step scenario.
     let n_steps = (5.0 / h) as usize;
     let mut exact = Vec::with_capacity(n_steps);
-    let mut stepper = suspension_fmu::solver::ExactStepper::new(ss.a, ss.b);
+    let mut stepper = suspension_fmu::solver::ExactStepper::<4, 2, 8>::new(ss.a, ss.b);
     let mut x = nalgebra::SVector::<f64, 4>::zeros();
     for k in 0..n_steps {
         let u = nalgebra::SVector::<f64, 2>::new(road(k, h), 0.0);
-        x = stepper.step(&x, &u, &nalgebra::SVector::zeros(), h).expect("step");
+        x = stepper
+            .step(&x, &u, &nalgebra::SVector::zeros(), h)
+            .expect("step");
         exact.push([x[0], x[2], x[1], x[3]]);
     }
     let mut substeps = 1;
@@ -338,28 +428,57 @@ fn main() {
         }
     }
     let substeps = hi.max(1);
-    println!("{:<58} {substeps:>10} substeps per 1 ms step (error {:.1e})", "RK4 needs for 1e-10 relative accuracy", rk4_error(&p, &exact, h, substeps));
+    println!(
+        "{:<58} {substeps:>10} substeps per 1 ms step (error {:.1e})",
+        "RK4 needs for 1e-10 relative accuracy",
+        rk4_error(&p, &exact, h, substeps)
+    );
     let mut xr = [0.0; 4];
-    let rk4 = report("RK4 step at that accuracy (arithmetic only, no FMI calls)", measure(20_000, |n| {
-        for k in 0..n {
-            rk4_step(&p, &mut xr, 0.01 * (k % 7) as f64, 0.0, h, substeps);
-        }
-        black_box(&xr);
-    }));
+    let rk4 = report(
+        "RK4 step at that accuracy (arithmetic only, no FMI calls)",
+        measure(20_000, |n| {
+            for k in 0..n {
+                rk4_step(&p, &mut xr, 0.01 * (k % 7) as f64, 0.0, h, substeps);
+            }
+            black_box(&xr);
+        }),
+    );
 
     println!();
     println!("ratios:");
-    println!("  cycle / floor                        {:>8.2}   (target <= 2)", cycle / floor);
-    println!("  first-order-hold cycle / floor       {:>8.2}", foh / floor);
-    println!("  RK4 / cycle                          {:>8.1}   (target >= 10)", rk4 / cycle);
-    println!("  step-size change                     {:>8.2} us (target <= 2 us)", variable / 1000.0);
-    println!("  instantiate + init + free            {:>8.2} us (target <= 20 us)", lifecycle / 1000.0);
-    println!("  N = 100,000 / N = 1 per instance-step {:>7.2}   (target <= 3)", per_instance[3] / per_instance[0]);
+    println!(
+        "  cycle / floor                        {:>8.2}   (target <= 2)",
+        cycle / floor
+    );
+    println!(
+        "  first-order-hold cycle / floor       {:>8.2}",
+        foh / floor
+    );
+    println!(
+        "  RK4 / cycle                          {:>8.1}   (target >= 10)",
+        rk4 / cycle
+    );
+    println!(
+        "  step-size change                     {:>8.2} us (target <= 2 us)",
+        variable / 1000.0
+    );
+    println!(
+        "  instantiate + init + free            {:>8.2} us (target <= 20 us)",
+        lifecycle / 1000.0
+    );
+    println!(
+        "  N = 100,000 / N = 1 per instance-step {:>7.2}   (target <= 3)",
+        per_instance[3] / per_instance[0]
+    );
 }
 
 fn cpu_model() -> String {
     std::fs::read_to_string("/proc/cpuinfo")
         .ok()
-        .and_then(|s| s.lines().find(|l| l.starts_with("model name")).map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string()))
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
         .unwrap_or_else(|| "unknown CPU".to_string())
 }

@@ -352,16 +352,7 @@ unsafe fn set_values<T: Copy>(
             let Some(input) = slice(value, nvr) else {
                 return null_array(inst, function, "value", nvr);
             };
-            if nvr <= 16 {
-                let mut buffer = [0.0; 16];
-                for (slot, &v) in buffer.iter_mut().zip(input) {
-                    *slot = convert(v);
-                }
-                inst.set(function, expected, vrs, &buffer[..nvr])
-            } else {
-                let converted: Vec<f64> = input.iter().map(|&v| convert(v)).collect();
-                inst.set(function, expected, vrs, &converted)
-            }
+            inst.set(function, expected, vrs, input, convert)
         })
     }
 }

@@ -6,7 +6,7 @@ use super::fmu_state::Snapshot;
 use super::logging::{Category, CategoryFilter};
 use super::state::{InstanceState, StateMask};
 use super::types::{CallbackFunctions, CallbackLogger, Fmi2ComponentEnvironment, Status};
-use crate::model::{Causality, Model, ModelEntry, ModelError, VarType, Variable};
+use crate::model::{Access, Causality, Model, ModelEntry, ModelError, VarType, Variable};
 use std::ffi::{CStr, CString};
 use std::fmt::Display;
 
@@ -77,6 +77,8 @@ pub struct Instance {
     input_slopes: Vec<f64>,
     model: Box<dyn Model>,
     outputs_current: bool,
+    /// Whether any input has a nonzero derivative (only inputs can have one).
+    slopes_active: bool,
     /// FMU states made by fmi2GetFMUstate / fmi2DeSerializeFMUstate and not yet freed;
     /// the importer holds pointers to them, and fmi2FreeInstance frees what it left.
     /// Boxed so that their addresses stay put when the list grows.
@@ -108,6 +110,7 @@ impl Instance {
             input_slopes: vec![0.0; entry.spec.variables.len()],
             model: (entry.create)(),
             outputs_current: false,
+            slopes_active: false,
             owned_states: Vec::new(),
         }
     }
@@ -250,24 +253,36 @@ impl Instance {
 
     // ----- values -----
 
+    #[inline]
     fn lookup(&self, vr: u32, expected: VarType, function: &str) -> Lookup {
+        match self.entry.spec.variable(vr) {
+            Some(variable) if variable.var_type == expected => Ok((vr as usize, variable)),
+            found => Err(self.lookup_error(vr, found, expected, function)),
+        }
+    }
+
+    #[cold]
+    fn lookup_error(
+        &self,
+        vr: u32,
+        found: Option<&Variable>,
+        expected: VarType,
+        function: &str,
+    ) -> String {
         let spec = self.entry.spec;
-        let variable = spec.variable(vr).ok_or_else(|| {
-            format!(
+        match found {
+            None => format!(
                 "{function}: unknown value reference {vr} ({} has {} variables)",
                 spec.model_name,
                 spec.variables.len()
-            )
-        })?;
-        if variable.var_type != expected {
-            return Err(format!(
+            ),
+            Some(variable) => format!(
                 "{function}: variable \"{}\" (value reference {vr}) is of type {}, not {}",
                 variable.name,
                 variable.var_type.xml_name(),
                 expected.xml_name()
-            ));
+            ),
         }
-        Ok((vr as usize, variable))
     }
 
     /// Make outputs and calculated parameters reflect the current parameters, state
@@ -287,7 +302,26 @@ impl Instance {
         Ok(())
     }
 
+    /// The access byte of `vr` if it names a variable of type `expected`.
+    #[inline]
+    fn access(&self, vr: u32, expected: VarType) -> Option<Access> {
+        match self.entry.spec.access.get(vr as usize) {
+            Some(&access) if access.is(expected) => Some(access),
+            _ => None,
+        }
+    }
+
+    #[cold]
+    fn refuse_lookup(&mut self, vr: u32, expected: VarType, function: &str) -> Status {
+        let message = match self.lookup(vr, expected, function) {
+            Err(message) => message,
+            Ok(_) => format!("{function}: value reference {vr} refused"),
+        };
+        self.fail(message)
+    }
+
     /// Read values of type `expected` into `out`, converting each with `convert`.
+    #[inline]
     pub fn get<T>(
         &mut self,
         function: &str,
@@ -296,57 +330,73 @@ impl Instance {
         out: &mut [T],
         convert: impl Fn(f64) -> T,
     ) -> Status {
-        let mut computed_needed = false;
-        for &vr in vrs {
-            match self.lookup(vr, expected, function) {
-                Ok((_, v)) => {
-                    computed_needed |= matches!(
-                        v.causality,
-                        Causality::Output | Causality::CalculatedParameter | Causality::Local
-                    )
+        if !self.outputs_current {
+            let mut computed_needed = false;
+            for &vr in vrs {
+                match self.access(vr, expected) {
+                    Some(access) => computed_needed |= access.computed(),
+                    None => return self.refuse_lookup(vr, expected, function),
                 }
-                Err(message) => return self.fail(message),
+            }
+            if computed_needed {
+                if let Err(status) = self.refresh_outputs(function) {
+                    return status;
+                }
             }
         }
-        if computed_needed {
-            if let Err(status) = self.refresh_outputs(function) {
-                return status;
-            }
-        }
+        // One pass that checks and copies (on a refusal the values are undefined).
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            *slot = convert(self.values[vr as usize]);
+            match (self.access(vr, expected), self.values.get(vr as usize)) {
+                (Some(_), Some(&value)) => *slot = convert(value),
+                _ => return self.refuse_lookup(vr, expected, function),
+            }
         }
         Status::Ok
     }
 
     /// Write values of type `expected`; all are checked before any is written.
-    pub fn set(
+    #[inline]
+    pub fn set<T: Copy>(
         &mut self,
         function: &str,
         expected: VarType,
         vrs: &[u32],
-        new_values: &[f64],
+        new_values: &[T],
+        convert: impl Fn(T) -> f64,
     ) -> Status {
         let before_init = matches!(
             self.state,
             InstanceState::Instantiated | InstanceState::InitializationMode
         );
         for (&vr, &value) in vrs.iter().zip(new_values) {
-            let (_, variable) = match self.lookup(vr, expected, function) {
-                Ok(found) => found,
-                Err(message) => return self.fail(message),
-            };
-            if let Err(message) = Self::check_settable(variable, before_init, value) {
-                return self.fail(format!("{function}: {message}"));
+            let value = convert(value);
+            match self.access(vr, expected) {
+                Some(access) if access.settable(before_init) && value.is_finite() => {}
+                Some(_) => return self.refuse_set(function, vr, before_init, value),
+                None => return self.refuse_lookup(vr, expected, function),
             }
         }
         for (&vr, &value) in vrs.iter().zip(new_values) {
-            self.values[vr as usize] = value;
+            if let Some(slot) = self.values.get_mut(vr as usize) {
+                *slot = convert(value);
+            }
         }
         if !vrs.is_empty() {
             self.outputs_current = false;
         }
         Status::Ok
+    }
+
+    #[cold]
+    fn refuse_set(&mut self, function: &str, vr: u32, before_init: bool, value: f64) -> Status {
+        let message = match self.entry.spec.variable(vr) {
+            Some(variable) => match Self::check_settable(variable, before_init, value) {
+                Err(reason) => reason,
+                Ok(()) => format!("value reference {vr} refused"),
+            },
+            None => format!("unknown value reference {vr}"),
+        };
+        self.fail(format!("{function}: {message}"))
     }
 
     fn check_settable(variable: &Variable, before_init: bool, value: f64) -> Result<(), String> {
@@ -404,6 +454,7 @@ impl Instance {
         }
         if !vrs.is_empty() {
             self.outputs_current = false;
+            self.slopes_active = self.input_slopes.iter().any(|&s| s != 0.0);
         }
         Status::Ok
     }
@@ -438,25 +489,24 @@ impl Instance {
             }
         }
         // Inputs with a derivative move along their ramp; check before committing.
-        let mut advanced = Vec::new();
-        for (i, variable) in self.entry.spec.variables.iter().enumerate() {
-            let slope = self.input_slopes[i];
-            if variable.causality == Causality::Input && slope != 0.0 {
-                let value = self.values[i] + h * slope;
+        if self.slopes_active {
+            for (i, variable) in self.entry.spec.variables.iter().enumerate() {
+                let value = self.values[i] + h * self.input_slopes[i];
                 if !value.is_finite() {
                     return self.fail(format!(
                         "{F}: input \"{}\" would leave the finite range over the step",
                         variable.name
                     ));
                 }
-                advanced.push((i, value));
             }
         }
         if let Err(error) = self.model.do_step(&self.values, &self.input_slopes, h) {
             return self.fail_model(F, error);
         }
-        for (i, value) in advanced {
-            self.values[i] = value;
+        if self.slopes_active {
+            for (value, slope) in self.values.iter_mut().zip(&self.input_slopes) {
+                *value += h * slope;
+            }
         }
         self.time = end;
         self.model
@@ -511,6 +561,7 @@ impl Instance {
         self.model = model;
         self.values.copy_from_slice(&snapshot.values);
         self.input_slopes.copy_from_slice(&snapshot.input_slopes);
+        self.slopes_active = self.input_slopes.iter().any(|&s| s != 0.0);
         self.state = snapshot.state;
         self.time = snapshot.time;
         self.stop_time = snapshot.stop_time;
@@ -630,7 +681,13 @@ mod tests {
     #[test]
     fn fixed_parameter_refused_after_initialization() {
         let mut inst = initialized();
-        let status = inst.set("fmi2SetReal", VarType::Real, &[vr::MS as u32], &[300.0]);
+        let status = inst.set(
+            "fmi2SetReal",
+            VarType::Real,
+            &[vr::MS as u32],
+            &[300.0],
+            |v| v,
+        );
         assert_eq!(status, Status::Error);
         assert_eq!(inst.state(), InstanceState::Error);
     }
@@ -640,7 +697,13 @@ mod tests {
         let mut inst = instance();
         inst.enter_initialization_mode();
         assert_eq!(
-            inst.set("fmi2SetReal", VarType::Real, &[vr::KT as u32], &[0.0]),
+            inst.set(
+                "fmi2SetReal",
+                VarType::Real,
+                &[vr::KT as u32],
+                &[0.0],
+                |v| v
+            ),
             Status::Ok
         );
         assert_eq!(inst.exit_initialization_mode(), Status::Error);
@@ -666,6 +729,7 @@ mod tests {
             VarType::Real,
             &[vr::ZR as u32, vr::FIRST_OUTPUT as u32],
             &[0.1, 1.0],
+            |v| v,
         );
         assert_eq!(status, Status::Error);
         let mut out = [1.0];

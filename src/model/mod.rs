@@ -5,7 +5,8 @@ pub mod quarter_car;
 pub mod variable;
 
 pub use variable::{
-    Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType, Variability, Variable,
+    access_table, Access, Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType,
+    Variability, Variable,
 };
 
 use std::fmt;

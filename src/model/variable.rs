@@ -181,17 +181,95 @@ impl Variable {
 
     /// Whether FMI allows setting this variable before initialization (states
     /// "instantiated" and "initialization mode").
-    pub fn settable_before_init(&self) -> bool {
-        self.variability != Variability::Constant
-            && (self.causality == Causality::Input || self.initial == Some(Initial::Exact))
-            && self.causality != Causality::CalculatedParameter
+    pub const fn settable_before_init(&self) -> bool {
+        !matches!(self.variability, Variability::Constant)
+            && (matches!(self.causality, Causality::Input)
+                || matches!(self.initial, Some(Initial::Exact)))
+            && !matches!(self.causality, Causality::CalculatedParameter)
     }
 
     /// Whether FMI allows setting this variable after initialization ("step complete").
-    pub fn settable_after_init(&self) -> bool {
-        self.causality == Causality::Input
-            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    pub const fn settable_after_init(&self) -> bool {
+        matches!(self.causality, Causality::Input)
+            || (matches!(self.causality, Causality::Parameter)
+                && matches!(self.variability, Variability::Tunable))
     }
+
+    /// Whether the model computes this variable (outputs, calculated parameters).
+    pub const fn computed(&self) -> bool {
+        matches!(
+            self.causality,
+            Causality::Output | Causality::CalculatedParameter | Causality::Local
+        )
+    }
+}
+
+/// What the get/set dispatch checks of a variable, packed in one byte so that the hot
+/// path reads a byte per value reference instead of the whole row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Access(u8);
+
+impl Access {
+    const REAL: u8 = 1;
+    const INTEGER: u8 = 2;
+    const BOOLEAN: u8 = 4;
+    const SET_BEFORE_INIT: u8 = 8;
+    const SET_AFTER_INIT: u8 = 16;
+    const COMPUTED: u8 = 32;
+
+    pub const fn of(v: &Variable) -> Access {
+        let mut bits = match v.var_type {
+            VarType::Real => Self::REAL,
+            VarType::Integer => Self::INTEGER,
+            VarType::Boolean => Self::BOOLEAN,
+        };
+        if v.settable_before_init() {
+            bits |= Self::SET_BEFORE_INIT;
+        }
+        if v.settable_after_init() {
+            bits |= Self::SET_AFTER_INIT;
+        }
+        if v.computed() {
+            bits |= Self::COMPUTED;
+        }
+        Access(bits)
+    }
+
+    #[inline]
+    pub fn is(self, var_type: VarType) -> bool {
+        let bit = match var_type {
+            VarType::Real => Self::REAL,
+            VarType::Integer => Self::INTEGER,
+            VarType::Boolean => Self::BOOLEAN,
+        };
+        self.0 & bit != 0
+    }
+
+    #[inline]
+    pub fn settable(self, before_init: bool) -> bool {
+        let bit = if before_init {
+            Self::SET_BEFORE_INIT
+        } else {
+            Self::SET_AFTER_INIT
+        };
+        self.0 & bit != 0
+    }
+
+    #[inline]
+    pub fn computed(self) -> bool {
+        self.0 & Self::COMPUTED != 0
+    }
+}
+
+/// The access bytes of a whole table, at compile time.
+pub const fn access_table<const N: usize>(variables: &[Variable; N]) -> [Access; N] {
+    let mut out = [Access(0); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = Access::of(&variables[i]);
+        i += 1;
+    }
+    out
 }
 
 /// A unit in UnitDefinitions, as exponents of SI base units.
@@ -219,6 +297,8 @@ pub struct ModelSpec {
     pub model_identifier: &'static str,
     pub description: &'static str,
     pub variables: &'static [Variable],
+    /// One [`Access`] per variable, from [`access_table`].
+    pub access: &'static [Access],
     pub units: &'static [UnitDef],
     pub default_experiment: DefaultExperiment,
     /// HTML fragment for documentation/index.html: equations and sources.

@@ -10,7 +10,9 @@
 //! The step matrices are cached per step size, so a fixed-step run costs a few small
 //! matrix-vector products per step.
 
-use nalgebra::{DMatrix, SMatrix, SVector};
+pub mod expm;
+
+use nalgebra::{SMatrix, SVector};
 use std::fmt;
 
 /// Why a step could not be taken.
@@ -48,58 +50,34 @@ pub struct StepMatrices<const N: usize, const M: usize> {
 }
 
 impl<const N: usize, const M: usize> StepMatrices<N, M> {
-    /// The exact step matrices of x' = A x + B u for step size `h`.
-    pub fn new(
+    /// The exact step matrices of x' = A x + B u for step size `h`; `K` is the size of
+    /// the augmented matrix, N + 2 M (checked when compiled).
+    pub fn new<const K: usize>(
         a: &SMatrix<f64, N, N>,
         b: &SMatrix<f64, N, M>,
         h: f64,
     ) -> Result<Self, SolverError> {
+        const { assert!(K == N + 2 * M, "K must be N + 2 M") };
         if !(h.is_finite() && h > 0.0) {
             return Err(SolverError::InvalidStepSize(h));
         }
-        if a.iter().any(|v: &f64| !v.is_finite()) || b.iter().any(|v: &f64| !v.is_finite()) {
-            return Err(SolverError::NonFinite);
-        }
-        let size = N + 2 * M;
-        let mut augmented = DMatrix::<f64>::zeros(size, size);
-        for i in 0..N {
-            for j in 0..N {
-                augmented[(i, j)] = a[(i, j)] * h;
-            }
-            for j in 0..M {
-                augmented[(i, N + j)] = b[(i, j)] * h;
-            }
-        }
+        let mut augmented = SMatrix::<f64, K, K>::zeros();
+        augmented.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
+        augmented.fixed_view_mut::<N, M>(0, N).copy_from(&(b * h));
         for j in 0..M {
             augmented[(N + j, N + M + j)] = h;
         }
-        let exponential = augmented.exp();
-        let mut step: Self = StepMatrices {
+        let exponential = expm::expm(&augmented).ok_or(SolverError::NonFinite)?;
+        Ok(StepMatrices {
             step_size: h,
-            phi: SMatrix::zeros(),
-            g0: SMatrix::zeros(),
-            g1: SMatrix::zeros(),
-        };
-        for i in 0..N {
-            for j in 0..N {
-                step.phi[(i, j)] = exponential[(i, j)];
-            }
-            for j in 0..M {
-                step.g0[(i, j)] = exponential[(i, N + j)];
-                step.g1[(i, j)] = exponential[(i, N + M + j)];
-            }
-        }
-        let finite = step.phi.iter().all(|v: &f64| v.is_finite())
-            && step.g0.iter().all(|v: &f64| v.is_finite())
-            && step.g1.iter().all(|v: &f64| v.is_finite());
-        if finite {
-            Ok(step)
-        } else {
-            Err(SolverError::NonFinite)
-        }
+            phi: exponential.fixed_view::<N, N>(0, 0).into_owned(),
+            g0: exponential.fixed_view::<N, M>(0, N).into_owned(),
+            g1: exponential.fixed_view::<N, M>(0, N + M).into_owned(),
+        })
     }
 
     /// x(t + h) for the state x(t), input start value u0 and input slope u1.
+    #[inline]
     pub fn apply(
         &self,
         x: &SVector<f64, N>,
@@ -110,61 +88,92 @@ impl<const N: usize, const M: usize> StepMatrices<N, M> {
     }
 }
 
-/// How many step sizes the cache remembers; masters alternate between a few at most
-/// (a regular step and a shorter last step, say).
-const CACHE_SLOTS: usize = 4;
+/// How many step sizes the cache remembers: masters use one step size, or a regular
+/// one and a shorter last one.
+const CACHE_SLOTS: usize = 2;
 
-/// A linear system with its step matrices cached per step size.
+/// Step matrices cached per step size (by its exact bits). The system matrices are
+/// asked for only on a miss, so the cache need not keep them.
 #[derive(Debug, Clone)]
-pub struct ExactStepper<const N: usize, const M: usize> {
-    a: SMatrix<f64, N, N>,
-    b: SMatrix<f64, N, M>,
-    cache: [Option<StepMatrices<N, M>>; CACHE_SLOTS],
+pub struct StepCache<const N: usize, const M: usize, const K: usize> {
+    slots: [Option<StepMatrices<N, M>>; CACHE_SLOTS],
     next_slot: usize,
 }
 
-impl<const N: usize, const M: usize> ExactStepper<N, M> {
-    pub fn new(a: SMatrix<f64, N, N>, b: SMatrix<f64, N, M>) -> Self {
-        ExactStepper {
-            a,
-            b,
-            cache: std::array::from_fn(|_| None),
+impl<const N: usize, const M: usize, const K: usize> Default for StepCache<N, M, K> {
+    fn default() -> Self {
+        StepCache {
+            slots: std::array::from_fn(|_| None),
             next_slot: 0,
         }
     }
+}
 
-    pub fn a(&self) -> &SMatrix<f64, N, N> {
-        &self.a
-    }
-
-    pub fn b(&self) -> &SMatrix<f64, N, M> {
-        &self.b
-    }
-
-    /// The step matrices for `h`, from the cache or freshly computed.
-    pub fn matrices(&mut self, h: f64) -> Result<&StepMatrices<N, M>, SolverError> {
-        let slot = match self.cached_slot(h) {
+impl<const N: usize, const M: usize, const K: usize> StepCache<N, M, K> {
+    /// The step matrices for `h`, from the cache or computed from `system()` = (A, B).
+    #[inline]
+    pub fn matrices(
+        &mut self,
+        h: f64,
+        system: impl FnOnce() -> (SMatrix<f64, N, N>, SMatrix<f64, N, M>),
+    ) -> Result<&StepMatrices<N, M>, SolverError> {
+        let hit = self.slots.iter().position(|entry| {
+            entry
+                .as_ref()
+                .is_some_and(|m| m.step_size.to_bits() == h.to_bits())
+        });
+        let slot = match hit {
             Some(slot) => slot,
             None => {
-                let step = StepMatrices::new(&self.a, &self.b, h)?;
+                let (a, b) = system();
+                let step = StepMatrices::new::<K>(&a, &b, h)?;
                 let slot = self.next_slot;
-                self.cache[slot] = Some(step);
+                self.slots[slot] = Some(step);
                 self.next_slot = (slot + 1) % CACHE_SLOTS;
                 slot
             }
         };
-        self.cache[slot].as_ref().ok_or(SolverError::NonFinite)
-    }
-
-    fn cached_slot(&self, h: f64) -> Option<usize> {
-        self.cache.iter().position(|entry| {
-            entry
-                .as_ref()
-                .is_some_and(|m| m.step_size.to_bits() == h.to_bits())
-        })
+        self.slots[slot].as_ref().ok_or(SolverError::NonFinite)
     }
 
     /// x(t + h) exactly; errors leave nothing changed and report why.
+    #[inline]
+    pub fn step(
+        &mut self,
+        system: impl FnOnce() -> (SMatrix<f64, N, N>, SMatrix<f64, N, M>),
+        x: &SVector<f64, N>,
+        u0: &SVector<f64, M>,
+        u1: &SVector<f64, M>,
+        h: f64,
+    ) -> Result<SVector<f64, N>, SolverError> {
+        let next = self.matrices(h, system)?.apply(x, u0, u1);
+        if next.iter().all(|v| v.is_finite()) {
+            Ok(next)
+        } else {
+            Err(SolverError::NonFinite)
+        }
+    }
+}
+
+/// A linear system that keeps its own A and B beside the step cache: for analyses,
+/// tests and benchmarks, where memory per instance does not matter.
+#[derive(Debug, Clone)]
+pub struct ExactStepper<const N: usize, const M: usize, const K: usize> {
+    a: SMatrix<f64, N, N>,
+    b: SMatrix<f64, N, M>,
+    cache: StepCache<N, M, K>,
+}
+
+impl<const N: usize, const M: usize, const K: usize> ExactStepper<N, M, K> {
+    pub fn new(a: SMatrix<f64, N, N>, b: SMatrix<f64, N, M>) -> Self {
+        ExactStepper {
+            a,
+            b,
+            cache: StepCache::default(),
+        }
+    }
+
+    /// x(t + h) exactly.
     pub fn step(
         &mut self,
         x: &SVector<f64, N>,
@@ -172,12 +181,8 @@ impl<const N: usize, const M: usize> ExactStepper<N, M> {
         u1: &SVector<f64, M>,
         h: f64,
     ) -> Result<SVector<f64, N>, SolverError> {
-        let next = self.matrices(h)?.apply(x, u0, u1);
-        if next.iter().all(|v| v.is_finite()) {
-            Ok(next)
-        } else {
-            Err(SolverError::NonFinite)
-        }
+        let (a, b) = (self.a, self.b);
+        self.cache.step(|| (a, b), x, u0, u1, h)
     }
 }
 
@@ -192,7 +197,7 @@ mod tests {
         // + (h - tau (1 - e^{-h/tau})) u1.
         let tau = 0.3;
         let h = 0.07;
-        let step = StepMatrices::new(&Matrix1::new(-1.0 / tau), &Matrix1::new(1.0 / tau), h)
+        let step = StepMatrices::new::<3>(&Matrix1::new(-1.0 / tau), &Matrix1::new(1.0 / tau), h)
             .expect("valid step");
         let decay = (-h / tau).exp();
         let x = step.apply(&Vector1::new(2.0), &Vector1::new(0.5), &Vector1::new(3.0));
@@ -207,7 +212,7 @@ mod tests {
         let h = 0.2;
         let a = Matrix2::new(0.0, 1.0, -w * w, 0.0);
         let b = Matrix2x1::new(0.0, 1.0);
-        let step = StepMatrices::new(&a, &b, h).expect("valid step");
+        let step = StepMatrices::new::<4>(&a, &b, h).expect("valid step");
         let (s, c) = (w * h).sin_cos();
         assert!((step.phi[(0, 0)] - c).abs() < 1e-14);
         assert!((step.phi[(0, 1)] - s / w).abs() < 1e-14);
@@ -220,7 +225,7 @@ mod tests {
 
     #[test]
     fn cache_reuses_and_replaces_step_sizes() {
-        let mut stepper = ExactStepper::new(Matrix1::new(-1.0), Matrix1::new(1.0));
+        let mut stepper = ExactStepper::<1, 1, 3>::new(Matrix1::new(-1.0), Matrix1::new(1.0));
         let x = Vector1::new(1.0);
         let u = Vector1::new(0.0);
         let first = stepper.step(&x, &u, &u, 0.1).expect("step");
@@ -233,7 +238,7 @@ mod tests {
 
     #[test]
     fn bad_step_sizes_are_refused() {
-        let mut stepper = ExactStepper::new(Matrix1::new(-1.0), Matrix1::new(1.0));
+        let mut stepper = ExactStepper::<1, 1, 3>::new(Matrix1::new(-1.0), Matrix1::new(1.0));
         let v = Vector1::new(0.0);
         for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(matches!(
@@ -241,7 +246,7 @@ mod tests {
                 Err(SolverError::InvalidStepSize(_))
             ));
         }
-        let unstable = ExactStepper::new(Matrix1::new(1e4), Matrix1::new(1.0)).step(
+        let unstable = ExactStepper::<1, 1, 3>::new(Matrix1::new(1e4), Matrix1::new(1.0)).step(
             &Vector1::new(1.0),
             &v,
             &v,

@@ -201,6 +201,34 @@ impl Parameters {
         StateSpace { a, b, c, d, e }
     }
 
+    /// The outputs in the order of [`OUTPUT_NAMES`], written out from the equations of
+    /// motion: y = C x + D u + E u' without the matrices (fewer operations, no storage).
+    #[inline]
+    pub fn outputs(
+        &self,
+        x: &SVector<f64, STATES>,
+        u: &SVector<f64, INPUTS>,
+        u_slope: &SVector<f64, INPUTS>,
+    ) -> [f64; OUTPUTS] {
+        let (zs, vs, zu, w) = (x[0], x[1], x[2], x[3]);
+        let (zr, fa, zr_dot) = (u[0], u[1], u_slope[0]);
+        let vu = w + self.tire_damper_velocity_gain() * zr;
+        let susp_force = self.ks * (zu - zs) + self.bs * (vu - vs);
+        let tire_force = self.kt * (zr - zu) + self.bt * (zr_dot - vu);
+        [
+            zs,
+            zu,
+            vs,
+            vu,
+            (susp_force + fa) / self.ms,
+            (tire_force - susp_force - fa) / self.mu,
+            zs - zu,
+            zu - zr,
+            susp_force,
+            tire_force,
+        ]
+    }
+
     /// The internal state for physical initial conditions (zs, vs, zu, vu) and road zr.
     pub fn state_from_physical(
         &self,
@@ -287,6 +315,27 @@ mod tests {
         assert!((dx[1] - acc_s).abs() < 1e-9);
         assert!((dx[2] - vu).abs() < 1e-12);
         assert!((dx[3] - (acc_u - p.tire_damper_velocity_gain() * zr_dot)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn output_formulas_equal_the_matrices() {
+        let p = Parameters {
+            bt: 250.0,
+            ..Parameters::default()
+        };
+        let ss = p.state_space();
+        let x = SVector::<f64, STATES>::new(0.01, -0.2, 0.003, 0.4);
+        let u = SVector::<f64, INPUTS>::new(0.02, -40.0);
+        let slope = SVector::<f64, INPUTS>::new(0.3, 5.0);
+        let by_matrices = ss.outputs(&x, &u, &slope);
+        for (i, value) in p.outputs(&x, &u, &slope).iter().enumerate() {
+            let scale = by_matrices[i].abs().max(1.0);
+            assert!(
+                (value - by_matrices[i]).abs() <= 1e-12 * scale,
+                "{}",
+                OUTPUT_NAMES[i]
+            );
+        }
     }
 
     #[test]

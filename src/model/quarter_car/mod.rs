@@ -5,9 +5,12 @@
 
 pub mod equations;
 
-use super::{DefaultExperiment, Model, ModelEntry, ModelError, ModelSpec, UnitDef, Variable};
-use crate::solver::ExactStepper;
-use equations::{Parameters, StateSpace, INPUTS, STATES};
+use super::{
+    access_table, Access, DefaultExperiment, Model, ModelEntry, ModelError, ModelSpec, UnitDef,
+    Variable,
+};
+use crate::solver::StepCache;
+use equations::{Parameters, INPUTS, STATES};
 use nalgebra::SVector;
 
 /// Value references (indices into [`VARIABLES`]).
@@ -35,7 +38,11 @@ const ROAD: &[&str] = &["zr"];
 const ROAD_AND_FORCE: &[&str] = &["zr", "Fa"];
 
 /// The variable table. Order is value-reference order.
-pub static VARIABLES: [Variable; 26] = [
+pub static VARIABLES: [Variable; 26] = TABLE;
+
+static ACCESS: [Access; 26] = access_table(&TABLE);
+
+const TABLE: [Variable; 26] = [
     Variable::parameter("Ms", 250.0, "kg", "sprung mass M_s (body corner)"),
     Variable::parameter(
         "Mu",
@@ -193,6 +200,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     description: "2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, \
                   spring Ks, damper Bs, tire Kt) with exact steps",
     variables: &VARIABLES,
+    access: &ACCESS,
     units: &UNITS,
     default_experiment: DefaultExperiment {
         start_time: 0.0,
@@ -219,14 +227,40 @@ pub struct QuarterCar {
     prepared: Option<Prepared>,
 }
 
+/// Augmented-matrix size for the exact step: 4 states + 2 x 2 inputs.
+const AUGMENTED: usize = STATES + 2 * INPUTS;
+
+/// What stepping needs, kept small: parameters, state, modal figures and the step
+/// cache; A and B are rebuilt from the parameters only when a new step size appears.
 #[derive(Debug, Clone)]
 struct Prepared {
-    state_space: StateSpace,
-    stepper: ExactStepper<STATES, INPUTS>,
+    params: Parameters,
     /// x = (zs, vs, zu, vu - (Bt/Mu) zr).
     state: SVector<f64, STATES>,
     /// The calculated parameters, in value-reference order.
     modal: [f64; 4],
+    cache: StepCache<STATES, INPUTS, AUGMENTED>,
+}
+
+impl Prepared {
+    /// Modes and an empty cache for the (validated) parameters in `values`.
+    fn new(values: &[f64], state: SVector<f64, STATES>) -> Result<Self, ModelError> {
+        let params = parameters(values);
+        params.validate()?;
+        let modes = crate::analysis::quarter_car::modes(&params.state_space())
+            .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
+        Ok(Prepared {
+            params,
+            state,
+            modal: [
+                modes[0].natural_frequency_hz,
+                modes[1].natural_frequency_hz,
+                modes[0].damping_ratio,
+                modes[1].damping_ratio,
+            ],
+            cache: StepCache::default(),
+        })
+    }
 }
 
 /// The parameters in a value array.
@@ -241,32 +275,9 @@ pub fn parameters(values: &[f64]) -> Parameters {
     }
 }
 
+#[inline]
 fn inputs(values: &[f64]) -> SVector<f64, INPUTS> {
     SVector::<f64, INPUTS>::new(values[vr::ZR], values[vr::FA])
-}
-
-impl Prepared {
-    /// Matrices, modes and stepper for the (validated) parameters in `values`.
-    fn new(values: &[f64], state: SVector<f64, STATES>) -> Result<Self, ModelError> {
-        let params = parameters(values);
-        params.validate()?;
-        let state_space = params.state_space();
-        let modes = crate::analysis::quarter_car::modes(&state_space)
-            .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
-        let modal = [
-            modes[0].natural_frequency_hz,
-            modes[1].natural_frequency_hz,
-            modes[0].damping_ratio,
-            modes[1].damping_ratio,
-        ];
-        let stepper = ExactStepper::new(state_space.a, state_space.b);
-        Ok(Prepared {
-            state_space,
-            stepper,
-            state,
-            modal,
-        })
-    }
 }
 
 /// Marks a saved state that was taken after initialization.
@@ -289,7 +300,10 @@ impl Model for QuarterCar {
             values[vr::VU0],
             values[vr::ZR],
         );
-        self.prepared = Some(Prepared::new(values, state)?);
+        let prepared = Prepared::new(values, state)?;
+        values[vr::FIRST_CALCULATED..vr::FIRST_CALCULATED + prepared.modal.len()]
+            .copy_from_slice(&prepared.modal);
+        self.prepared = Some(prepared);
         Ok(())
     }
 
@@ -298,11 +312,21 @@ impl Model for QuarterCar {
             .prepared
             .as_mut()
             .ok_or_else(|| ModelError::new("the model is not initialized"))?;
-        let next = prepared
-            .stepper
-            .step(&prepared.state, &inputs(values), &inputs(input_slopes), h)
+        let params = prepared.params;
+        let system = || {
+            let ss = params.state_space();
+            (ss.a, ss.b)
+        };
+        prepared.state = prepared
+            .cache
+            .step(
+                system,
+                &prepared.state,
+                &inputs(values),
+                &inputs(input_slopes),
+                h,
+            )
             .map_err(|e| ModelError::new(e.to_string()))?;
-        prepared.state = next;
         Ok(())
     }
 
@@ -310,13 +334,10 @@ impl Model for QuarterCar {
         let Some(prepared) = &self.prepared else {
             return;
         };
-        let y =
-            prepared
-                .state_space
-                .outputs(&prepared.state, &inputs(values), &inputs(input_slopes));
-        values[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y.len()].copy_from_slice(y.as_slice());
-        values[vr::FIRST_CALCULATED..vr::FIRST_CALCULATED + prepared.modal.len()]
-            .copy_from_slice(&prepared.modal);
+        let y = prepared
+            .params
+            .outputs(&prepared.state, &inputs(values), &inputs(input_slopes));
+        values[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y.len()].copy_from_slice(&y);
     }
 
     fn output_derivatives(
@@ -329,11 +350,16 @@ impl Model for QuarterCar {
             .prepared
             .as_ref()
             .ok_or_else(|| ModelError::new("the model is not initialized"))?;
-        // y' = C x' + D u' with x' = A x + B u; u'' = 0 under first-order hold.
-        let ss = &prepared.state_space;
+        // y is linear in (x, u, u'): y' is the same map at (x', u', u'' = 0), with
+        // x' = A x + B u.
+        let ss = prepared.params.state_space();
         let x_dot = ss.a * prepared.state + ss.b * inputs(values);
-        let y_dot = ss.c * x_dot + ss.d * inputs(input_slopes);
-        out[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y_dot.len()].copy_from_slice(y_dot.as_slice());
+        let y_dot = prepared.params.outputs(
+            &x_dot,
+            &inputs(input_slopes),
+            &SVector::<f64, INPUTS>::zeros(),
+        );
+        out[vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + y_dot.len()].copy_from_slice(&y_dot);
         Ok(())
     }
 
