@@ -261,16 +261,6 @@ fn main() {
     let c = fmu.ready();
     let mut out = [0.0; 10];
     let mut t = 0.0;
-    let cycle = report(
-        "cycle: SetReal(zr, Fa) + DoStep + GetReal(10 outputs)",
-        measure(200_000, |n| {
-            for k in 0..n {
-                fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
-                t += h;
-            }
-            black_box(&out);
-        }),
-    );
     if std::env::var_os("BENCH_PROFILE_CYCLE").is_some() {
         // For a profiler: nothing but the fixed-step cycle, for a few seconds.
         let count: u64 = std::env::var("BENCH_PROFILE_CYCLE")
@@ -294,6 +284,16 @@ fn main() {
         }
         return;
     }
+    let cycle = report(
+        "cycle: SetReal(zr, Fa) + DoStep + GetReal(10 outputs)",
+        measure(200_000, |n| {
+            for k in 0..n {
+                fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
+                t += h;
+            }
+            black_box(&out);
+        }),
+    );
     // First-order hold.
     let slope_vr: [c_uint; 1] = [10];
     let order = [1 as c_int];
@@ -312,7 +312,10 @@ fn main() {
             black_box(&out);
         }),
     );
-    // A new step size every step: the matrix-exponential path.
+    // A new step size every step: the matrix-exponential path, inputs held again.
+    let zero = [0.0];
+    // SAFETY: live instance, arrays of length 1.
+    unsafe { (fmu.input_derivatives)(c, slope_vr.as_ptr(), 1, order.as_ptr(), zero.as_ptr()) };
     let mut k_total = 0u64;
     let variable = report(
         "cycle with a new step size every step (exp path)",
@@ -381,7 +384,7 @@ fn main() {
     println!();
     let p = Parameters::default();
     let ss = p.state_space();
-    let steps = suspension_fmu::solver::StepMatrices::new::<8>(&ss.a, &ss.b, h).expect("step");
+    let steps = suspension_fmu::solver::StepMatrices::held::<6>(&ss.a, &ss.b, h).expect("step");
     let mut floor_state = FloorState {
         phi: std::array::from_fn(|i| std::array::from_fn(|j| steps.phi[(i, j)])),
         g0: std::array::from_fn(|i| std::array::from_fn(|j| steps.g0[(i, j)])),
@@ -405,7 +408,7 @@ fn main() {
     // RK4 at the accuracy of the exact step on the road-step scenario.
     let n_steps = (5.0 / h) as usize;
     let mut exact = Vec::with_capacity(n_steps);
-    let mut stepper = suspension_fmu::solver::ExactStepper::<4, 2, 8>::new(ss.a, ss.b);
+    let mut stepper = suspension_fmu::solver::ExactStepper::<4, 2, 6, 8>::new(ss.a, ss.b);
     let mut x = nalgebra::SVector::<f64, 4>::zeros();
     for k in 0..n_steps {
         let u = nalgebra::SVector::<f64, 2>::new(road(k, h), 0.0);

@@ -227,8 +227,10 @@ pub struct QuarterCar {
     prepared: Option<Prepared>,
 }
 
-/// Augmented-matrix size for the exact step: 4 states + 2 x 2 inputs.
-const AUGMENTED: usize = STATES + 2 * INPUTS;
+/// Augmented-matrix sizes for the exact step: held inputs (4 states + 2 inputs) and
+/// inputs with slopes (4 states + 2 x 2 inputs).
+const HELD: usize = STATES + INPUTS;
+const RAMPED: usize = STATES + 2 * INPUTS;
 
 /// What stepping needs, kept small: parameters, state, modal figures and the step
 /// cache; A and B are rebuilt from the parameters only when a new step size appears.
@@ -239,7 +241,7 @@ struct Prepared {
     state: SVector<f64, STATES>,
     /// The calculated parameters, in value-reference order.
     modal: [f64; 4],
-    cache: StepCache<STATES, INPUTS, AUGMENTED>,
+    cache: StepCache<STATES, INPUTS, HELD, RAMPED>,
 }
 
 impl Prepared {
