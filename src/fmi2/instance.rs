@@ -224,7 +224,7 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(error) = self.model.initialize(&mut self.values) {
+        if let Err(error) = self.model.initialize(&mut self.values, self.time) {
             return self.fail_model("fmi2ExitInitializationMode", error);
         }
         self.model
@@ -292,7 +292,7 @@ impl Instance {
             return Ok(());
         }
         if self.state == InstanceState::InitializationMode {
-            if let Err(error) = self.model.initialize(&mut self.values) {
+            if let Err(error) = self.model.initialize(&mut self.values, self.time) {
                 return Err(self.fail_model(function, error));
             }
         }
@@ -500,7 +500,7 @@ impl Instance {
                 }
             }
         }
-        if let Err(error) = self.model.do_step(&self.values, &self.input_slopes, h) {
+        if let Err(error) = self.model.do_step(&self.values, &self.input_slopes, tc, h) {
             return self.fail_model(F, error);
         }
         if self.slopes_active {

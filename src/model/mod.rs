@@ -2,6 +2,7 @@
 //! registry the FMI layer picks a model from. Plain safe Rust, no C types.
 
 pub mod quarter_car;
+pub mod road;
 pub mod variable;
 
 pub use variable::{
@@ -51,14 +52,21 @@ impl std::error::Error for ModelError {}
 /// reference; `input_slopes` holds the first time derivative set for each input
 /// (zero elsewhere). The FMI layer owns both; the model owns its internal state.
 pub trait Model: Send {
-    /// Check the parameters and take the initial state from them; called at
-    /// fmi2ExitInitializationMode. On error nothing is changed.
-    fn initialize(&mut self, values: &mut [f64]) -> Result<(), ModelError>;
+    /// Check the parameters and take the initial state from them at `time`; called at
+    /// fmi2ExitInitializationMode (and for outputs read during initialization). On
+    /// error nothing is changed.
+    fn initialize(&mut self, values: &mut [f64], time: f64) -> Result<(), ModelError>;
 
     /// Advance the internal state over `[t, t + h]`, the inputs starting at their
     /// current values and changing at `input_slopes` (zero-order hold when all
     /// slopes are zero). On error the state is unchanged.
-    fn do_step(&mut self, values: &[f64], input_slopes: &[f64], h: f64) -> Result<(), ModelError>;
+    fn do_step(
+        &mut self,
+        values: &[f64],
+        input_slopes: &[f64],
+        t: f64,
+        h: f64,
+    ) -> Result<(), ModelError>;
 
     /// Write the outputs (and calculated parameters) for the current state and inputs.
     fn update_outputs(&self, values: &mut [f64], input_slopes: &[f64]);
@@ -88,7 +96,7 @@ pub struct ModelEntry {
 }
 
 /// Every model this library serves; a new model is one line here.
-pub static MODELS: &[&ModelEntry] = &[&quarter_car::ENTRY];
+pub static MODELS: &[&ModelEntry] = &[&quarter_car::ENTRY, &road::ENTRY];
 
 /// The model with this model identifier.
 pub fn find(model_identifier: &str) -> Option<&'static ModelEntry> {

@@ -120,6 +120,44 @@ impl Variable {
         }
     }
 
+    /// A fixed integer parameter with an exact start value (documented codes).
+    pub const fn integer_parameter(
+        name: &'static str,
+        start: i32,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Some(start as f64),
+            unit: None,
+            description,
+            depends_on_inputs: &[],
+        }
+    }
+
+    /// A fixed real parameter without a unit (a ratio, a percentage).
+    pub const fn plain_parameter(
+        name: &'static str,
+        start: f64,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Some(start),
+            unit: None,
+            description,
+            depends_on_inputs: &[],
+        }
+    }
+
     /// A continuous real input with a start value.
     pub const fn input(
         name: &'static str,

@@ -286,7 +286,7 @@ fn inputs(values: &[f64]) -> SVector<f64, INPUTS> {
 const SAVED_PREPARED: f64 = 1.0;
 
 impl Model for QuarterCar {
-    fn initialize(&mut self, values: &mut [f64]) -> Result<(), ModelError> {
+    fn initialize(&mut self, values: &mut [f64], _time: f64) -> Result<(), ModelError> {
         parameters(values).validate()?;
         let initial = [vr::ZS0, vr::VS0, vr::ZU0, vr::VU0];
         if let Some(&bad) = initial.iter().find(|&&i| !values[i].is_finite()) {
@@ -309,7 +309,13 @@ impl Model for QuarterCar {
         Ok(())
     }
 
-    fn do_step(&mut self, values: &[f64], input_slopes: &[f64], h: f64) -> Result<(), ModelError> {
+    fn do_step(
+        &mut self,
+        values: &[f64],
+        input_slopes: &[f64],
+        _t: f64,
+        h: f64,
+    ) -> Result<(), ModelError> {
         let prepared = self
             .prepared
             .as_mut()
@@ -436,9 +442,9 @@ mod tests {
         let mut values = SPEC.start_values();
         let slopes = vec![0.0; values.len()];
         model
-            .initialize(&mut values)
+            .initialize(&mut values, 0.0)
             .expect("defaults are physical");
-        model.do_step(&values, &slopes, 0.5).expect("step");
+        model.do_step(&values, &slopes, 0.0, 0.5).expect("step");
         model.update_outputs(&mut values, &slopes);
         assert!(values[vr::FIRST_OUTPUT..vr::FIRST_CALCULATED]
             .iter()
@@ -447,7 +453,7 @@ mod tests {
         // A 0.05 m road step: after 20 s both masses sit 0.05 m up, all forces zero.
         values[vr::ZR] = 0.05;
         for _ in 0..200 {
-            model.do_step(&values, &slopes, 0.1).expect("step");
+            model.do_step(&values, &slopes, 0.0, 0.1).expect("step");
         }
         model.update_outputs(&mut values, &slopes);
         let zs = values[vr::FIRST_OUTPUT];
