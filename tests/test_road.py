@@ -183,3 +183,22 @@ def test_cosim_refuses_bad_arguments(tmp_path):
     assert run.returncode != 0 and "unknown parameter" in run.stderr
     run = subprocess.run([str(COSIM), "--importer", "libcosim", "--derivatives"], capture_output=True, text=True)
     assert run.returncode != 0 and "--derivatives needs --importer fmpy" in run.stderr
+
+
+def test_seed2_experiments_write_every_run_and_figure(tmp_path):
+    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    csvs = sorted(tmp_path.glob("*.csv"))
+    pngs = sorted(tmp_path.glob("*.png"))
+    assert len(csvs) == 12 and len(pngs) == 4
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
+    # Experiment D: 25 % pulses every 2 s; the road command is high for 0.5 s each.
+    d = np.genfromtxt(tmp_path / "experiment_D_Ms_4.79.csv", delimiter=",", names=True)
+    rising = np.diff(d["zr"]) > 0
+    assert abs(np.mean(rising) - 0.25) < 0.01
+    assert 0.009 < d["zr"].max() < 0.0101
+    # Heavier bodies undershoot more in experiment A (the trend the README reports).
+    lows = [np.genfromtxt(tmp_path / f"experiment_A_Ms_{m:.2f}.csv", delimiter=",", names=True)["zs"].min()
+            for m in (4.29, 4.59, 4.79)]
+    assert lows[0] > lows[1] > lows[2]

@@ -1,0 +1,76 @@
+"""Seed 2's Table 1 through the FMUs: experiments A-D (pulse width 50, 75, 50, 25 %;
+period 1, 1, 2, 2 s; 4 s each) for body masses Ms = 4.29, 4.59, 4.79 kg with
+Mu = 1.48 kg. Writes one CSV per run and one PNG per experiment (body displacement as
+in seed 2's Fig. 4, tire displacement as in its Fig. 5), and prints peak and
+undershoot per run.
+
+The paper gives no spring or damper constants, only that kt is stiffer than ks; the
+laboratory-scale set and the road below are assumptions (see the README)."""
+
+import argparse
+import csv
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import cosim  # noqa: E402
+
+EXPERIMENTS = {"A": (50.0, 1.0), "B": (75.0, 1.0), "C": (50.0, 2.0), "D": (25.0, 2.0)}
+BODY_MASSES = [4.29, 4.59, 4.79]
+RIG = {"Mu": 1.48, "Ks": 800.0, "Bs": 12.0, "Kt": 4000.0, "Bt": 0.0}
+ROAD = {"profile": 1, "pulse_amplitude": 0.01, "pulse_start": 0.0, "pulse_time_constant": 0.15}
+STOP, STEP = 4.0, 1e-3
+COLOURS = {4.29: "black", 4.59: "goldenrod", 4.79: "deeppink"}  # as seed 2's figures
+
+
+def run(experiment, ms):
+    width, period = EXPERIMENTS[experiment]
+    road = dict(ROAD, pulse_width=width, pulse_period=period)
+    rows = cosim.run_fmpy(road, dict(RIG, Ms=ms), STOP, STEP, derivatives=True)
+    return {name: rows[:, i] for i, name in enumerate(["time", "zr"] + cosim.CAR_OUTPUTS)}
+
+
+def main():
+    parser = argparse.ArgumentParser(prog="seed2-experiments", description=__doc__)
+    parser.add_argument("--out", default=str(cosim.ROOT / "target" / "seed2"), help="folder for CSVs and PNGs")
+    args = parser.parse_args()
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    print(f"{'run':>10} {'body peak [mm]':>15} {'body undershoot [mm]':>21} {'tire peak [mm]':>15}")
+    for experiment, (width, period) in EXPERIMENTS.items():
+        fig, (body, tire) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
+        for ms in BODY_MASSES:
+            r = run(experiment, ms)
+            path = out / f"experiment_{experiment}_Ms_{ms:.2f}.csv"
+            with open(path, "w", newline="") as f:
+                writer = csv.writer(f)
+                writer.writerow(list(r))
+                writer.writerows(np.column_stack(list(r.values())).tolist())
+            print(f"{experiment + ' ' + format(ms, '.2f'):>10} {1e3 * r['zs'].max():15.3f} "
+                  f"{1e3 * r['zs'].min():21.3f} {1e3 * r['zu'].max():15.3f}")
+            body.plot(r["time"], 1e3 * r["zs"], color=COLOURS[ms], label=f"Ms = {ms} kg")
+            tire.plot(r["time"], 1e3 * r["zu"], color=COLOURS[ms], label=f"Ms = {ms} kg")
+        for ax in (body, tire):
+            ax.plot(r["time"], 1e3 * r["zr"], color="royalblue", linewidth=1, label="road zr")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8, loc="upper right")
+        body.set_ylabel("body displacement zs [mm]")
+        tire.set_ylabel("tire displacement zu [mm]")
+        tire.set_xlabel("time [s]")
+        body.set_title(f"Seed 2 experiment {experiment}: pulse width {width:.0f} %, period {period:.0f} s")
+        fig.tight_layout()
+        png = out / f"experiment_{experiment}.png"
+        fig.savefig(png, dpi=100)
+        plt.close(fig)
+    print(f"wrote 12 CSVs and 4 PNGs to {out}")
+
+
+if __name__ == "__main__":
+    main()
