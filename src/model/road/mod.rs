@@ -154,91 +154,92 @@ pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
         }
     };
     let code = value(vr::PROFILE) as i32;
-    let checked =
-        match code {
-            PULSE => Profile::Pulse {
-                amplitude: require(vr::PULSE_AMPLITUDE, true, "")?,
-                period: require(
-                    vr::PULSE_PERIOD,
-                    value(vr::PULSE_PERIOD) > 0.0,
-                    "the period must be > 0 s",
-                )?,
-                width: require(
-                    vr::PULSE_WIDTH,
-                    (0.0..=100.0).contains(&value(vr::PULSE_WIDTH)),
-                    "the pulse width must be within 0..100 %",
-                )? / 100.0,
-                start: require(vr::PULSE_START, true, "")?,
-                tau: require(
-                    vr::PULSE_TIME_CONSTANT,
-                    value(vr::PULSE_TIME_CONSTANT) >= 0.0,
-                    "the time constant must be >= 0 s",
-                )?,
-            },
-            BUMP => Profile::Bump {
-                height: require(vr::BUMP_HEIGHT, true, "")?,
-                length: require(
-                    vr::BUMP_LENGTH,
-                    value(vr::BUMP_LENGTH) > 0.0,
-                    "the bump length must be > 0 m",
-                )?,
-                speed: require(
-                    vr::SPEED,
-                    value(vr::SPEED) > 0.0,
-                    "the speed must be > 0 m/s",
-                )?,
-                start: require(vr::BUMP_START, true, "")?,
-            },
-            SINE => Profile::Sine {
-                amplitude: require(vr::SINE_AMPLITUDE, true, "")?,
-                frequency: require(
-                    vr::SINE_FREQUENCY,
-                    value(vr::SINE_FREQUENCY) >= 0.0,
-                    "the frequency must be >= 0 Hz",
-                )?,
-            },
-            SWEEP => Profile::Sweep {
-                amplitude: require(vr::SWEEP_AMPLITUDE, true, "")?,
-                f_start: require(
-                    vr::SWEEP_F_START,
-                    value(vr::SWEEP_F_START) >= 0.0,
-                    "the frequency must be >= 0 Hz",
-                )?,
-                f_end: require(
-                    vr::SWEEP_F_END,
-                    value(vr::SWEEP_F_END) >= 0.0,
-                    "the frequency must be >= 0 Hz",
-                )?,
-                duration: require(
-                    vr::SWEEP_DURATION,
-                    value(vr::SWEEP_DURATION) > 0.0,
-                    "the duration must be > 0 s",
-                )?,
-            },
-            ISO_RANDOM => {
-                let class = value(vr::ISO_CLASS) as i32;
-                if !(1..=8).contains(&class) {
-                    return Err(ModelError::for_variable(
-                        "iso_class",
-                        format!("iso_class = {class} is not an ISO 8608 class (1..8 = A..H)"),
-                    ));
-                }
-                let speed = require(
-                    vr::SPEED,
-                    value(vr::SPEED) > 0.0,
-                    "the speed must be > 0 m/s",
-                )?;
-                Profile::Random {
-                    waves: iso_waves(class, speed, value(vr::ISO_SEED) as i64),
-                }
+    let checked = match code {
+        PULSE => Profile::Pulse {
+            amplitude: require(vr::PULSE_AMPLITUDE, true, "")?,
+            period: require(
+                vr::PULSE_PERIOD,
+                value(vr::PULSE_PERIOD) > 0.0,
+                "the period must be > 0 s",
+            )?,
+            width: require(
+                vr::PULSE_WIDTH,
+                (0.0..=100.0).contains(&value(vr::PULSE_WIDTH)),
+                "the pulse width must be within 0..100 %",
+            )? / 100.0,
+            start: require(vr::PULSE_START, true, "")?,
+            tau: require(
+                vr::PULSE_TIME_CONSTANT,
+                value(vr::PULSE_TIME_CONSTANT) >= 0.0,
+                "the time constant must be >= 0 s",
+            )?,
+        },
+        BUMP => Profile::Bump {
+            height: require(vr::BUMP_HEIGHT, true, "")?,
+            length: require(
+                vr::BUMP_LENGTH,
+                value(vr::BUMP_LENGTH) > 0.0,
+                "the bump length must be > 0 m",
+            )?,
+            speed: require(
+                vr::SPEED,
+                value(vr::SPEED) > 0.0,
+                "the speed must be > 0 m/s",
+            )?,
+            start: require(vr::BUMP_START, true, "")?,
+        },
+        SINE => Profile::Sine {
+            amplitude: require(vr::SINE_AMPLITUDE, true, "")?,
+            frequency: require(
+                vr::SINE_FREQUENCY,
+                value(vr::SINE_FREQUENCY) >= 0.0,
+                "the frequency must be >= 0 Hz",
+            )?,
+        },
+        SWEEP => Profile::Sweep {
+            amplitude: require(vr::SWEEP_AMPLITUDE, true, "")?,
+            f_start: require(
+                vr::SWEEP_F_START,
+                value(vr::SWEEP_F_START) >= 0.0,
+                "the frequency must be >= 0 Hz",
+            )?,
+            f_end: require(
+                vr::SWEEP_F_END,
+                value(vr::SWEEP_F_END) >= 0.0,
+                "the frequency must be >= 0 Hz",
+            )?,
+            duration: require(
+                vr::SWEEP_DURATION,
+                value(vr::SWEEP_DURATION) > 0.0,
+                "the duration must be > 0 s",
+            )?,
+        },
+        ISO_RANDOM => {
+            let class = value(vr::ISO_CLASS) as i32;
+            if !(1..=8).contains(&class) {
+                return Err(ModelError::for_variable(
+                    "iso_class",
+                    format!("iso_class = {class} is not an ISO 8608 class (1..8 = A..H)"),
+                ));
             }
-            other => return Err(ModelError::for_variable(
+            let speed = require(
+                vr::SPEED,
+                value(vr::SPEED) > 0.0,
+                "the speed must be > 0 m/s",
+            )?;
+            Profile::Random {
+                waves: iso_waves(class, speed, value(vr::ISO_SEED) as i64),
+            }
+        }
+        other => {
+            return Err(ModelError::for_variable(
                 "profile",
                 format!(
                     "profile = {other} is not one of 1 pulse, 2 bump, 3 sine, 4 sweep, 5 ISO 8608"
                 ),
-            )),
-        };
+            ))
+        }
+    };
     Ok(checked)
 }
 
