@@ -344,10 +344,14 @@ impl Instance {
                 }
             }
         }
-        // One pass that checks and copies (on a refusal the values are undefined).
+        // One pass that checks and copies (on a refusal the values are undefined). The
+        // tables are taken into locals so that the writes to `out` cannot make the
+        // compiler reload them for every value.
+        let access: &[Access] = self.entry.spec.access;
+        let values: &[f64] = &self.values;
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            match (self.access(vr, expected), self.values.get(vr as usize)) {
-                (Some(_), Some(&value)) => *slot = convert(value),
+            match (access.get(vr as usize), values.get(vr as usize)) {
+                (Some(a), Some(&value)) if a.is(expected) => *slot = convert(value),
                 _ => return self.refuse_lookup(vr, expected, function),
             }
         }
@@ -368,16 +372,20 @@ impl Instance {
             self.state,
             InstanceState::Instantiated | InstanceState::InitializationMode
         );
+        let access: &[Access] = self.entry.spec.access;
         for (&vr, &value) in vrs.iter().zip(new_values) {
             let value = convert(value);
-            match self.access(vr, expected) {
-                Some(access) if access.settable(before_init) && value.is_finite() => {}
-                Some(_) => return self.refuse_set(function, vr, before_init, value),
-                None => return self.refuse_lookup(vr, expected, function),
+            match access.get(vr as usize) {
+                Some(a) if a.is(expected) && a.settable(before_init) && value.is_finite() => {}
+                Some(a) if a.is(expected) => {
+                    return self.refuse_set(function, vr, before_init, value)
+                }
+                _ => return self.refuse_lookup(vr, expected, function),
             }
         }
+        let values: &mut [f64] = &mut self.values;
         for (&vr, &value) in vrs.iter().zip(new_values) {
-            if let Some(slot) = self.values.get_mut(vr as usize) {
+            if let Some(slot) = values.get_mut(vr as usize) {
                 *slot = convert(value);
             }
         }
