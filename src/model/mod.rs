@@ -3,6 +3,7 @@
 
 pub mod quarter_car;
 pub mod road;
+pub mod units;
 pub mod variable;
 
 pub use variable::{
@@ -93,6 +94,21 @@ pub struct ModelEntry {
     pub create: fn() -> Box<dyn Model>,
     /// The GUID, filled on first use (see `description::cached_guid`).
     pub guid_cache: std::sync::OnceLock<[u8; 38]>,
+}
+
+impl ModelEntry {
+    pub const fn new(spec: &'static ModelSpec, create: fn() -> Box<dyn Model>) -> Self {
+        ModelEntry {
+            spec,
+            create,
+            guid_cache: std::sync::OnceLock::new(),
+        }
+    }
+}
+
+/// The constructor of a model that starts from its `Default`.
+pub fn boxed<T: Model + Default + 'static>() -> Box<dyn Model> {
+    Box::new(T::default())
 }
 
 /// Every model this library serves; a new model is one line here.

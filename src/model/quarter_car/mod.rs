@@ -6,8 +6,8 @@
 pub mod equations;
 
 use super::{
-    access_table, Access, DefaultExperiment, Model, ModelEntry, ModelError, ModelSpec, UnitDef,
-    Variable,
+    access_table, boxed, units, Access, DefaultExperiment, Model, ModelEntry, ModelError,
+    ModelSpec, UnitDef, Variable,
 };
 use crate::solver::StepCache;
 use equations::{Parameters, INPUTS, STATES};
@@ -138,60 +138,15 @@ const TABLE: [Variable; 26] = [
 ];
 
 static UNITS: [UnitDef; 9] = [
-    UnitDef {
-        name: "kg",
-        kg: 1,
-        m: 0,
-        s: 0,
-    },
-    UnitDef {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-    },
-    UnitDef {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-    },
-    UnitDef {
-        name: "m/s2",
-        kg: 0,
-        m: 1,
-        s: -2,
-    },
-    UnitDef {
-        name: "N",
-        kg: 1,
-        m: 1,
-        s: -2,
-    },
-    UnitDef {
-        name: "N/m",
-        kg: 1,
-        m: 0,
-        s: -2,
-    },
-    UnitDef {
-        name: "N.s/m",
-        kg: 1,
-        m: 0,
-        s: -1,
-    },
-    UnitDef {
-        name: "s",
-        kg: 0,
-        m: 0,
-        s: 1,
-    },
-    UnitDef {
-        name: "Hz",
-        kg: 0,
-        m: 0,
-        s: -1,
-    },
+    units::KILOGRAM,
+    units::METRE,
+    units::METRE_PER_SECOND,
+    units::METRE_PER_SECOND_SQUARED,
+    units::NEWTON,
+    units::NEWTON_PER_METRE,
+    units::NEWTON_SECOND_PER_METRE,
+    units::SECOND,
+    units::HERTZ,
 ];
 
 pub static SPEC: ModelSpec = ModelSpec {
@@ -210,15 +165,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     documentation_html: include_str!("documentation.html"),
 };
 
-pub static ENTRY: ModelEntry = ModelEntry {
-    spec: &SPEC,
-    create: create_boxed,
-    guid_cache: std::sync::OnceLock::new(),
-};
-
-fn create_boxed() -> Box<dyn Model> {
-    Box::new(QuarterCar::default())
-}
+pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<QuarterCar>);
 
 /// The plant as the FMI layer drives it.
 #[derive(Debug, Clone, Default)]

@@ -6,8 +6,8 @@
 pub mod profiles;
 
 use super::{
-    access_table, Access, DefaultExperiment, Model, ModelEntry, ModelError, ModelSpec, UnitDef,
-    Variable,
+    access_table, boxed, units, Access, DefaultExperiment, Model, ModelEntry, ModelError,
+    ModelSpec, UnitDef, Variable,
 };
 use profiles::{iso_waves, Profile};
 
@@ -80,30 +80,10 @@ const TABLE: [Variable; 20] = [
 ];
 
 static UNITS: [UnitDef; 4] = [
-    UnitDef {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-    },
-    UnitDef {
-        name: "s",
-        kg: 0,
-        m: 0,
-        s: 1,
-    },
-    UnitDef {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-    },
-    UnitDef {
-        name: "Hz",
-        kg: 0,
-        m: 0,
-        s: -1,
-    },
+    units::METRE,
+    units::SECOND,
+    units::METRE_PER_SECOND,
+    units::HERTZ,
 ];
 
 pub static SPEC: ModelSpec = ModelSpec {
@@ -122,15 +102,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     documentation_html: include_str!("documentation.html"),
 };
 
-pub static ENTRY: ModelEntry = ModelEntry {
-    spec: &SPEC,
-    create: create_boxed,
-    guid_cache: std::sync::OnceLock::new(),
-};
-
-fn create_boxed() -> Box<dyn Model> {
-    Box::new(Road::default())
-}
+pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Road>);
 
 /// The profile with its parameters checked, naming the first bad one.
 pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
