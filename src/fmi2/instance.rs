@@ -165,19 +165,31 @@ impl Instance {
     }
 
     /// The guard at the top of every export: trace the call when asked to, and refuse
-    /// it with a logged reason when the state does not allow it.
+    /// it with a logged reason when the state does not allow it. Inline: it runs on
+    /// every call, and its slow paths are out of line.
+    #[inline(always)]
     pub fn enter(&mut self, function: &str, allowed: StateMask) -> Result<(), Status> {
         if self.filter.enabled(Category::Calls) {
-            self.log(Status::Ok, Category::Calls, function);
+            self.trace(function);
         }
         if allowed.allows(self.state) {
             Ok(())
         } else {
-            Err(self.fail(format!(
-                "{function} may not be called in state \"{}\"",
-                self.state.name()
-            )))
+            Err(self.refuse_state(function))
         }
+    }
+
+    #[cold]
+    fn trace(&self, function: &str) {
+        self.log(Status::Ok, Category::Calls, function);
+    }
+
+    #[cold]
+    fn refuse_state(&mut self, function: &str) -> Status {
+        self.fail(format!(
+            "{function} may not be called in state \"{}\"",
+            self.state.name()
+        ))
     }
 
     // ----- lifecycle -----
@@ -469,6 +481,7 @@ impl Instance {
 
     // ----- stepping -----
 
+    #[inline]
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
         const F: &str = "fmi2DoStep";
         let tc = current_communication_point;

@@ -162,28 +162,39 @@ impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
         });
         let slot = match hit {
             Some(slot) => slot,
-            None => {
-                let (a, b) = system();
-                let step = if ramped {
-                    StepMatrices::ramped::<RAMPED>(&a, &b, h)?
-                } else {
-                    StepMatrices::held::<HELD>(&a, &b, h)?
-                };
-                // Replace the same step size's held-only entry, if there is one.
-                let slot = self
-                    .slots
-                    .iter()
-                    .position(|e| {
-                        e.as_ref()
-                            .is_some_and(|m| m.step_size.to_bits() == h.to_bits())
-                    })
-                    .unwrap_or(self.next_slot);
-                self.slots[slot] = Some(step);
-                self.next_slot = (slot + 1) % CACHE_SLOTS;
-                slot
-            }
+            None => self.fill(h, ramped, system)?,
         };
         self.slots[slot].as_ref().ok_or(SolverError::NonFinite)
+    }
+
+    /// A new step size: compute its matrices into a slot. Out of line, so that the
+    /// hot path keeps a small stack frame (the augmented matrices are large).
+    #[cold]
+    #[inline(never)]
+    fn fill(
+        &mut self,
+        h: f64,
+        ramped: bool,
+        system: impl FnOnce() -> (SMatrix<f64, N, N>, SMatrix<f64, N, M>),
+    ) -> Result<usize, SolverError> {
+        let (a, b) = system();
+        let step = if ramped {
+            StepMatrices::ramped::<RAMPED>(&a, &b, h)?
+        } else {
+            StepMatrices::held::<HELD>(&a, &b, h)?
+        };
+        // Replace the same step size's held-only entry, if there is one.
+        let slot = self
+            .slots
+            .iter()
+            .position(|e| {
+                e.as_ref()
+                    .is_some_and(|m| m.step_size.to_bits() == h.to_bits())
+            })
+            .unwrap_or(self.next_slot);
+        self.slots[slot] = Some(step);
+        self.next_slot = (slot + 1) % CACHE_SLOTS;
+        Ok(slot)
     }
 
     /// x(t + h) exactly; errors leave nothing changed and report why.
