@@ -79,3 +79,14 @@ def test_pack_refuses_a_library_older_than_the_sources(tmp_path):
 def test_pack_refuses_unknown_arguments(tmp_path):
     run = pack("--bogus", "1", cwd=tmp_path)
     assert run.returncode == 2 and "unknown argument" in run.stderr
+
+
+def test_road_archive_layout_and_shared_library():
+    road = ROOT / "target" / "fmu" / "Road.fmu"
+    with zipfile.ZipFile(road) as z:
+        assert set(z.namelist()) == {"modelDescription.xml", "binaries/linux64/Road.so", "documentation/index.html"}
+        # One library serves both FMUs; fmi2Instantiate picks the model by GUID.
+        assert z.read("binaries/linux64/Road.so") == LIBRARY.read_bytes()
+        assert z.read("modelDescription.xml") == (ROOT / "modelDescription" / "Road.xml").read_bytes()
+        page = z.read("documentation/index.html").decode()
+    assert "ISO 8608" in page and "<code>zr_dot</code>" in page
