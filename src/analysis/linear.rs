@@ -72,13 +72,11 @@ pub fn rank(m: &DMatrix<f64>) -> Rank {
     }
 }
 
-/// The frequency that scales the Krylov blocks: the largest eigenvalue magnitude (1
-/// when that is zero), so that A^k B / w^k have comparable sizes and the rank test
-/// does not depend on units.
-pub fn krylov_scale(a: &DMatrix<f64>) -> f64 {
-    let w = eigenvalues(a)
-        .and_then(|v| v.last().map(|l| l.norm()))
-        .unwrap_or(1.0);
+/// The frequency that scales the Krylov blocks: the largest eigenvalue magnitude of A
+/// (1 when that is zero), so that A^k B / w^k have comparable sizes and the rank test
+/// does not depend on units. Takes the eigenvalues the caller already has.
+pub fn krylov_scale(eigenvalues: &[C64]) -> f64 {
+    let w = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
     if w > 0.0 && w.is_finite() {
         w
     } else {
@@ -86,11 +84,11 @@ pub fn krylov_scale(a: &DMatrix<f64>) -> f64 {
     }
 }
 
-/// [B, (A/w) B, ..., (A/w)^(n-1) B] with w = [`krylov_scale`]; same rank as the
+/// [B, (A/w) B, ..., (A/w)^(n-1) B] with w from [`krylov_scale`]; same rank as the
 /// controllability matrix.
-pub fn controllability_matrix(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+pub fn controllability_matrix(a: &DMatrix<f64>, b: &DMatrix<f64>, w: f64) -> DMatrix<f64> {
     let n = a.nrows();
-    let scaled = a / krylov_scale(a);
+    let scaled = a / w;
     let mut blocks = Vec::with_capacity(n);
     let mut block = b.clone();
     for _ in 0..n {
@@ -107,8 +105,8 @@ pub fn controllability_matrix(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64
 }
 
 /// [C; C (A/w); ...; C (A/w)^(n-1)]: the dual of [`controllability_matrix`].
-pub fn observability_matrix(a: &DMatrix<f64>, c: &DMatrix<f64>) -> DMatrix<f64> {
-    controllability_matrix(&a.transpose(), &c.transpose()).transpose()
+pub fn observability_matrix(a: &DMatrix<f64>, c: &DMatrix<f64>, w: f64) -> DMatrix<f64> {
+    controllability_matrix(&a.transpose(), &c.transpose(), w).transpose()
 }
 
 /// Faddeev-LeVerrier: det(sI - A) = sum c_k s^k and adj(sI - A) = sum M_k s^(n-k),
@@ -146,11 +144,6 @@ fn resolvent(a: &DMatrix<f64>) -> Resolvent {
         adjugate,
         adjugate_bound,
     }
-}
-
-/// det(sI - A), highest power first.
-pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {
-    resolvent(a).characteristic
 }
 
 /// A SISO transfer function num(s)/den(s), highest power first, den monic.
@@ -284,10 +277,12 @@ mod tests {
         // Two identical decoupled integrators driven by the same input: rank 1.
         let a = DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -1.0]);
         let b = DMatrix::from_column_slice(2, 1, &[1.0, 1.0]);
-        assert_eq!(rank(&controllability_matrix(&a, &b)).rank, 1);
+        let w = krylov_scale(&eigenvalues(&a).expect("converges"));
+        assert_eq!(rank(&controllability_matrix(&a, &b, w)).rank, 1);
         let b2 = DMatrix::from_column_slice(2, 1, &[1.0, 0.5]);
         let a2 = DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]);
-        assert_eq!(rank(&controllability_matrix(&a2, &b2)).rank, 2);
+        let w2 = krylov_scale(&eigenvalues(&a2).expect("converges"));
+        assert_eq!(rank(&controllability_matrix(&a2, &b2, w2)).rank, 2);
     }
 
     #[test]

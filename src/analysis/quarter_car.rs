@@ -217,17 +217,18 @@ pub fn analyze(parameters: &Parameters) -> Result<Analysis, AnalysisError> {
     } else {
         Stability::Unstable
     };
+    let w = linear::krylov_scale(&eigenvalues);
     let controllability = INPUT_SETS
         .iter()
         .map(|&(name, inputs)| {
-            let ctrb = linear::controllability_matrix(&a, &select_columns(&b, inputs));
+            let ctrb = linear::controllability_matrix(&a, &select_columns(&b, inputs), w);
             (name, linear::rank(&ctrb))
         })
         .collect();
     let observability = OUTPUT_SETS
         .iter()
         .map(|&(name, outputs)| {
-            let obsv = linear::observability_matrix(&a, &select_rows(&c, outputs));
+            let obsv = linear::observability_matrix(&a, &select_rows(&c, outputs), w);
             (name, linear::rank(&obsv))
         })
         .collect();

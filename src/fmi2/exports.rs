@@ -517,10 +517,10 @@ unsafe fn deliver(inst: &mut Instance, slot: *mut Fmi2FmuState, snapshot: Snapsh
     }
 }
 
+const FOREIGN_STATE: &str = "FMUstate was not made by this instance (or was freed)";
+
 fn foreign_state(inst: &mut Instance, function: &str) -> Status {
-    inst.fail(format!(
-        "{function}: FMUstate was not made by this instance (or was freed)"
-    ))
+    inst.fail(format!("{function}: {FOREIGN_STATE}"))
 }
 
 #[no_mangle]
@@ -548,9 +548,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
         with_instance(c, F, StateMask::FMU_STATE, |inst| {
             match inst.owned_state(state.cast()).cloned() {
                 Some(snapshot) => inst.restore(&snapshot),
-                None => inst.refuse(format!(
-                    "{F}: FMUstate was not made by this instance (or was freed)"
-                )),
+                None => inst.refuse(format!("{F}: {FOREIGN_STATE}")),
             }
         })
     }
@@ -645,9 +643,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 return inst.refuse(format!("{F}: FMUstate is NULL"));
             }
             if !(*state).is_null() && inst.owned_state((*state).cast()).is_none() {
-                return inst.refuse(format!(
-                    "{F}: FMUstate was not made by this instance (or was freed)"
-                ));
+                return inst.refuse(format!("{F}: {FOREIGN_STATE}"));
             }
             let Some(serialized) = slice(bytes.cast::<u8>(), size) else {
                 return inst.refuse(format!("{F}: serializedState is NULL while size = {size}"));

@@ -123,14 +123,6 @@ impl Instance {
         self.time
     }
 
-    pub fn name(&self) -> &CStr {
-        &self.name
-    }
-
-    pub fn logger(&self) -> Logger {
-        self.logger
-    }
-
     // ----- logging and the state guard -----
 
     fn log(&self, status: Status, category: Category, message: &str) {

@@ -69,7 +69,8 @@ pub trait Model: Send {
         h: f64,
     ) -> Result<(), ModelError>;
 
-    /// Write the outputs (and calculated parameters) for the current state and inputs.
+    /// Write the outputs for the current state and inputs (calculated parameters are
+    /// written once, by [`Model::initialize`]).
     fn update_outputs(&self, values: &mut [f64], input_slopes: &[f64]);
 
     /// First time derivatives of the outputs, written at the outputs' value references

@@ -100,11 +100,11 @@ pub struct Variable {
 }
 
 impl Variable {
-    /// A fixed parameter with an exact start value.
-    pub const fn parameter(
+    /// A fixed real parameter with an exact start value.
+    const fn real_parameter(
         name: &'static str,
         start: f64,
-        unit: &'static str,
+        unit: Option<&'static str>,
         description: &'static str,
     ) -> Self {
         Variable {
@@ -114,10 +114,20 @@ impl Variable {
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
             start: Some(start),
-            unit: Some(unit),
+            unit,
             description,
             depends_on_inputs: &[],
         }
+    }
+
+    /// A fixed parameter with an exact start value.
+    pub const fn parameter(
+        name: &'static str,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real_parameter(name, start, Some(unit), description)
     }
 
     /// A fixed integer parameter with an exact start value (documented codes).
@@ -145,17 +155,7 @@ impl Variable {
         start: f64,
         description: &'static str,
     ) -> Self {
-        Variable {
-            name,
-            var_type: VarType::Real,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            start: Some(start),
-            unit: None,
-            description,
-            depends_on_inputs: &[],
-        }
+        Self::real_parameter(name, start, None, description)
     }
 
     /// A continuous real input with a start value.
@@ -344,14 +344,6 @@ pub struct ModelSpec {
 }
 
 impl ModelSpec {
-    /// The value reference of the variable with this name.
-    pub fn value_reference(&self, name: &str) -> Option<u32> {
-        self.variables
-            .iter()
-            .position(|v| v.name == name)
-            .and_then(|i| u32::try_from(i).ok())
-    }
-
     /// The variable with this value reference.
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
         self.variables.get(vr as usize)

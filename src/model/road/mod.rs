@@ -107,7 +107,8 @@ pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Road>);
 /// The profile with its parameters checked, naming the first bad one.
 pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
     let value = |i: usize| values[i];
-    let require = |i: usize, ok: bool, rule: &str| -> Result<f64, ModelError> {
+    // The value of parameter i if it is finite and passes `ok`, else its error.
+    let check = |i: usize, ok: fn(f64) -> bool, rule: &str| -> Result<f64, ModelError> {
         let v = values[i];
         let name = VARIABLES[i].name;
         if !v.is_finite() {
@@ -116,7 +117,7 @@ pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
                 format!("{name} = {v} is not finite"),
             ));
         }
-        if ok {
+        if ok(v) {
             Ok(v)
         } else {
             Err(ModelError::for_variable(
@@ -125,66 +126,54 @@ pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
             ))
         }
     };
+    let finite = |i: usize| check(i, |_| true, "");
+    let positive: fn(f64) -> bool = |v| v > 0.0;
+    let non_negative: fn(f64) -> bool = |v| v >= 0.0;
+    let percent: fn(f64) -> bool = |v| (0.0..=100.0).contains(&v);
     let code = value(vr::PROFILE) as i32;
     let checked = match code {
         PULSE => Profile::Pulse {
-            amplitude: require(vr::PULSE_AMPLITUDE, true, "")?,
-            period: require(
-                vr::PULSE_PERIOD,
-                value(vr::PULSE_PERIOD) > 0.0,
-                "the period must be > 0 s",
-            )?,
-            width: require(
+            amplitude: finite(vr::PULSE_AMPLITUDE)?,
+            period: check(vr::PULSE_PERIOD, positive, "the period must be > 0 s")?,
+            width: check(
                 vr::PULSE_WIDTH,
-                (0.0..=100.0).contains(&value(vr::PULSE_WIDTH)),
+                percent,
                 "the pulse width must be within 0..100 %",
             )? / 100.0,
-            start: require(vr::PULSE_START, true, "")?,
-            tau: require(
+            start: finite(vr::PULSE_START)?,
+            tau: check(
                 vr::PULSE_TIME_CONSTANT,
-                value(vr::PULSE_TIME_CONSTANT) >= 0.0,
+                non_negative,
                 "the time constant must be >= 0 s",
             )?,
         },
         BUMP => Profile::Bump {
-            height: require(vr::BUMP_HEIGHT, true, "")?,
-            length: require(
-                vr::BUMP_LENGTH,
-                value(vr::BUMP_LENGTH) > 0.0,
-                "the bump length must be > 0 m",
-            )?,
-            speed: require(
-                vr::SPEED,
-                value(vr::SPEED) > 0.0,
-                "the speed must be > 0 m/s",
-            )?,
-            start: require(vr::BUMP_START, true, "")?,
+            height: finite(vr::BUMP_HEIGHT)?,
+            length: check(vr::BUMP_LENGTH, positive, "the bump length must be > 0 m")?,
+            speed: check(vr::SPEED, positive, "the speed must be > 0 m/s")?,
+            start: finite(vr::BUMP_START)?,
         },
         SINE => Profile::Sine {
-            amplitude: require(vr::SINE_AMPLITUDE, true, "")?,
-            frequency: require(
+            amplitude: finite(vr::SINE_AMPLITUDE)?,
+            frequency: check(
                 vr::SINE_FREQUENCY,
-                value(vr::SINE_FREQUENCY) >= 0.0,
+                non_negative,
                 "the frequency must be >= 0 Hz",
             )?,
         },
         SWEEP => Profile::Sweep {
-            amplitude: require(vr::SWEEP_AMPLITUDE, true, "")?,
-            f_start: require(
+            amplitude: finite(vr::SWEEP_AMPLITUDE)?,
+            f_start: check(
                 vr::SWEEP_F_START,
-                value(vr::SWEEP_F_START) >= 0.0,
+                non_negative,
                 "the frequency must be >= 0 Hz",
             )?,
-            f_end: require(
+            f_end: check(
                 vr::SWEEP_F_END,
-                value(vr::SWEEP_F_END) >= 0.0,
+                non_negative,
                 "the frequency must be >= 0 Hz",
             )?,
-            duration: require(
-                vr::SWEEP_DURATION,
-                value(vr::SWEEP_DURATION) > 0.0,
-                "the duration must be > 0 s",
-            )?,
+            duration: check(vr::SWEEP_DURATION, positive, "the duration must be > 0 s")?,
         },
         ISO_RANDOM => {
             let class = value(vr::ISO_CLASS) as i32;
@@ -194,11 +183,7 @@ pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
                     format!("iso_class = {class} is not an ISO 8608 class (1..8 = A..H)"),
                 ));
             }
-            let speed = require(
-                vr::SPEED,
-                value(vr::SPEED) > 0.0,
-                "the speed must be > 0 m/s",
-            )?;
+            let speed = check(vr::SPEED, positive, "the speed must be > 0 m/s")?;
             Profile::Random {
                 waves: iso_waves(class, speed, value(vr::ISO_SEED) as i64),
             }
