@@ -74,6 +74,46 @@ def test_non_finite_input_is_refused(slave, value):
     assert '"zr"' in errors(slave)[-1] and "not finite" in errors(slave)[-1]
 
 
+def test_refused_set_writes_none_of_its_values(slave):
+    """A SetReal whose last reference is refused must not write the earlier ones:
+    read them back in the error state (fmi2GetReal is allowed there)."""
+    initialized(slave)
+    slave.fmu.doStep(0.0, 0.01)
+    watched = slave.refs(["zr", "Fa", "zs", "tire_defl"])
+    before = slave.fmu.getReal(watched)
+    assert status_of(slave.fmu.setReal, slave.refs(["zr", "Fa", "zs"]), [0.1, 50.0, 1.0]) == ERROR
+    assert status_of(slave.fmu.doStep, 0.01, 0.01) == ERROR  # now in the error state
+    assert slave.fmu.getReal(watched) == before
+
+
+@pytest.mark.parametrize("name,value,expected", [
+    ("zr", 0.03, lambda y: {"tire_defl": y["zu"] - 0.03, "tire_force": -160000.0 * (y["zu"] - 0.03)}),
+    ("Fa", 250.0, lambda y: {"acc_s": (y["susp_force"] + 250.0) / 250.0,
+                             "acc_u": (y["tire_force"] - y["susp_force"] - 250.0) / 35.0}),
+])
+def test_outputs_follow_a_set_input_without_a_step(slave, name, value, expected):
+    """Direct-feedthrough outputs read right after fmi2SetReal reflect the new input."""
+    initialized(slave)
+    slave.fmu.setReal(slave.refs(["zr"]), [0.01])
+    for k in range(5):
+        slave.fmu.doStep(k * 0.01, 0.01)
+    names = ["zs", "zu", "susp_force", "tire_force", "tire_defl", "acc_s", "acc_u"]
+    old = dict(zip(names, slave.fmu.getReal(slave.refs(names))))
+    slave.fmu.setReal(slave.refs([name]), [value])
+    now = dict(zip(names, slave.fmu.getReal(slave.refs(names))))
+    for output, want in expected(now).items():
+        assert now[output] == pytest.approx(want, rel=1e-12, abs=1e-12), output
+        assert now[output] != old[output], output
+
+
+def test_outputs_that_overflow_are_an_error_not_ok(slave):
+    """Finite inputs far out of range give infinite forces: refused, never fmi2OK."""
+    initialized(slave)
+    slave.fmu.setReal(slave.refs(["zr"]), [1e306])
+    assert status_of(slave.fmu.getReal, slave.refs(["tire_force"])) == ERROR
+    assert "not finite" in errors(slave)[-1]
+
+
 def test_fixed_parameter_after_initialization(slave):
     initialized(slave)
     assert status_of(slave.fmu.setReal, slave.refs(["Ms"]), [300.0]) == ERROR
@@ -137,14 +177,18 @@ def test_step_to_stop_time_within_tolerance_is_accepted(slave):
     assert slave.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(1.0, abs=1e-12)
 
 
-def test_non_finite_step_leaves_state_unchanged(slave):
-    initialized(slave, Ks=1e300, zs0=0.01)
-    before = slave.fmu.getReal(slave.refs(["zs", "vs"]))
+def test_parameters_whose_figures_overflow_are_refused_at_initialization(slave):
+    """Ks = 1e300 is finite and positive, but its modal figures are not: refused at
+    fmi2ExitInitializationMode naming the figure, not reported as OK with a NaN."""
+    slave.fmu.setupExperiment(startTime=0.0)
+    slave.fmu.enterInitializationMode()
+    slave.fmu.setReal(slave.refs(["Ks", "zs0"]), [1e300, 0.01])
+    assert status_of(slave.fmu.exitInitializationMode) == ERROR
+    message = errors(slave)[-1]
+    assert "not finite" in message and ("_freq_hz" in message or "damping_ratio" in message)
+    # Getters stay usable in the error state, for diagnosis; steps are refused.
+    assert status_of(slave.fmu.getReal, slave.refs(["Ks"])) == OK
     assert status_of(slave.fmu.doStep, 0.0, 0.01) == ERROR
-    assert "not finite" in errors(slave)[-1]
-    assert slave.fmu.getReal(slave.refs(["zs", "vs"])) == before
-    # Getters stay usable in the error state, for diagnosis.
-    assert status_of(slave.fmu.getReal, slave.refs(["zs"])) == OK
 
 
 def test_higher_order_input_derivative_is_refused(slave):

@@ -197,3 +197,120 @@ def test_output_derivative_refusals(slave, vr_name, order, reason):
     with pytest.raises(FMICallException):
         fmu.getRealOutputDerivatives(slave.refs([vr_name]), [order])
     assert reason in [m for st, _, m in slave.messages if st == 3][-1]
+
+
+# ----- restored states are checked like set values (issue 17) -----
+
+class Blob:
+    """Our serialized-state layout (src/fmi2/fmu_state.rs), read and written again here
+    so that a test can edit one field and reseal the length and the CRC."""
+
+    def __init__(self, data):
+        guid_len = struct.unpack_from("<I", data, 20)[0]
+        at = 24 + guid_len
+        self.head = data[:at]
+        self.state, self.time, self.stop_defined, self.stop, self.outputs_current = \
+            struct.unpack_from("<BdBdB", data, at)
+        at += struct.calcsize("<BdBdB")
+        self.lists = []
+        for _ in range(3):
+            n = struct.unpack_from("<I", data, at)[0]
+            self.lists.append(list(struct.unpack_from(f"<{n}d", data, at + 4)))
+            at += 4 + 8 * n
+        assert at == len(data) - 4
+
+    def bytes(self):
+        body = bytearray(self.head)
+        body += struct.pack("<BdBdB", self.state, self.time, self.stop_defined, self.stop,
+                            self.outputs_current)
+        for numbers in self.lists:
+            body += struct.pack(f"<I{len(numbers)}d", len(numbers), *numbers)
+        struct.pack_into("<Q", body, 12, len(body) + 4)
+        return with_checksum(bytes(body))
+
+
+def test_blob_editor_round_trips(slave):
+    fmu = start(slave)
+    steps(slave, 0, 5)
+    blob = fmu.serializeFMUstate(fmu.getFMUstate())
+    assert Blob(blob).bytes() == blob
+
+
+def edit(field, value, **also):
+    def apply(b, slave):
+        setattr(b, field, value)
+        for other, v in also.items():
+            setattr(b, other, v)
+    return apply
+
+
+def edit_value(name, value, which=0):
+    def apply(b, slave):
+        b.lists[which][slave.vr[name]] = value
+    return apply
+
+
+def edit_model_state(index, value):
+    def apply(b, slave):
+        b.lists[2][index] = value
+    return apply
+
+
+def drop_last(which):
+    def apply(b, slave):
+        b.lists[which].pop()
+    return apply
+
+
+@pytest.mark.parametrize("damage,reason", [
+    (edit("time", float("nan")), "time"),
+    (edit("time", float("inf")), "time"),
+    (edit("stop", float("nan"), stop_defined=1), "stopTime"),
+    (edit("stop", -1.0, stop_defined=1), "stopTime"),
+    (edit("stop_defined", 2), "stop time defined"),
+    (edit("outputs_current", 7), "outputs current"),
+    (edit("state", 9), "unknown instance state"),
+    (edit_value("Ms", float("nan")), '"Ms"'),
+    (edit_value("Ms", -250.0), "Ms"),
+    (edit_value("Kt", 0.0), "Kt"),
+    (edit_value("zr", float("inf")), '"zr"'),
+    (edit_value("Ms", 1.0, which=1), '"Ms"'),
+    (edit_value("zr", float("nan"), which=1), '"zr"'),
+    (edit_model_state(0, 0.5), "initialized flag"),
+    (edit_model_state(0, 0.0), "expected 1 or 5"),
+    (edit_model_state(2, float("nan")), "vs"),
+    (drop_last(0), "values"),
+    (drop_last(1), "input derivatives"),
+    (drop_last(2), "expected 1 or 5"),
+], ids=lambda x: x if isinstance(x, str) else None)
+def test_edited_fields_are_refused_naming_them(slave, damage, reason):
+    fmu = start(slave)
+    steps(slave, 0, 10)
+    blob = Blob(fmu.serializeFMUstate(fmu.getFMUstate()))
+    damage(blob, slave)
+    before = fmu.getReal(slave.refs(OUTPUTS + ["Ms", "Kt"]))
+    with pytest.raises(FMICallException) as e:
+        fmu.deSerializeFMUstate(blob.bytes())
+    assert e.value.status == 3
+    message = [m for st, cat, m in slave.messages if st == 3][-1]
+    assert reason in message, message
+    assert fmu.getReal(slave.refs(OUTPUTS + ["Ms", "Kt"])) == before
+    assert len(steps(slave, 10, 3)) == 3
+
+
+@pytest.mark.parametrize("saved_stop,restored_stop", [(10.0, 1.0), (1.0, 10.0)])
+def test_set_state_restores_the_stop_time(quarter_car_fmu, slave, saved_stop, restored_stop):
+    fmu = drive.initialize(slave, PARAMS, stop=saved_stop)
+    fmu.doStep(0.0, 0.5)
+    state = fmu.getFMUstate()
+    fmu.reset()
+    drive.initialize(slave, PARAMS, stop=restored_stop)
+    fmu.setFMUstate(state)
+    # A step to 2 s passes the saved stop time exactly when that is 1 s.
+    if saved_stop > 2.0:
+        fmu.doStep(0.5, 1.5)
+    else:
+        with pytest.raises(FMICallException):
+            fmu.doStep(0.5, 1.5)
+        assert "passes the stop time 1" in [m for st, _, m in slave.messages if st == 3][-1]
+    fmu.freeFMUstate(state)

@@ -648,7 +648,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             let Some(serialized) = slice(bytes.cast::<u8>(), size) else {
                 return inst.refuse(format!("{F}: serializedState is NULL while size = {size}"));
             };
-            match Snapshot::from_bytes(serialized, inst.guid()) {
+            let checked = Snapshot::from_bytes(serialized, inst.guid())
+                .and_then(|snapshot| inst.admit(&snapshot).map(|_| snapshot));
+            match checked {
                 Ok(snapshot) => {
                     deliver(inst, state, snapshot);
                     Status::Ok

@@ -139,9 +139,9 @@ impl Snapshot {
         let state = state_from_code(reader.u8()?)
             .ok_or_else(|| "the serialized state has an unknown instance state".to_string())?;
         let time = reader.f64()?;
-        let stop_defined = reader.u8()? != 0;
+        let stop_defined = reader.flag("stop time defined")?;
         let stop = reader.f64()?;
-        let outputs_current = reader.u8()? != 0;
+        let outputs_current = reader.flag("outputs current")?;
         let values = reader.numbers()?;
         let input_slopes = reader.numbers()?;
         let model_state = reader.numbers()?;
@@ -187,6 +187,17 @@ impl<'a> Reader<'a> {
 
     fn u8(&mut self) -> Result<u8, String> {
         Ok(self.array::<1>()?[0])
+    }
+
+    /// A byte that must be 0 or 1.
+    fn flag(&mut self, field: &str) -> Result<bool, String> {
+        match self.u8()? {
+            0 => Ok(false),
+            1 => Ok(true),
+            other => Err(format!(
+                "the serialized state's flag \"{field}\" is {other}, not 0 or 1"
+            )),
+        }
     }
 
     fn u32(&mut self) -> Result<u32, String> {

@@ -233,6 +233,9 @@ impl Instance {
         }
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
+        if let Err(status) = self.check_finite("fmi2ExitInitializationMode") {
+            return status;
+        }
         self.outputs_current = true;
         self.state = InstanceState::StepComplete;
         Status::Ok
@@ -302,6 +305,7 @@ impl Instance {
         }
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
+        self.check_finite(function)?;
         self.outputs_current = true;
         Ok(())
     }
@@ -524,8 +528,35 @@ impl Instance {
         self.time = end;
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
+        if let Err(status) = self.check_finite(F) {
+            return status;
+        }
         self.outputs_current = true;
         Status::Ok
+    }
+
+    /// Refuse outputs that overflowed (finite inputs and states far out of range can
+    /// still give infinite forces): never report fmi2OK with a non-finite value.
+    #[inline]
+    fn check_finite(&mut self, function: &str) -> Result<(), Status> {
+        if self.values.iter().all(|v| v.is_finite()) {
+            return Ok(());
+        }
+        Err(self.refuse_non_finite(function))
+    }
+
+    #[cold]
+    fn refuse_non_finite(&mut self, function: &str) -> Status {
+        let spec = self.entry.spec;
+        let name = spec
+            .variables
+            .iter()
+            .zip(&self.values)
+            .find(|(_, v)| !v.is_finite())
+            .map_or("?", |(variable, _)| variable.name);
+        self.fail(format!(
+            "{function}: \"{name}\" is not finite: the parameters, inputs or state are out of range"
+        ))
     }
 
     // ----- FMU state -----
@@ -549,28 +580,87 @@ impl Instance {
         }
     }
 
-    /// Continue from a snapshot; a snapshot of another model is refused and nothing
-    /// changes.
-    pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
-        const F: &str = "fmi2SetFMUstate";
-        let n = self.values.len();
+    /// Check a snapshot as strictly as set values and initialization are checked, and
+    /// build the model it holds. Nothing of the instance changes; the message names
+    /// the offending field or variable.
+    pub fn admit(&self, snapshot: &Snapshot) -> Result<Box<dyn Model>, String> {
+        let spec = self.entry.spec;
+        let n = spec.variables.len();
         if snapshot.guid != self.guid() {
-            return self.refuse(format!(
-                "{F}: the state belongs to the model with GUID {}, not {}",
+            return Err(format!(
+                "the state belongs to the model with GUID {}, not {}",
                 snapshot.guid,
                 self.guid()
             ));
         }
         if snapshot.values.len() != n || snapshot.input_slopes.len() != n {
-            return self.refuse(format!(
-                "{F}: the state holds {} values, expected {n}",
-                snapshot.values.len()
+            return Err(format!(
+                "the state holds {} values and {} input derivatives, expected {n} of each",
+                snapshot.values.len(),
+                snapshot.input_slopes.len()
             ));
         }
-        let mut model = (self.entry.create)();
-        if let Err(error) = model.restore_state(&snapshot.values, &snapshot.model_state) {
-            return self.refuse(format!("{F}: {error}"));
+        if !snapshot.time.is_finite() {
+            return Err(format!("the state's time {} is not finite", snapshot.time));
         }
+        if let Some(stop) = snapshot.stop_time {
+            let tolerance = TIME_RELATIVE_TOLERANCE * stop.abs().max(1.0);
+            if !stop.is_finite() || snapshot.time - stop > tolerance {
+                return Err(format!(
+                    "the state's stopTime {stop} is not finite or lies before its time {}",
+                    snapshot.time
+                ));
+            }
+        }
+        if snapshot.state == InstanceState::Fatal {
+            return Err("the state is fatal; a fatal instance cannot continue".into());
+        }
+        for ((variable, &value), &slope) in spec
+            .variables
+            .iter()
+            .zip(&snapshot.values)
+            .zip(&snapshot.input_slopes)
+        {
+            let name = variable.name;
+            if !value.is_finite() {
+                return Err(format!("\"{name}\" = {value} in the state is not finite"));
+            }
+            if variable.var_type != VarType::Real && value.fract() != 0.0 {
+                return Err(format!(
+                    "\"{name}\" = {value} in the state is not an integer"
+                ));
+            }
+            if !slope.is_finite() || (slope != 0.0 && variable.causality != Causality::Input) {
+                return Err(format!(
+                    "the derivative of \"{name}\" in the state ({slope}) is not finite or \
+                     belongs to a variable that is not an input"
+                ));
+            }
+        }
+        let mut model = (self.entry.create)();
+        model
+            .restore_state(&snapshot.values, &snapshot.model_state)
+            .map_err(|error| error.to_string())?;
+        let needs_model = matches!(
+            snapshot.state,
+            InstanceState::StepComplete | InstanceState::StepFailed | InstanceState::Terminated
+        );
+        if needs_model && !model.initialized() {
+            return Err(format!(
+                "the state is \"{}\" but holds no initialized model",
+                snapshot.state.name()
+            ));
+        }
+        Ok(model)
+    }
+
+    /// Continue from a snapshot; a snapshot that [`Instance::admit`] refuses changes
+    /// nothing. Outputs are recomputed from the restored state before they are read.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
+        let model = match self.admit(snapshot) {
+            Ok(model) => model,
+            Err(reason) => return self.refuse(format!("fmi2SetFMUstate: {reason}")),
+        };
         self.model = model;
         self.values.copy_from_slice(&snapshot.values);
         self.input_slopes.copy_from_slice(&snapshot.input_slopes);
@@ -578,7 +668,7 @@ impl Instance {
         self.state = snapshot.state;
         self.time = snapshot.time;
         self.stop_time = snapshot.stop_time;
-        self.outputs_current = snapshot.outputs_current;
+        self.outputs_current = false;
         Status::Ok
     }
 
@@ -677,6 +767,7 @@ impl Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::fmu_state::Snapshot;
     use crate::model::quarter_car::{vr, ENTRY};
 
     fn instance() -> Instance {
@@ -736,25 +827,157 @@ mod tests {
 
     #[test]
     fn failed_set_writes_nothing() {
-        let mut inst = instance();
+        let mut inst = initialized();
+        assert_eq!(inst.do_step(0.0, 0.01), Status::Ok);
+        let read = |inst: &mut Instance, vrs: &[u32]| {
+            let mut out = vec![f64::NAN; vrs.len()];
+            let status = inst.get("fmi2GetReal", VarType::Real, vrs, &mut out, |v| v);
+            assert_eq!(status, Status::Ok);
+            out
+        };
+        let watched = [vr::ZR as u32, vr::FA as u32, vr::FIRST_OUTPUT as u32];
+        let before = read(&mut inst, &watched);
+        // zr and Fa are settable; the third reference (an output) is not.
         let status = inst.set(
             "fmi2SetReal",
             VarType::Real,
-            &[vr::ZR as u32, vr::FIRST_OUTPUT as u32],
-            &[0.1, 1.0],
+            &[vr::ZR as u32, vr::FA as u32, vr::FIRST_OUTPUT as u32],
+            &[0.1, 50.0, 1.0],
             |v| v,
         );
         assert_eq!(status, Status::Error);
-        let mut out = [1.0];
-        inst.reset();
-        inst.enter_initialization_mode();
-        inst.get(
-            "fmi2GetReal",
-            VarType::Real,
-            &[vr::ZR as u32],
-            &mut out,
-            |v| v,
+        assert_eq!(inst.state(), InstanceState::Error);
+        // fmi2GetReal is allowed in the error state: nothing was written.
+        assert_eq!(read(&mut inst, &watched), before);
+    }
+
+    /// A small deterministic generator for the fuzz test (splitmix64).
+    struct Mixer(u64);
+
+    impl Mixer {
+        fn next(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        }
+
+        fn below(&mut self, n: usize) -> usize {
+            (self.next() % n as u64) as usize
+        }
+
+        fn hostile(&mut self) -> f64 {
+            const CHOICES: [f64; 10] = [
+                f64::NAN,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                0.0,
+                -1.0,
+                0.5,
+                1.0,
+                2.0,
+                1e308,
+                -1e-300,
+            ];
+            CHOICES[self.below(CHOICES.len())]
+        }
+    }
+
+    fn mutate_numbers(numbers: &mut Vec<f64>, rng: &mut Mixer) {
+        match rng.below(4) {
+            0 if !numbers.is_empty() => {
+                numbers.pop();
+            }
+            1 => numbers.push(rng.hostile()),
+            _ if !numbers.is_empty() => {
+                let i = rng.below(numbers.len());
+                numbers[i] = rng.hostile();
+            }
+            _ => {}
+        }
+    }
+
+    /// Length and CRC written again after a byte was changed, as an editor would.
+    fn reseal(bytes: &mut [u8]) {
+        let n = bytes.len();
+        bytes[12..20].copy_from_slice(&(n as u64).to_le_bytes());
+        let crc = crc32fast::hash(&bytes[..n - 4]);
+        bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
+    }
+
+    /// Structure-aware fuzzing of restored states: edit fields (or bytes) of a real
+    /// snapshot, reseal it, and restore it. Either it is refused and the instance is
+    /// as it was, or it is accepted and a step then gives finite outputs or an error,
+    /// never fmi2OK with a non-finite number.
+    #[test]
+    fn edited_snapshots_are_refused_or_continue_finitely() {
+        let mut source = initialized();
+        source.set_real_input_derivatives(&[vr::ZR as u32], &[1], &[0.2]);
+        for k in 0..5 {
+            assert_eq!(source.do_step(k as f64 * 0.01, 0.01), Status::Ok);
+        }
+        let original = source.snapshot();
+        let pristine = original.to_bytes();
+        let mut rng = Mixer(17);
+        let (mut refused, mut accepted) = (0, 0);
+        for _ in 0..20_000 {
+            let bytes = if rng.below(4) == 0 {
+                let mut bytes = pristine.clone();
+                let at = 20 + rng.below(bytes.len() - 24);
+                bytes[at] = rng.next() as u8;
+                reseal(&mut bytes);
+                bytes
+            } else {
+                let mut s = original.clone();
+                match rng.below(7) {
+                    0 => s.time = rng.hostile(),
+                    1 => s.stop_time = Some(rng.hostile()),
+                    2 => s.outputs_current = !s.outputs_current,
+                    3 => mutate_numbers(&mut s.values, &mut rng),
+                    4 => mutate_numbers(&mut s.input_slopes, &mut rng),
+                    5 => mutate_numbers(&mut s.model_state, &mut rng),
+                    _ => {
+                        s.state = InstanceState::ALL[rng.below(InstanceState::ALL.len())];
+                    }
+                }
+                s.to_bytes()
+            };
+            let mut target = initialized();
+            let before = target.snapshot();
+            let admitted = Snapshot::from_bytes(&bytes, target.guid())
+                .and_then(|snapshot| target.admit(&snapshot).map(|_| snapshot));
+            let snapshot = match admitted {
+                Ok(snapshot) => snapshot,
+                Err(reason) => {
+                    assert!(!reason.is_empty());
+                    assert_eq!(target.snapshot(), before);
+                    refused += 1;
+                    continue;
+                }
+            };
+            accepted += 1;
+            assert_eq!(target.restore(&snapshot), Status::Ok);
+            let time = target.time();
+            let step = target.do_step(time, 0.01);
+            let mut out = vec![0.0; 10];
+            let outputs: Vec<u32> = (vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + 10)
+                .map(|i| i as u32)
+                .collect();
+            let read = target.get("fmi2GetReal", VarType::Real, &outputs, &mut out, |v| v);
+            if step == Status::Ok
+                && read == Status::Ok
+                && target.state() == InstanceState::StepComplete
+            {
+                assert!(
+                    out.iter().all(|v| v.is_finite()),
+                    "{snapshot:?} gave {out:?}"
+                );
+            }
+        }
+        assert!(
+            refused > 5_000 && accepted > 1_000,
+            "{refused} refused, {accepted} accepted"
         );
-        assert_eq!(out[0], 0.0);
     }
 }

@@ -85,8 +85,34 @@ pub trait Model: Send {
     /// The internal state as numbers, enough to continue bit-exactly.
     fn save_state(&self) -> Vec<f64>;
 
-    /// Take back a state from [`Model::save_state`] for the parameters in `values`.
+    /// Take back a state from [`Model::save_state`] for the parameters in `values`,
+    /// checking it as strictly as initialization checks parameters (the numbers may
+    /// come from a blob someone edited).
     fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError>;
+
+    /// Whether initialization has checked the parameters and set up the state.
+    fn initialized(&self) -> bool;
+}
+
+/// The "initialized" marker that saved model states begin with: exactly 0 or 1.
+pub fn saved_flag(value: f64) -> Result<bool, ModelError> {
+    match value {
+        0.0 => Ok(false),
+        1.0 => Ok(true),
+        other => Err(ModelError::new(format!(
+            "the saved model state's initialized flag is {other}, not 0 or 1"
+        ))),
+    }
+}
+
+/// Refuse a saved model state with a non-finite number, naming it.
+pub fn check_saved_finite(names: &[&str], saved: &[f64]) -> Result<(), ModelError> {
+    match names.iter().zip(saved).find(|(_, v)| !v.is_finite()) {
+        Some((name, value)) => Err(ModelError::new(format!(
+            "the saved model state's {name} = {value} is not finite"
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// A model the library can instantiate: its static description and a constructor.

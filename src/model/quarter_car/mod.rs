@@ -6,8 +6,8 @@
 pub mod equations;
 
 use super::{
-    access_table, boxed, units, Access, DefaultExperiment, Model, ModelEntry, ModelError,
-    ModelSpec, UnitDef, Variable,
+    access_table, boxed, check_saved_finite, saved_flag, units, Access, DefaultExperiment, Model,
+    ModelEntry, ModelError, ModelSpec, UnitDef, Variable,
 };
 use crate::solver::StepCache;
 use equations::{Parameters, INPUTS, STATES};
@@ -328,12 +328,16 @@ impl Model for QuarterCar {
     }
 
     fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError> {
-        match saved {
-            [flag] if *flag != SAVED_PREPARED => {
+        let Some((&flag, x)) = saved.split_first() else {
+            return Err(ModelError::new("the saved model state is empty"));
+        };
+        match (saved_flag(flag)?, x.len()) {
+            (false, 0) => {
                 self.prepared = None;
                 Ok(())
             }
-            [flag, x @ ..] if *flag == SAVED_PREPARED && x.len() == STATES => {
+            (true, STATES) => {
+                check_saved_finite(&equations::STATE_NAMES, x)?;
                 let state = SVector::<f64, STATES>::from_column_slice(x);
                 self.prepared = Some(Prepared::new(values, state)?);
                 Ok(())
@@ -344,6 +348,10 @@ impl Model for QuarterCar {
                 STATES + 1
             ))),
         }
+    }
+
+    fn initialized(&self) -> bool {
+        self.prepared.is_some()
     }
 }
 

@@ -6,8 +6,8 @@
 pub mod profiles;
 
 use super::{
-    access_table, boxed, units, Access, DefaultExperiment, Model, ModelEntry, ModelError,
-    ModelSpec, UnitDef, Variable,
+    access_table, boxed, check_saved_finite, saved_flag, units, Access, DefaultExperiment, Model,
+    ModelEntry, ModelError, ModelSpec, UnitDef, Variable,
 };
 use profiles::{iso_waves, Profile};
 
@@ -261,10 +261,15 @@ impl Model for Road {
         }
     }
 
+    fn initialized(&self) -> bool {
+        self.profile.is_some()
+    }
+
     fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError> {
         match saved {
             [flag, time] => {
-                self.profile = if *flag == SAVED_PREPARED {
+                check_saved_finite(&["time"], &[*time])?;
+                self.profile = if saved_flag(*flag)? {
                     Some(profile(values)?)
                 } else {
                     None
