@@ -91,3 +91,53 @@ def test_first_order_hold_reproduces_ramp(quarter_car_fmu, h):
     if h >= 1e-2:
         held = drive.run(quarter_car_fmu, CUSTOM, grid, zr)
         assert np.max(np.abs(held["zs"] - result["zs"])) > 1e-5
+
+
+def test_actuator_force_matches_expm(quarter_car_fmu):
+    """Fa driven through the FMU (a force sine on top of a road sine) against the
+    reference, which takes the force in physical units: catches a flipped sign or a
+    missing force term where the FMU reads its inputs."""
+    h = 1e-3
+    grid = np.arange(int(round(2.0 / h)) + 1) * h
+    zr = road_sine(grid)
+    fa = 400.0 * np.sin(2 * np.pi * 3.0 * grid) + 150.0
+    result = drive.run(quarter_car_fmu, CUSTOM, grid, zr, fa=fa,
+                       outputs=("zs", "zu", "vs", "vu", "acc_s", "acc_u", "susp_force"))
+    p = dict(reference.DEFAULTS, **CUSTOM)
+    expected = reference.simulate(CUSTOM, grid, zr, fa=fa, x0=(p["zs0"], 0.0, 0.0, p["vu0"]))
+    without_force = reference.simulate(CUSTOM, grid, zr, x0=(p["zs0"], 0.0, 0.0, p["vu0"]))
+    for name in ("zs", "zu", "vs", "vu", "acc_s", "acc_u", "susp_force"):
+        peak = np.max(np.abs(expected[name]))
+        error = np.max(np.abs(result[name] - expected[name])) / peak
+        assert error <= 1e-10, (name, error)
+    # The force matters: without it the body moves measurably differently.
+    assert np.max(np.abs(expected["zs"] - without_force["zs"])) > 1e-3
+
+
+def test_force_at_rest_accelerates_the_body_up(quarter_car_fmu):
+    """+Fa pushes the body up and the wheel down, at once (direct feedthrough)."""
+    slave = drive.Slave(quarter_car_fmu)
+    try:
+        fmu = drive.initialize(slave, {"Ms": 300.0, "Mu": 40.0})
+        fmu.setReal(slave.refs(["Fa"]), [600.0])
+        acc_s, acc_u = fmu.getReal(slave.refs(["acc_s", "acc_u"]))
+        assert acc_s == pytest.approx(600.0 / 300.0, rel=1e-15)
+        assert acc_u == pytest.approx(-600.0 / 40.0, rel=1e-15)
+        fmu.doStep(0.0, 1e-3)
+        zs, zu = fmu.getReal(slave.refs(["zs", "zu"]))
+        assert zs > 0 > zu
+    finally:
+        slave.close()
+
+
+def test_nearby_step_sizes_each_get_their_own_matrices(quarter_car_fmu):
+    """Step sizes closer than 1e-3 relative (a regular step and a slightly shortened
+    one, alternating) in one instance, each against its own exact answer."""
+    steps = np.tile([1e-2, 1e-2 * (1 - 2e-4), 1e-2 * (1 + 1e-7)], 100)
+    grid = np.concatenate([[0.0], np.cumsum(steps)])
+    zr = road_step(grid) + 0.01 * np.sin(7.0 * grid)
+    result = drive.run(quarter_car_fmu, CUSTOM, grid, zr)
+    p = dict(reference.DEFAULTS, **CUSTOM)
+    expected = reference.simulate(CUSTOM, grid, zr, x0=(p["zs0"], 0.0, 0.0, p["vu0"]))
+    errors = relative_errors(result, expected, np.arange(len(grid)))
+    assert max(errors.values()) <= 1e-11, errors

@@ -49,28 +49,37 @@ def test_square_pulse_timing_width_and_amplitude():
     assert np.allclose(falling - rising[: len(falling)], 0.5, atol=2e-3)  # 25 % of 2 s
 
 
-def test_lagged_pulse_solves_the_actuator_lag():
+@pytest.mark.parametrize("start", [0.0, 0.37])
+def test_lagged_pulse_solves_the_actuator_lag(start):
+    """Through the parameter path (fmpy start values), with a first rising edge at 0 s
+    and later: the exact lag response, edge by edge."""
     tau, amplitude, period, width = 0.06, 0.01, 1.0, 0.75
     params = {"profile": 1, "pulse_amplitude": amplitude, "pulse_period": period,
-              "pulse_width": 100 * width, "pulse_start": 0.0, "pulse_time_constant": tau}
+              "pulse_width": 100 * width, "pulse_start": start, "pulse_time_constant": tau}
     r = road_run(params, 4.0, 1e-3)
+
+    def command_at(t):
+        return np.where((t >= start) & (((t - start) % period) < width * period), amplitude, 0.0)
+
     # tau r' = command - r, integrated exactly between the command's switching times.
     expected = np.empty_like(r["time"])
     value, last = 0.0, 0.0
-    edges = sorted({k * period for k in range(5)} | {k * period + width * period for k in range(5)})
+    edges = sorted({start + k * period for k in range(5)}
+                   | {start + k * period + width * period for k in range(5)})
     for i, t in enumerate(r["time"]):
         while last < t:
             nxt = min([e for e in edges if e > last + 1e-12] + [t])
-            nxt = min(nxt, t)
-            command = amplitude if ((last + 1e-12) % period) < width * period else 0.0
+            command = command_at(last + 1e-12)
             value = command + (value - command) * np.exp(-(nxt - last) / tau)
             last = nxt
         expected[i] = value
     assert np.max(np.abs(r["zr"] - expected)) < 1e-12
+    assert np.max(expected) > 0.9 * amplitude
     # The derivative is the lag equation's right-hand side.
-    command = np.where((r["time"] % period) < width * period, amplitude, 0.0)
-    inner = np.abs((r["time"] % period) - width * period) > 2e-3
-    assert np.allclose(r["zr_dot"][inner], ((command - r["zr"]) / tau)[inner], atol=1e-9)
+    phase = (r["time"] - start) % period
+    inner = (np.abs(phase - width * period) > 2e-3) & (np.abs(phase) > 2e-3) \
+        & (np.abs(phase - period) > 2e-3)
+    assert np.allclose(r["zr_dot"][inner], ((command_at(r["time"]) - r["zr"]) / tau)[inner], atol=1e-9)
 
 
 def test_sweep_frequency_rises_linearly():

@@ -57,11 +57,13 @@ def test_ten_thousand_live_instances(robustness):
 
 
 def valgrind_or_skip():
-    reason = os.environ.get("SUSPENSION_NO_VALGRIND")
-    if reason:
-        pytest.skip(f"VALGRIND NOT RUN: {reason}")
+    """The memcheck tests are the only ones that catch a leak: they fail when valgrind
+    is missing, unless the user asked to skip them (SUSPENSION_SKIP_VALGRIND=1)."""
+    if os.environ.get("SUSPENSION_SKIP_VALGRIND") == "1":
+        pytest.skip("VALGRIND NOT RUN: SUSPENSION_SKIP_VALGRIND=1 was set")
     if shutil.which("valgrind") is None:
-        pytest.fail("valgrind is not installed (scripts/test installs it from Debian)")
+        pytest.fail("valgrind is not installed (scripts/test installs it from Debian; "
+                    "set SUSPENSION_SKIP_VALGRIND=1 to skip the memcheck tests)")
 
 
 def leak_report(run):

@@ -244,6 +244,93 @@ mod tests {
         assert_ne!(first, guid(&changed).expect("guid"));
     }
 
+    /// Every attribute that reaches the XML is part of the interface: changing any
+    /// one of them in any row changes the GUID.
+    #[test]
+    fn guid_changes_with_every_interface_attribute() {
+        use crate::model::Variability;
+        type Edit = fn(&mut Variable);
+        let edits: [(&str, Edit); 8] = [
+            ("name", |v| v.name = "renamed"),
+            ("unit", |v| {
+                v.unit = if v.unit == Some("m") {
+                    Some("N")
+                } else {
+                    Some("m")
+                }
+            }),
+            ("type", |v| {
+                v.var_type = if v.var_type == VarType::Real {
+                    VarType::Integer
+                } else {
+                    VarType::Real
+                }
+            }),
+            ("causality", |v| {
+                v.causality = if v.causality == Causality::Local {
+                    Causality::Input
+                } else {
+                    Causality::Local
+                }
+            }),
+            ("variability", |v| {
+                v.variability = if v.variability == Variability::Tunable {
+                    Variability::Fixed
+                } else {
+                    Variability::Tunable
+                }
+            }),
+            ("initial", |v| {
+                v.initial = if v.initial == Some(Initial::Approx) {
+                    None
+                } else {
+                    Some(Initial::Approx)
+                }
+            }),
+            ("start", |v| v.start = Some(v.start.unwrap_or(0.0) + 1.0)),
+            ("description", |v| v.description = "changed"),
+        ];
+        let first = guid(&SPEC).expect("guid");
+        for row in 0..SPEC.variables.len() {
+            for (attribute, edit) in edits {
+                let mut variables = SPEC.variables.to_vec();
+                edit(&mut variables[row]);
+                let leaked: &'static [Variable] = Box::leak(variables.into_boxed_slice());
+                let changed = ModelSpec {
+                    variables: leaked,
+                    ..SPEC
+                };
+                assert_ne!(
+                    first,
+                    guid(&changed).expect("guid"),
+                    "{attribute} of {}",
+                    SPEC.variables[row].name
+                );
+            }
+        }
+        // A dependency added to an output, and a unit's definition changed.
+        let mut variables = SPEC.variables.to_vec();
+        let output = variables
+            .iter()
+            .position(|v| v.causality == Causality::Output && v.depends_on_inputs.is_empty())
+            .expect("an output without feedthrough");
+        variables[output].depends_on_inputs = &["Fa"];
+        let leaked: &'static [Variable] = Box::leak(variables.into_boxed_slice());
+        let changed = ModelSpec {
+            variables: leaked,
+            ..SPEC
+        };
+        assert_ne!(first, guid(&changed).expect("guid"), "a dependency");
+        let mut units = SPEC.units.to_vec();
+        units[0].kg += 1;
+        let leaked_units: &'static [crate::model::UnitDef] = Box::leak(units.into_boxed_slice());
+        let changed = ModelSpec {
+            units: leaked_units,
+            ..SPEC
+        };
+        assert_ne!(first, guid(&changed).expect("guid"), "a unit definition");
+    }
+
     #[test]
     fn structure_indices_are_one_based() {
         let xml = model_description(&SPEC).expect("xml");
