@@ -384,10 +384,16 @@ fn main() {
     println!();
     let p = Parameters::default();
     let ss = p.state_space();
-    let steps = suspension_fmu::solver::StepMatrices::held::<6>(&ss.a, &ss.b, h).expect("step");
+    let dynamic = |m: &dyn Fn(usize, usize) -> f64, r, c| nalgebra::DMatrix::from_fn(r, c, m);
+    let (a, b) = (
+        dynamic(&|i, j| ss.a[(i, j)], 4, 4),
+        dynamic(&|i, j| ss.b[(i, j)], 4, 2),
+    );
+    let steps = suspension_fmu::solver::StepMatrices::new(&a, &b, h, false).expect("step");
+    let (phi, g0) = (steps.phi(), steps.g0());
     let mut floor_state = FloorState {
-        phi: std::array::from_fn(|i| std::array::from_fn(|j| steps.phi[(i, j)])),
-        g0: std::array::from_fn(|i| std::array::from_fn(|j| steps.g0[(i, j)])),
+        phi: std::array::from_fn(|i| std::array::from_fn(|j| phi[(i, j)])),
+        g0: std::array::from_fn(|i| std::array::from_fn(|j| g0[(i, j)])),
         c: std::array::from_fn(|i| std::array::from_fn(|j| ss.c[(i, j)])),
         d: std::array::from_fn(|i| std::array::from_fn(|j| ss.d[(i, j)])),
         x: [0.0; 4],
@@ -408,12 +414,11 @@ fn main() {
     // RK4 at the accuracy of the exact step on the road-step scenario.
     let n_steps = (5.0 / h) as usize;
     let mut exact = Vec::with_capacity(n_steps);
-    let mut stepper = suspension_fmu::solver::ExactStepper::<4, 2, 6, 8>::new(ss.a, ss.b);
-    let mut x = nalgebra::SVector::<f64, 4>::zeros();
+    let mut stepper = suspension_fmu::solver::ExactStepper::new(a, b);
+    let mut x = vec![0.0; 4];
     for k in 0..n_steps {
-        let u = nalgebra::SVector::<f64, 2>::new(road(k, h), 0.0);
         x = stepper
-            .step(&x, &u, &nalgebra::SVector::zeros(), h)
+            .step(&x, &[road(k, h), 0.0], &[0.0, 0.0], h)
             .expect("step");
         exact.push([x[0], x[2], x[1], x[3]]);
     }

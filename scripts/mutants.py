@@ -102,7 +102,7 @@ def suite(python, with_valgrind):
             else first_failure(tests.stdout + tests.stderr, r"^(ERROR \S+)")
     unit = run(["cargo", "test", "--release", "--locked", "--quiet", "--lib"])
     if unit.returncode != 0:
-        return True, "cargo test: " + first_failure(unit.stdout, r"^test (\S+) \.\.\. FAILED")
+        return True, "cargo test: " + first_failure(unit.stdout + unit.stderr, r"^---- (\S+) stdout ----")
     return False, ""
 
 

@@ -11,5 +11,6 @@ pub mod cli;
 pub mod description;
 pub mod fmi2;
 pub mod model;
+pub mod numerics;
 pub mod pack;
 pub mod solver;

@@ -95,11 +95,15 @@ def test_modes_follow_from_the_eigenvalues(case):
     params, j = case
     physical_a, _ = reference.matrices(dict(reference.DEFAULTS, **params))
     lam, vectors = np.linalg.eig(physical_a)  # states zs, zu, vs, vu
-    share = np.abs(vectors[0]) / (np.abs(vectors[0]) + np.abs(vectors[1]))
+    p = dict(reference.DEFAULTS, **params)
+    body_energy = p["Ms"] * np.abs(vectors[0]) ** 2
+    share = body_energy / (body_energy + p["Mu"] * np.abs(vectors[1]) ** 2)
     # The documented rule: a conjugate pair is a mode; real eigenvalues (overdamped)
-    # pair up by body share; the mode with the larger mean share is the body's.
+    # pair up by the motion that holds most of their kinetic energy (Ms |zs|^2 against
+    # Mu |zu|^2); the mode with the larger mean body share is the body's.
     groups = [([l, np.conj(l)], sh) for l, sh in zip(lam, share) if l.imag > 0]
-    reals = sorted(((l, sh) for l, sh in zip(lam, share) if l.imag == 0), key=lambda x: -x[1])
+    reals = sorted(((l, sh) for l, sh in zip(lam, share) if l.imag == 0),
+                   key=lambda x: (x[1] < 0.5, -max(x[1], 1 - x[1])))
     for i in range(0, len(reals), 2):
         groups.append(([reals[i][0], reals[i + 1][0]], (reals[i][1] + reals[i + 1][1]) / 2))
     assert len(groups) == 2

@@ -277,11 +277,11 @@ def drop_last(which):
     (edit_value("Ms", 1.0, which=1), '"Ms"'),
     (edit_value("zr", float("nan"), which=1), '"zr"'),
     (edit_model_state(0, 0.5), "initialized flag"),
-    (edit_model_state(0, 0.0), "expected 1 or 5"),
+    (edit_model_state(0, 0.0), "expected 1 before initialization"),
     (edit_model_state(2, float("nan")), "vs"),
     (drop_last(0), "values"),
     (drop_last(1), "input derivatives"),
-    (drop_last(2), "expected 1 or 5"),
+    (drop_last(2), "the state has 3 numbers, expected 4"),
 ], ids=lambda x: x if isinstance(x, str) else None)
 def test_edited_fields_are_refused_naming_them(slave, damage, reason):
     fmu = start(slave)

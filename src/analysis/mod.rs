@@ -1,5 +1,7 @@
 //! Seed 1's analyses: state space, eigenvalues and modes, stability, controllability,
 //! observability, transfer functions and frequency response. Plain safe Rust.
 
-pub mod linear;
+#![forbid(unsafe_code)]
+
+pub use crate::numerics::linear;
 pub mod quarter_car;

@@ -4,6 +4,8 @@
 //! static deflections under gravity.
 
 use super::linear::{self, Rank, TransferFunction, C64};
+use crate::model::mechanical::modes::modes as mechanical_modes;
+use crate::model::quarter_car;
 use crate::model::quarter_car::equations::{Parameters, StateSpace, INPUTS, OUTPUTS, STATES};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
@@ -11,23 +13,9 @@ use std::f64::consts::PI;
 /// Standard gravity [m/s2], for the static deflections.
 pub const GRAVITY: f64 = 9.80665;
 
-/// One second-order mode: a conjugate pair of eigenvalues, or two real ones when the
-/// mode is overdamped.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Mode {
-    /// "body bounce" (mostly Ms moves) or "wheel hop" (mostly Mu moves).
-    pub name: &'static str,
-    pub eigenvalues: [C64; 2],
-    /// sqrt(l1 l2) / 2 pi.
-    pub natural_frequency_hz: f64,
-    /// |Im l| / 2 pi; 0 for an overdamped mode.
-    pub damped_frequency_hz: f64,
-    /// -(l1 + l2) / (2 sqrt(l1 l2)); above 1 for an overdamped mode.
-    pub damping_ratio: f64,
-    pub oscillatory: bool,
-    /// |zs| / (|zs| + |zu|) in the mode's eigenvectors.
-    pub body_participation: f64,
-}
+/// A mode of the quarter car; `participation` holds the body's and the wheel's shares
+/// of its kinetic energy (Ms |zs|^2 and Mu |zu|^2 in its eigenvectors, normalised).
+pub use crate::model::mechanical::modes::Mode;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stability {
@@ -119,71 +107,34 @@ pub fn d_matrix(ss: &StateSpace) -> DMatrix<f64> {
     DMatrix::from_iterator(OUTPUTS, INPUTS, ss.d.iter().copied())
 }
 
-/// The body's share of an eigenvector's displacement: |zs| / (|zs| + |zu|).
-fn body_participation(a: &DMatrix<f64>, lambda: C64) -> f64 {
-    let v = linear::eigenvector(a, lambda);
-    let (zs, zu) = (v[0].norm(), v[2].norm());
-    if zs + zu > 0.0 {
-        zs / (zs + zu)
-    } else {
-        0.5
-    }
-}
-
-fn mode_of(pair: [C64; 2], participation: f64) -> Mode {
-    let product = (pair[0] * pair[1]).re;
-    let sum = (pair[0] + pair[1]).re;
-    let wn = product.max(0.0).sqrt();
-    let oscillatory = pair[0].im != 0.0;
-    Mode {
-        name: "",
-        eigenvalues: pair,
-        natural_frequency_hz: wn / (2.0 * PI),
-        damped_frequency_hz: pair[0].im.abs() / (2.0 * PI),
-        damping_ratio: if wn > 0.0 {
-            -sum / (2.0 * wn)
+/// The two modes, body bounce first, by the generic rule of every mechanical plant
+/// (`model::mechanical::modes`): a mode is named by the motion, body (zs) or wheel
+/// (zu), that holds the larger share of its kinetic energy.
+pub fn modes(parameters: &Parameters) -> Result<Vec<Mode>, AnalysisError> {
+    let values = quarter_car::SPEC.start_values();
+    let realisation = quarter_car::realise(parameters, [0.0; 4], &values)
+        .map_err(|e| AnalysisError(e.to_string()))?;
+    let Some((masses, motions)) = &realisation.modal else {
+        return Err(AnalysisError(
+            "the quarter car has no modal description".into(),
+        ));
+    };
+    let generic = mechanical_modes(&realisation.a, masses, motions).map_err(|e| {
+        if e.message.contains("converge") {
+            no_convergence()
         } else {
-            f64::NAN
-        },
-        oscillatory,
-        body_participation: participation,
-    }
-}
-
-/// The two modes, body bounce first. Conjugate pairs form a mode; real eigenvalues
-/// (overdamped) are paired by their body participation.
-pub fn modes(ss: &StateSpace) -> Result<Vec<Mode>, AnalysisError> {
-    let a = a_matrix(ss);
-    let eigenvalues = linear::eigenvalues(&a).ok_or_else(no_convergence)?;
-    let mut groups: Vec<([C64; 2], f64)> = Vec::new();
-    let mut reals: Vec<(C64, f64)> = Vec::new();
-    for &lambda in &eigenvalues {
-        let share = body_participation(&a, lambda);
-        if lambda.im > 0.0 {
-            groups.push(([lambda, lambda.conj()], share));
-        } else if lambda.im == 0.0 {
-            reals.push((lambda, share));
+            AnalysisError(e.to_string())
         }
-    }
-    reals.sort_by(|x, y| y.1.total_cmp(&x.1));
-    for chunk in reals.chunks(2) {
-        if let [first, second] = chunk {
-            groups.push(([first.0, second.0], 0.5 * (first.1 + second.1)));
-        }
-    }
-    if groups.len() != 2 {
-        return Err(AnalysisError(format!(
-            "expected two second-order modes, found eigenvalues {eigenvalues:?}"
-        )));
-    }
-    groups.sort_by(|x, y| y.1.total_cmp(&x.1));
-    let names = ["body bounce", "wheel hop"];
-    Ok(groups
+    })?;
+    Ok(generic
         .into_iter()
-        .zip(names)
-        .map(|((pair, share), name)| Mode {
-            name,
-            ..mode_of(pair, share)
+        .map(|m| Mode {
+            name: if m.name == "body" {
+                "body bounce"
+            } else {
+                "wheel hop"
+            },
+            ..m
         })
         .collect())
 }
@@ -244,7 +195,7 @@ pub fn analyze(parameters: &Parameters) -> Result<Analysis, AnalysisError> {
     }
     Ok(Analysis {
         parameters: *parameters,
-        modes: modes(&ss)?,
+        modes: modes(parameters)?,
         state_space: ss,
         eigenvalues,
         stability,
@@ -320,7 +271,7 @@ mod tests {
 
     #[test]
     fn default_modes_are_body_then_wheel() {
-        let modes = modes(&Parameters::default().state_space()).expect("modes");
+        let modes = modes(&Parameters::default()).expect("modes");
         assert_eq!(modes[0].name, "body bounce");
         assert!(modes[0].natural_frequency_hz > 1.0 && modes[0].natural_frequency_hz < 1.5);
         assert_eq!(modes[1].name, "wheel hop");

@@ -229,7 +229,7 @@ fn to_json(a: &Analysis) -> Value {
             "damping_ratio": m.damping_ratio,
             "oscillatory": m.oscillatory,
             "eigenvalues": m.eigenvalues.iter().map(complex_pair).collect::<Vec<_>>(),
-            "body_participation": m.body_participation,
+            "body_participation": m.participation[0],
         })).collect::<Vec<_>>(),
         "stable": a.stability == Stability::AsymptoticallyStable,
         "stability": a.stability.describe(),
@@ -349,7 +349,7 @@ fn report(a: &Analysis) -> String {
             m.natural_frequency_hz,
             m.damped_frequency_hz,
             m.damping_ratio,
-            m.body_participation,
+            m.participation[0],
             if m.oscillatory {
                 ""
             } else {

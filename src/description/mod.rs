@@ -176,19 +176,13 @@ fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
 }
 
 fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
-    let index_of = |name: &str| spec.variables.iter().position(|v| v.name == name);
     let outputs = spec
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| {
-            let mut deps: Vec<usize> = v
-                .depends_on_inputs
-                .iter()
-                .filter_map(|name| index_of(name))
-                .map(|i| i + 1)
-                .collect();
+            let mut deps: Vec<usize> = v.depends_on_inputs.iter().map(|vr| vr + 1).collect();
             deps.sort_unstable();
             xml::Unknown {
                 index: i + 1,
@@ -314,7 +308,7 @@ mod tests {
             .iter()
             .position(|v| v.causality == Causality::Output && v.depends_on_inputs.is_empty())
             .expect("an output without feedthrough");
-        variables[output].depends_on_inputs = &["Fa"];
+        variables[output].depends_on_inputs = &[crate::model::quarter_car::vr::Fa];
         let leaked: &'static [Variable] = Box::leak(variables.into_boxed_slice());
         let changed = ModelSpec {
             variables: leaked,

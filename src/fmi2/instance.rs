@@ -788,7 +788,7 @@ mod tests {
         let status = inst.set(
             "fmi2SetReal",
             VarType::Real,
-            &[vr::MS as u32],
+            &[vr::Ms as u32],
             &[300.0],
             |v| v,
         );
@@ -804,7 +804,7 @@ mod tests {
             inst.set(
                 "fmi2SetReal",
                 VarType::Real,
-                &[vr::KT as u32],
+                &[vr::Kt as u32],
                 &[0.0],
                 |v| v
             ),
@@ -835,13 +835,13 @@ mod tests {
             assert_eq!(status, Status::Ok);
             out
         };
-        let watched = [vr::ZR as u32, vr::FA as u32, vr::FIRST_OUTPUT as u32];
+        let watched = [vr::zr as u32, vr::Fa as u32, vr::zs as u32];
         let before = read(&mut inst, &watched);
         // zr and Fa are settable; the third reference (an output) is not.
         let status = inst.set(
             "fmi2SetReal",
             VarType::Real,
-            &[vr::ZR as u32, vr::FA as u32, vr::FIRST_OUTPUT as u32],
+            &[vr::zr as u32, vr::Fa as u32, vr::zs as u32],
             &[0.1, 50.0, 1.0],
             |v| v,
         );
@@ -913,7 +913,7 @@ mod tests {
     #[test]
     fn edited_snapshots_are_refused_or_continue_finitely() {
         let mut source = initialized();
-        source.set_real_input_derivatives(&[vr::ZR as u32], &[1], &[0.2]);
+        source.set_real_input_derivatives(&[vr::zr as u32], &[1], &[0.2]);
         for k in 0..5 {
             assert_eq!(source.do_step(k as f64 * 0.01, 0.01), Status::Ok);
         }
@@ -961,9 +961,7 @@ mod tests {
             let time = target.time();
             let step = target.do_step(time, 0.01);
             let mut out = vec![0.0; 10];
-            let outputs: Vec<u32> = (vr::FIRST_OUTPUT..vr::FIRST_OUTPUT + 10)
-                .map(|i| i as u32)
-                .collect();
+            let outputs: Vec<u32> = (vr::zs..=vr::tire_force).map(|i| i as u32).collect();
             let read = target.get("fmi2GetReal", VarType::Real, &outputs, &mut out, |v| v);
             if step == Status::Ok
                 && read == Status::Ok

@@ -1,6 +1,10 @@
 //! Models: the variable tables, parameters and equations of each plant, and the
 //! registry the FMI layer picks a model from. Plain safe Rust, no C types.
 
+#![forbid(unsafe_code)]
+
+pub mod lti;
+pub mod mechanical;
 pub mod quarter_car;
 pub mod road;
 pub mod units;
@@ -71,7 +75,7 @@ pub trait Model: Send {
 
     /// Write the outputs for the current state and inputs (calculated parameters are
     /// written once, by [`Model::initialize`]).
-    fn update_outputs(&self, values: &mut [f64], input_slopes: &[f64]);
+    fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]);
 
     /// First time derivatives of the outputs, written at the outputs' value references
     /// of `out` (same length as `values`), from the state equations and input slopes.

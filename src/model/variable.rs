@@ -1,5 +1,8 @@
 //! The variable table: one row per FMI variable, the single source of truth from which
 //! the modelDescription.xml, the get/set dispatch and the documentation are derived.
+//! Declare a table with [`variable_table!`](crate::variable_table): it numbers the
+//! value references, counts the rows and checks every dependency by name when it
+//! compiles.
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,9 +97,9 @@ pub struct Variable {
     pub start: Option<f64>,
     pub unit: Option<&'static str>,
     pub description: &'static str,
-    /// Names of inputs whose current value directly affects this output (FMI direct
-    /// feedthrough); used for ModelStructure dependencies.
-    pub depends_on_inputs: &'static [&'static str],
+    /// Value references of the inputs whose current value (or derivative) directly
+    /// affects this output (FMI direct feedthrough); ModelStructure dependencies.
+    pub depends_on_inputs: &'static [usize],
 }
 
 impl Variable {
@@ -178,13 +181,9 @@ impl Variable {
         }
     }
 
-    /// A continuous real output computed by the model.
-    pub const fn output(
-        name: &'static str,
-        unit: &'static str,
-        description: &'static str,
-        depends_on_inputs: &'static [&'static str],
-    ) -> Self {
+    /// A continuous real output computed by the model (no direct feedthrough until
+    /// [`Variable::depends_on`] says otherwise).
+    pub const fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
         Variable {
             name,
             var_type: VarType::Real,
@@ -194,7 +193,15 @@ impl Variable {
             start: None,
             unit: Some(unit),
             description,
-            depends_on_inputs,
+            depends_on_inputs: &[],
+        }
+    }
+
+    /// The same output with direct feedthrough from these inputs (value references).
+    pub const fn depends_on(self, inputs: &'static [usize]) -> Self {
+        Variable {
+            depends_on_inputs: inputs,
+            ..self
         }
     }
 
@@ -356,4 +363,45 @@ impl ModelSpec {
             .map(|v| v.start.unwrap_or(0.0))
             .collect()
     }
+}
+
+/// Declare a model's variable table in value-reference order:
+/// ```ignore
+/// variable_table! {
+///     Ms: parameter(250.0, "kg", "sprung mass M_s"),
+///     zr: input(0.0, "m", "road displacement Z_r"),
+///     tire_defl: output("m", "tire deflection Z_u - Z_r") <- [zr],
+/// }
+/// ```
+/// Each row is `name: constructor(arguments)` with a [`Variable`] constructor, and for
+/// outputs optionally `<- [inputs]` for their direct feedthrough. It defines, in the
+/// calling module, `vr::<name>` (the value reference, numbered from 0 in order),
+/// `VARIABLE_COUNT`, the const `TABLE`, `VARIABLES` and `ACCESS`. A misspelt name in a
+/// dependency or in the model's code does not compile.
+#[macro_export]
+macro_rules! variable_table {
+    ($($name:ident : $kind:ident ( $($arg:expr),* $(,)? ) $(<- [$($dep:ident),* $(,)?])?),* $(,)?) => {
+        #[allow(non_camel_case_types, dead_code, clippy::upper_case_acronyms)]
+        #[repr(usize)]
+        enum Row { $($name,)* __Count }
+
+        /// Value references: the row of each variable in the table.
+        #[allow(non_upper_case_globals, dead_code)]
+        pub mod vr {
+            $(pub const $name: usize = super::Row::$name as usize;)*
+        }
+
+        /// Number of variables in the table.
+        pub const VARIABLE_COUNT: usize = Row::__Count as usize;
+
+        const TABLE: [$crate::model::Variable; VARIABLE_COUNT] = [
+            $($crate::model::Variable::$kind(stringify!($name), $($arg),*)
+                $(.depends_on(&[$(vr::$dep),*]))?),*
+        ];
+
+        /// The variable table, in value-reference order.
+        pub static VARIABLES: [$crate::model::Variable; VARIABLE_COUNT] = TABLE;
+
+        static ACCESS: [$crate::model::Access; VARIABLE_COUNT] = $crate::model::access_table(&TABLE);
+    };
 }

@@ -7,12 +7,14 @@
 //!   M = [ 0  0  I ] ,  e^{M h} = [  0   I   hI ] ,  x(t+h) = Phi x + G0 u0 + G1 u1
 //!       [ 0  0  0 ]              [  0   0   I  ]
 //! ```
-//! The step matrices are cached per step size, so a fixed-step run costs a few small
-//! matrix-vector products per step.
+//! The step matrices are cached per step size, so a fixed-step run costs one small
+//! matrix-vector product per step. Sizes are dynamic and every matrix lives on the
+//! heap, so the full car's 30 x 30 exponential needs no big stack frame.
 
-pub mod expm;
+#![forbid(unsafe_code)]
 
-use nalgebra::{SMatrix, SVector};
+use crate::numerics::expm::expm_row_major;
+use nalgebra::DMatrix;
 use std::fmt;
 
 /// Why a step could not be taken.
@@ -22,6 +24,10 @@ pub enum SolverError {
     InvalidStepSize(f64),
     /// The matrix exponential or the stepped state is not finite.
     NonFinite,
+    /// A and B do not fit together or the vectors do not fit them.
+    Shape,
+    /// The system matrices could not be built.
+    System(String),
 }
 
 impl fmt::Display for SolverError {
@@ -31,24 +37,13 @@ impl fmt::Display for SolverError {
                 write!(f, "step size {h} is not a positive finite number")
             }
             SolverError::NonFinite => f.write_str("the step result is not finite"),
+            SolverError::Shape => f.write_str("the system matrices do not fit together"),
+            SolverError::System(why) => write!(f, "cannot build the system matrices: {why}"),
         }
     }
 }
 
 impl std::error::Error for SolverError {}
-
-/// The discrete-time step of one step size `h`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StepMatrices<const N: usize, const M: usize> {
-    pub step_size: f64,
-    /// State transition e^{A h}.
-    pub phi: SMatrix<f64, N, N>,
-    /// Response to the input held at its start value over the step.
-    pub g0: SMatrix<f64, N, M>,
-    /// Response to the input's slope over the step; computed only once a step with a
-    /// slope needs it (the held-input exponential is of a smaller matrix).
-    pub g1: Option<SMatrix<f64, N, M>>,
-}
 
 fn check_step(h: f64) -> Result<(), SolverError> {
     if h.is_finite() && h > 0.0 {
@@ -58,63 +53,101 @@ fn check_step(h: f64) -> Result<(), SolverError> {
     }
 }
 
-impl<const N: usize, const M: usize> StepMatrices<N, M> {
-    /// Phi and G0 from e^{[A B; 0 0] h}; `K` = N + M (checked when compiled).
-    pub fn held<const K: usize>(
-        a: &SMatrix<f64, N, N>,
-        b: &SMatrix<f64, N, M>,
-        h: f64,
-    ) -> Result<Self, SolverError> {
-        const { assert!(K == N + M, "K must be N + M") };
-        check_step(h)?;
-        let mut augmented = SMatrix::<f64, K, K>::zeros();
-        augmented.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
-        augmented.fixed_view_mut::<N, M>(0, N).copy_from(&(b * h));
-        let exponential = expm::expm(&augmented).ok_or(SolverError::NonFinite)?;
-        Ok(StepMatrices {
-            step_size: h,
-            phi: exponential.fixed_view::<N, N>(0, 0).into_owned(),
-            g0: exponential.fixed_view::<N, M>(0, N).into_owned(),
-            g1: None,
-        })
-    }
+/// The discrete-time step of one step size `h`, stored as the rows of [Phi G0 G1]
+/// (or [Phi G0] until a step with input slopes needs G1), so that one dot product
+/// per state with z = (x, u0, u1) gives x(t + h).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepMatrices {
+    pub step_size: f64,
+    states: usize,
+    inputs: usize,
+    ramped: bool,
+    /// Row-major, `states` rows of `columns()` entries.
+    rows: Vec<f64>,
+}
 
-    /// Phi, G0 and G1 from Van Loan's e^{[A B 0; 0 0 I; 0 0 0] h}; `K` = N + 2 M.
-    pub fn ramped<const K: usize>(
-        a: &SMatrix<f64, N, N>,
-        b: &SMatrix<f64, N, M>,
+impl StepMatrices {
+    /// The step matrices of x' = A x + B u for step size `h`; with `ramped` also G1
+    /// (Van Loan's larger exponential), else only Phi and G0 from e^{[A B; 0 0] h}.
+    pub fn new(
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
         h: f64,
+        ramped: bool,
     ) -> Result<Self, SolverError> {
-        const { assert!(K == N + 2 * M, "K must be N + 2 M") };
         check_step(h)?;
-        let mut augmented = SMatrix::<f64, K, K>::zeros();
-        augmented.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
-        augmented.fixed_view_mut::<N, M>(0, N).copy_from(&(b * h));
-        for j in 0..M {
-            augmented[(N + j, N + M + j)] = h;
+        let n = a.nrows();
+        let m = b.ncols();
+        if !a.is_square() || b.nrows() != n {
+            return Err(SolverError::Shape);
         }
-        let exponential = expm::expm(&augmented).ok_or(SolverError::NonFinite)?;
+        let k = if ramped { n + 2 * m } else { n + m };
+        let mut augmented = vec![0.0; k * k];
+        for i in 0..n {
+            for j in 0..n {
+                augmented[i * k + j] = a[(i, j)] * h;
+            }
+            for j in 0..m {
+                augmented[i * k + n + j] = b[(i, j)] * h;
+            }
+        }
+        if ramped {
+            for j in 0..m {
+                augmented[(n + j) * k + n + m + j] = h;
+            }
+        }
+        let exponential = expm_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
+        let mut rows = Vec::with_capacity(n * k);
+        for i in 0..n {
+            rows.extend_from_slice(&exponential[i * k..i * k + k]);
+        }
         Ok(StepMatrices {
             step_size: h,
-            phi: exponential.fixed_view::<N, N>(0, 0).into_owned(),
-            g0: exponential.fixed_view::<N, M>(0, N).into_owned(),
-            g1: Some(exponential.fixed_view::<N, M>(0, N + M).into_owned()),
+            states: n,
+            inputs: m,
+            ramped,
+            rows,
         })
     }
 
-    /// x(t + h) for the state x(t), input start value u0 and input slope u1 (the slope
-    /// term needs `g1`; without it a nonzero slope is ignored, so ask `ramped`).
+    fn columns(&self) -> usize {
+        if self.ramped {
+            self.states + 2 * self.inputs
+        } else {
+            self.states + self.inputs
+        }
+    }
+
+    fn block(&self, first_column: usize, width: usize) -> DMatrix<f64> {
+        let columns = self.columns();
+        DMatrix::from_fn(self.states, width, |i, j| {
+            self.rows[i * columns + first_column + j]
+        })
+    }
+
+    /// The state transition e^{A h}.
+    pub fn phi(&self) -> DMatrix<f64> {
+        self.block(0, self.states)
+    }
+
+    /// The response to the input held at its start value over the step.
+    pub fn g0(&self) -> DMatrix<f64> {
+        self.block(self.states, self.inputs)
+    }
+
+    /// The response to the input's slope over the step, when computed.
+    pub fn g1(&self) -> Option<DMatrix<f64>> {
+        self.ramped
+            .then(|| self.block(self.states + self.inputs, self.inputs))
+    }
+
+    /// x(t + h) into `next` from z = (x(t), u0, u1) (u1 ignored unless ramped; ask
+    /// for ramped matrices when a slope is nonzero).
     #[inline]
-    pub fn apply(
-        &self,
-        x: &SVector<f64, N>,
-        u0: &SVector<f64, M>,
-        u1: &SVector<f64, M>,
-    ) -> SVector<f64, N> {
-        let held = self.phi * x + self.g0 * u0;
-        match &self.g1 {
-            Some(g1) => held + g1 * u1,
-            None => held,
+    pub fn apply(&self, z: &[f64], next: &mut [f64]) {
+        let columns = self.columns();
+        for (out, row) in next.iter_mut().zip(self.rows.chunks_exact(columns)) {
+            *out = row.iter().zip(z).map(|(s, v)| s * v).sum();
         }
     }
 }
@@ -124,28 +157,17 @@ impl<const N: usize, const M: usize> StepMatrices<N, M> {
 const CACHE_SLOTS: usize = 2;
 
 /// Step matrices cached per step size (by its exact bits). The system matrices are
-/// asked for only on a miss, so the cache need not keep them. `HELD` = N + M and
-/// `RAMPED` = N + 2 M are the sizes of the two augmented matrices.
-#[derive(Debug, Clone)]
-pub struct StepCache<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize> {
-    slots: [Option<StepMatrices<N, M>>; CACHE_SLOTS],
+/// asked for only on a miss, so the cache need not keep them.
+#[derive(Debug, Clone, Default)]
+pub struct StepCache {
+    slots: [Option<StepMatrices>; CACHE_SLOTS],
     next_slot: usize,
 }
 
-impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize> Default
-    for StepCache<N, M, HELD, RAMPED>
-{
-    fn default() -> Self {
-        StepCache {
-            slots: std::array::from_fn(|_| None),
-            next_slot: 0,
-        }
-    }
-}
+/// Builds (A, B) on a cache miss.
+pub type SystemResult = Result<(DMatrix<f64>, DMatrix<f64>), SolverError>;
 
-impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
-    StepCache<N, M, HELD, RAMPED>
-{
+impl StepCache {
     /// The step matrices for `h` (with G1 when `ramped`), from the cache or computed
     /// from `system()` = (A, B).
     #[inline]
@@ -153,12 +175,12 @@ impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
         &mut self,
         h: f64,
         ramped: bool,
-        system: impl FnOnce() -> (SMatrix<f64, N, N>, SMatrix<f64, N, M>),
-    ) -> Result<&StepMatrices<N, M>, SolverError> {
+        system: impl FnOnce() -> SystemResult,
+    ) -> Result<&StepMatrices, SolverError> {
         let hit = self.slots.iter().position(|entry| {
-            entry.as_ref().is_some_and(|m| {
-                m.step_size.to_bits() == h.to_bits() && (!ramped || m.g1.is_some())
-            })
+            entry
+                .as_ref()
+                .is_some_and(|m| m.step_size.to_bits() == h.to_bits() && (!ramped || m.ramped))
         });
         let slot = match hit {
             Some(slot) => slot,
@@ -167,22 +189,18 @@ impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
         self.slots[slot].as_ref().ok_or(SolverError::NonFinite)
     }
 
-    /// A new step size: compute its matrices into a slot. Out of line, so that the
-    /// hot path keeps a small stack frame (the augmented matrices are large).
+    /// A new step size: compute its matrices into a slot. Out of line: it is rare.
     #[cold]
     #[inline(never)]
     fn fill(
         &mut self,
         h: f64,
         ramped: bool,
-        system: impl FnOnce() -> (SMatrix<f64, N, N>, SMatrix<f64, N, M>),
+        system: impl FnOnce() -> SystemResult,
     ) -> Result<usize, SolverError> {
-        let (a, b) = system();
-        let step = if ramped {
-            StepMatrices::ramped::<RAMPED>(&a, &b, h)?
-        } else {
-            StepMatrices::held::<HELD>(&a, &b, h)?
-        };
+        check_step(h)?;
+        let (a, b) = system()?;
+        let step = StepMatrices::new(&a, &b, h, ramped)?;
         // Replace the same step size's held-only entry, if there is one.
         let slot = self
             .slots
@@ -197,20 +215,20 @@ impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
         Ok(slot)
     }
 
-    /// x(t + h) exactly; errors leave nothing changed and report why.
+    /// x(t + h) into `next`, exactly, from z = (x, u0, u1); `ramped` when any slope
+    /// in u1 is nonzero. On error `next` holds nothing meaningful.
     #[inline]
     pub fn step(
         &mut self,
-        system: impl FnOnce() -> (SMatrix<f64, N, N>, SMatrix<f64, N, M>),
-        x: &SVector<f64, N>,
-        u0: &SVector<f64, M>,
-        u1: &SVector<f64, M>,
+        system: impl FnOnce() -> SystemResult,
+        z: &[f64],
+        ramped: bool,
         h: f64,
-    ) -> Result<SVector<f64, N>, SolverError> {
-        let ramped = u1.iter().any(|&v| v != 0.0);
-        let next = self.matrices(h, ramped, system)?.apply(x, u0, u1);
+        next: &mut [f64],
+    ) -> Result<(), SolverError> {
+        self.matrices(h, ramped, system)?.apply(z, next);
         if next.iter().all(|v| v.is_finite()) {
-            Ok(next)
+            Ok(())
         } else {
             Err(SolverError::NonFinite)
         }
@@ -220,40 +238,55 @@ impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
 /// A linear system that keeps its own A and B beside the step cache: for analyses,
 /// tests and benchmarks, where memory per instance does not matter.
 #[derive(Debug, Clone)]
-pub struct ExactStepper<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize> {
-    a: SMatrix<f64, N, N>,
-    b: SMatrix<f64, N, M>,
-    cache: StepCache<N, M, HELD, RAMPED>,
+pub struct ExactStepper {
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    cache: StepCache,
+    z: Vec<f64>,
 }
 
-impl<const N: usize, const M: usize, const HELD: usize, const RAMPED: usize>
-    ExactStepper<N, M, HELD, RAMPED>
-{
-    pub fn new(a: SMatrix<f64, N, N>, b: SMatrix<f64, N, M>) -> Self {
+impl ExactStepper {
+    pub fn new(a: DMatrix<f64>, b: DMatrix<f64>) -> Self {
+        let z = vec![0.0; a.nrows() + 2 * b.ncols()];
         ExactStepper {
             a,
             b,
             cache: StepCache::default(),
+            z,
         }
     }
 
-    /// x(t + h) exactly.
+    /// x(t + h) exactly for the state x, input start u0 and slope u1.
     pub fn step(
         &mut self,
-        x: &SVector<f64, N>,
-        u0: &SVector<f64, M>,
-        u1: &SVector<f64, M>,
+        x: &[f64],
+        u0: &[f64],
+        u1: &[f64],
         h: f64,
-    ) -> Result<SVector<f64, N>, SolverError> {
-        let (a, b) = (self.a, self.b);
-        self.cache.step(|| (a, b), x, u0, u1, h)
+    ) -> Result<Vec<f64>, SolverError> {
+        let (n, m) = (self.a.nrows(), self.b.ncols());
+        if x.len() != n || u0.len() != m || u1.len() != m {
+            return Err(SolverError::Shape);
+        }
+        self.z[..n].copy_from_slice(x);
+        self.z[n..n + m].copy_from_slice(u0);
+        self.z[n + m..].copy_from_slice(u1);
+        let ramped = u1.iter().any(|&v| v != 0.0);
+        let mut next = vec![0.0; n];
+        let (a, b) = (&self.a, &self.b);
+        self.cache
+            .step(|| Ok((a.clone(), b.clone())), &self.z, ramped, h, &mut next)?;
+        Ok(next)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Matrix1, Matrix2, Matrix2x1, Vector1};
+
+    fn m(rows: usize, cols: usize, values: &[f64]) -> DMatrix<f64> {
+        DMatrix::from_row_slice(rows, cols, values)
+    }
 
     #[test]
     fn first_order_lag_matches_closed_form() {
@@ -261,11 +294,9 @@ mod tests {
         // + (h - tau (1 - e^{-h/tau})) u1.
         let tau = 0.3;
         let h = 0.07;
-        let step =
-            StepMatrices::ramped::<3>(&Matrix1::new(-1.0 / tau), &Matrix1::new(1.0 / tau), h)
-                .expect("valid step");
+        let mut stepper = ExactStepper::new(m(1, 1, &[-1.0 / tau]), m(1, 1, &[1.0 / tau]));
+        let x = stepper.step(&[2.0], &[0.5], &[3.0], h).expect("valid step");
         let decay = (-h / tau).exp();
-        let x = step.apply(&Vector1::new(2.0), &Vector1::new(0.5), &Vector1::new(3.0));
         let expected = decay * 2.0 + (1.0 - decay) * 0.5 + (h - tau * (1.0 - decay)) * 3.0;
         assert!((x[0] - expected).abs() < 1e-15, "{} vs {expected}", x[0]);
     }
@@ -275,53 +306,62 @@ mod tests {
         // x'' = -w^2 x + u: Phi is a rotation; G0 = [(1 - cos wh)/w^2, sin(wh)/w].
         let w = 7.0;
         let h = 0.2;
-        let a = Matrix2::new(0.0, 1.0, -w * w, 0.0);
-        let b = Matrix2x1::new(0.0, 1.0);
-        let step = StepMatrices::ramped::<4>(&a, &b, h).expect("valid step");
-        let held = StepMatrices::held::<3>(&a, &b, h).expect("valid step");
+        let a = m(2, 2, &[0.0, 1.0, -w * w, 0.0]);
+        let b = m(2, 1, &[0.0, 1.0]);
+        let step = StepMatrices::new(&a, &b, h, true).expect("valid step");
+        let held = StepMatrices::new(&a, &b, h, false).expect("valid step");
         assert!(
-            (held.phi - step.phi).abs().max() < 1e-15 && (held.g0 - step.g0).abs().max() < 1e-15
+            (held.phi() - step.phi()).abs().max() < 1e-15
+                && (held.g0() - step.g0()).abs().max() < 1e-15
         );
+        assert!(held.g1().is_none());
         let (s, c) = (w * h).sin_cos();
-        assert!((step.phi[(0, 0)] - c).abs() < 1e-14);
-        assert!((step.phi[(0, 1)] - s / w).abs() < 1e-14);
-        assert!((step.phi[(1, 0)] + w * s).abs() < 1e-13);
-        assert!((step.g0[(0, 0)] - (1.0 - c) / (w * w)).abs() < 1e-15);
-        assert!((step.g0[(1, 0)] - s / w).abs() < 1e-15);
+        let phi = step.phi();
+        let g0 = step.g0();
+        assert!((phi[(0, 0)] - c).abs() < 1e-14);
+        assert!((phi[(0, 1)] - s / w).abs() < 1e-14);
+        assert!((phi[(1, 0)] + w * s).abs() < 1e-13);
+        assert!((g0[(0, 0)] - (1.0 - c) / (w * w)).abs() < 1e-15);
+        assert!((g0[(1, 0)] - s / w).abs() < 1e-15);
         // G1 for x: integral of (1 - cos ws)/w^2 over [0, h] = (h - sin(wh)/w)/w^2.
-        let g1 = step.g1.expect("ramped has G1");
+        let g1 = step.g1().expect("ramped has G1");
         assert!((g1[(0, 0)] - (h - s / w) / (w * w)).abs() < 1e-15);
     }
 
     #[test]
     fn cache_reuses_and_replaces_step_sizes() {
-        let mut stepper = ExactStepper::<1, 1, 2, 3>::new(Matrix1::new(-1.0), Matrix1::new(1.0));
-        let x = Vector1::new(1.0);
-        let u = Vector1::new(0.0);
-        let first = stepper.step(&x, &u, &u, 0.1).expect("step");
+        let mut stepper = ExactStepper::new(m(1, 1, &[-1.0]), m(1, 1, &[1.0]));
+        let first = stepper.step(&[1.0], &[0.0], &[0.0], 0.1).expect("step");
         for h in [0.2, 0.3, 0.4, 0.5, 0.1] {
-            stepper.step(&x, &u, &u, h).expect("step");
+            stepper.step(&[1.0], &[0.0], &[0.0], h).expect("step");
         }
-        assert_eq!(stepper.step(&x, &u, &u, 0.1).expect("step"), first);
+        assert_eq!(
+            stepper.step(&[1.0], &[0.0], &[0.0], 0.1).expect("step"),
+            first
+        );
         assert!((first[0] - (-0.1f64).exp()).abs() < 1e-15);
+        // Two step sizes closer than any tolerance each get their own matrices.
+        let h = 0.1 * (1.0 + 1e-9);
+        let near = stepper.step(&[1.0], &[0.0], &[0.0], h).expect("step");
+        assert!((near[0] - (-h).exp()).abs() < 1e-15);
+        assert_ne!(near, first);
     }
 
     #[test]
-    fn bad_step_sizes_are_refused() {
-        let mut stepper = ExactStepper::<1, 1, 2, 3>::new(Matrix1::new(-1.0), Matrix1::new(1.0));
-        let v = Vector1::new(0.0);
+    fn bad_step_sizes_and_shapes_are_refused() {
+        let mut stepper = ExactStepper::new(m(1, 1, &[-1.0]), m(1, 1, &[1.0]));
         for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(matches!(
-                stepper.step(&v, &v, &v, h),
+                stepper.step(&[0.0], &[0.0], &[0.0], h),
                 Err(SolverError::InvalidStepSize(_))
             ));
         }
-        let unstable = ExactStepper::<1, 1, 2, 3>::new(Matrix1::new(1e4), Matrix1::new(1.0)).step(
-            &Vector1::new(1.0),
-            &v,
-            &v,
-            1.0,
+        assert_eq!(
+            stepper.step(&[0.0, 1.0], &[0.0], &[0.0], 0.1),
+            Err(SolverError::Shape)
         );
+        let unstable =
+            ExactStepper::new(m(1, 1, &[1e4]), m(1, 1, &[1.0])).step(&[1.0], &[0.0], &[0.0], 1.0);
         assert_eq!(unstable, Err(SolverError::NonFinite));
     }
 }

@@ -141,92 +141,27 @@ impl Parameters {
         self.bt / self.mu
     }
 
-    /// The state-space realisation of these parameters.
+    /// The state-space realisation of these parameters, from the quarter car's
+    /// mechanism (the same one the FMU steps). For parameters that
+    /// [`Parameters::validate`] refuses the matrices are NaN.
     pub fn state_space(&self) -> StateSpace {
-        let Parameters {
-            ms,
-            mu,
-            ks,
-            bs,
-            kt,
-            bt,
-        } = *self;
-        let beta = self.tire_damper_velocity_gain();
-        #[rustfmt::skip]
-        let a = SMatrix::<f64, STATES, STATES>::new(
-            0.0,      1.0,      0.0,              0.0,
-            -ks / ms, -bs / ms, ks / ms,          bs / ms,
-            0.0,      0.0,      0.0,              1.0,
-            ks / mu,  bs / mu,  -(ks + kt) / mu,  -(bs + bt) / mu,
-        );
-        #[rustfmt::skip]
-        let b = SMatrix::<f64, STATES, INPUTS>::new(
-            0.0,                          0.0,
-            bs * beta / ms,               1.0 / ms,
-            beta,                         0.0,
-            (kt - (bs + bt) * beta) / mu, -1.0 / mu,
-        );
-        let mut c = SMatrix::<f64, OUTPUTS, STATES>::zeros();
-        let mut d = SMatrix::<f64, OUTPUTS, INPUTS>::zeros();
-        let mut e = SMatrix::<f64, OUTPUTS, INPUTS>::zeros();
-        // zs, zu, vs
-        c[(0, 0)] = 1.0;
-        c[(1, 2)] = 1.0;
-        c[(2, 1)] = 1.0;
-        // vu = w + beta zr
-        c[(3, 3)] = 1.0;
-        d[(3, 0)] = beta;
-        // acc_s = zs'' and acc_u = vu'' = w' + beta zr'
-        c.set_row(4, &a.row(1));
-        d.set_row(4, &b.row(1));
-        c.set_row(5, &a.row(3));
-        d.set_row(5, &b.row(3));
-        e[(5, 0)] = beta;
-        // susp_defl = zs - zu, tire_defl = zu - zr
-        c[(6, 0)] = 1.0;
-        c[(6, 2)] = -1.0;
-        c[(7, 2)] = 1.0;
-        d[(7, 0)] = -1.0;
-        // susp_force = Ks (zu - zs) + Bs (vu - vs)
-        c[(8, 0)] = -ks;
-        c[(8, 1)] = -bs;
-        c[(8, 2)] = ks;
-        c[(8, 3)] = bs;
-        d[(8, 0)] = bs * beta;
-        // tire_force = Kt (zr - zu) + Bt (zr' - vu)
-        c[(9, 2)] = -kt;
-        c[(9, 3)] = -bt;
-        d[(9, 0)] = kt - bt * beta;
-        e[(9, 0)] = bt;
-        StateSpace { a, b, c, d, e }
-    }
-
-    /// The outputs in the order of [`OUTPUT_NAMES`], written out from the equations of
-    /// motion: y = C x + D u + E u' without the matrices (fewer operations, no storage).
-    #[inline]
-    pub fn outputs(
-        &self,
-        x: &SVector<f64, STATES>,
-        u: &SVector<f64, INPUTS>,
-        u_slope: &SVector<f64, INPUTS>,
-    ) -> [f64; OUTPUTS] {
-        let (zs, vs, zu, w) = (x[0], x[1], x[2], x[3]);
-        let (zr, fa, zr_dot) = (u[0], u[1], u_slope[0]);
-        let vu = w + self.tire_damper_velocity_gain() * zr;
-        let susp_force = self.ks * (zu - zs) + self.bs * (vu - vs);
-        let tire_force = self.kt * (zr - zu) + self.bt * (zr_dot - vu);
-        [
-            zs,
-            zu,
-            vs,
-            vu,
-            (susp_force + fa) / self.ms,
-            (tire_force - susp_force - fa) / self.mu,
-            zs - zu,
-            zu - zr,
-            susp_force,
-            tire_force,
-        ]
+        let values = super::SPEC.start_values();
+        match super::realise(self, [0.0; 4], &values) {
+            Ok(r) => StateSpace {
+                a: SMatrix::from_fn(|i, j| r.a[(i, j)]),
+                b: SMatrix::from_fn(|i, j| r.b[(i, j)]),
+                c: SMatrix::from_fn(|i, j| r.c[(i, j)]),
+                d: SMatrix::from_fn(|i, j| r.d[(i, j)]),
+                e: SMatrix::from_fn(|i, j| r.e[(i, j)]),
+            },
+            Err(_) => StateSpace {
+                a: SMatrix::repeat(f64::NAN),
+                b: SMatrix::repeat(f64::NAN),
+                c: SMatrix::repeat(f64::NAN),
+                d: SMatrix::repeat(f64::NAN),
+                e: SMatrix::repeat(f64::NAN),
+            },
+        }
     }
 
     /// The internal state for physical initial conditions (zs, vs, zu, vu) and road zr.
@@ -315,27 +250,6 @@ mod tests {
         assert!((dx[1] - acc_s).abs() < 1e-9);
         assert!((dx[2] - vu).abs() < 1e-12);
         assert!((dx[3] - (acc_u - p.tire_damper_velocity_gain() * zr_dot)).abs() < 1e-9);
-    }
-
-    #[test]
-    fn output_formulas_equal_the_matrices() {
-        let p = Parameters {
-            bt: 250.0,
-            ..Parameters::default()
-        };
-        let ss = p.state_space();
-        let x = SVector::<f64, STATES>::new(0.01, -0.2, 0.003, 0.4);
-        let u = SVector::<f64, INPUTS>::new(0.02, -40.0);
-        let slope = SVector::<f64, INPUTS>::new(0.3, 5.0);
-        let by_matrices = ss.outputs(&x, &u, &slope);
-        for (i, value) in p.outputs(&x, &u, &slope).iter().enumerate() {
-            let scale = by_matrices[i].abs().max(1.0);
-            assert!(
-                (value - by_matrices[i]).abs() <= 1e-12 * scale,
-                "{}",
-                OUTPUT_NAMES[i]
-            );
-        }
     }
 
     #[test]

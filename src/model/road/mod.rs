@@ -6,34 +6,10 @@
 pub mod profiles;
 
 use super::{
-    access_table, boxed, check_saved_finite, saved_flag, units, Access, DefaultExperiment, Model,
-    ModelEntry, ModelError, ModelSpec, UnitDef, Variable,
+    boxed, check_saved_finite, saved_flag, units, DefaultExperiment, Model, ModelEntry, ModelError,
+    ModelSpec, UnitDef,
 };
 use profiles::{iso_waves, Profile};
-
-/// Value references (indices into [`VARIABLES`]).
-pub mod vr {
-    pub const PROFILE: usize = 0;
-    pub const PULSE_AMPLITUDE: usize = 1;
-    pub const PULSE_PERIOD: usize = 2;
-    pub const PULSE_WIDTH: usize = 3;
-    pub const PULSE_START: usize = 4;
-    pub const PULSE_TIME_CONSTANT: usize = 5;
-    pub const BUMP_HEIGHT: usize = 6;
-    pub const BUMP_LENGTH: usize = 7;
-    pub const BUMP_START: usize = 8;
-    pub const SPEED: usize = 9;
-    pub const SINE_AMPLITUDE: usize = 10;
-    pub const SINE_FREQUENCY: usize = 11;
-    pub const SWEEP_AMPLITUDE: usize = 12;
-    pub const SWEEP_F_START: usize = 13;
-    pub const SWEEP_F_END: usize = 14;
-    pub const SWEEP_DURATION: usize = 15;
-    pub const ISO_CLASS: usize = 16;
-    pub const ISO_SEED: usize = 17;
-    pub const ZR: usize = 18;
-    pub const ZR_DOT: usize = 19;
-}
 
 /// Profile codes of the `profile` parameter.
 pub const PULSE: i32 = 1;
@@ -42,42 +18,28 @@ pub const SINE: i32 = 3;
 pub const SWEEP: i32 = 4;
 pub const ISO_RANDOM: i32 = 5;
 
-/// The variable table. Order is value-reference order.
-pub static VARIABLES: [Variable; 20] = TABLE;
-
-static ACCESS: [Access; 20] = access_table(&TABLE);
-
-const TABLE: [Variable; 20] = [
-    Variable::integer_parameter(
-        "profile",
-        PULSE,
-        "road profile: 1 pulse train (seed 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road",
-    ),
-    Variable::parameter("pulse_amplitude", 0.01, "m", "pulse train: height of the square command"),
-    Variable::parameter("pulse_period", 1.0, "s", "pulse train: period of one cycle"),
-    Variable::plain_parameter("pulse_width", 50.0, "pulse train: pulse width in percent of the period (0..100)"),
-    Variable::parameter("pulse_start", 0.0, "s", "pulse train: time of the first rising edge"),
-    Variable::parameter(
-        "pulse_time_constant",
-        0.05,
-        "s",
-        "pulse train: first-order lag of the actuator (seed 2's pneumatic cylinder); 0 = square wave",
-    ),
-    Variable::parameter("bump_height", 0.05, "m", "bump: height of the (1 - cos) bump"),
-    Variable::parameter("bump_length", 0.5, "m", "bump: length along the road"),
-    Variable::parameter("bump_start", 0.5, "s", "bump: time the tire reaches the bump"),
-    Variable::parameter("speed", 10.0, "m/s", "vehicle speed (bump and ISO 8608 road)"),
-    Variable::parameter("sine_amplitude", 0.02, "m", "sine: amplitude"),
-    Variable::parameter("sine_frequency", 1.0, "Hz", "sine: frequency"),
-    Variable::parameter("sweep_amplitude", 0.01, "m", "sine sweep: amplitude"),
-    Variable::parameter("sweep_f_start", 0.5, "Hz", "sine sweep: start frequency"),
-    Variable::parameter("sweep_f_end", 20.0, "Hz", "sine sweep: end frequency (held after the sweep)"),
-    Variable::parameter("sweep_duration", 10.0, "s", "sine sweep: duration of the linear sweep"),
-    Variable::integer_parameter("iso_class", 3, "ISO 8608 road class: 1..8 = A..H"),
-    Variable::integer_parameter("iso_seed", 1, "ISO 8608 road: seed of the random phases"),
-    Variable::output("zr", "m", "road displacement Z_r under the tire", &[]),
-    Variable::output("zr_dot", "m/s", "road velocity Z_r' (exact derivative of the profile)", &[]),
-];
+crate::variable_table! {
+    profile: integer_parameter(PULSE, "road profile: 1 pulse train (seed 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road"),
+    pulse_amplitude: parameter(0.01, "m", "pulse train: height of the square command"),
+    pulse_period: parameter(1.0, "s", "pulse train: period of one cycle"),
+    pulse_width: plain_parameter(50.0, "pulse train: pulse width in percent of the period (0..100)"),
+    pulse_start: parameter(0.0, "s", "pulse train: time of the first rising edge"),
+    pulse_time_constant: parameter(0.05, "s", "pulse train: first-order lag of the actuator (seed 2's pneumatic cylinder); 0 = square wave"),
+    bump_height: parameter(0.05, "m", "bump: height of the (1 - cos) bump"),
+    bump_length: parameter(0.5, "m", "bump: length along the road"),
+    bump_start: parameter(0.5, "s", "bump: time the tire reaches the bump"),
+    speed: parameter(10.0, "m/s", "vehicle speed (bump and ISO 8608 road)"),
+    sine_amplitude: parameter(0.02, "m", "sine: amplitude"),
+    sine_frequency: parameter(1.0, "Hz", "sine: frequency"),
+    sweep_amplitude: parameter(0.01, "m", "sine sweep: amplitude"),
+    sweep_f_start: parameter(0.5, "Hz", "sine sweep: start frequency"),
+    sweep_f_end: parameter(20.0, "Hz", "sine sweep: end frequency (held after the sweep)"),
+    sweep_duration: parameter(10.0, "s", "sine sweep: duration of the linear sweep"),
+    iso_class: integer_parameter(3, "ISO 8608 road class: 1..8 = A..H"),
+    iso_seed: integer_parameter(1, "ISO 8608 road: seed of the random phases"),
+    zr: output("m", "road displacement Z_r under the tire"),
+    zr_dot: output("m/s", "road velocity Z_r' (exact derivative of the profile)"),
+}
 
 static UNITS: [UnitDef; 4] = [
     units::METRE,
@@ -130,62 +92,62 @@ pub fn profile(values: &[f64]) -> Result<Profile, ModelError> {
     let positive: fn(f64) -> bool = |v| v > 0.0;
     let non_negative: fn(f64) -> bool = |v| v >= 0.0;
     let percent: fn(f64) -> bool = |v| (0.0..=100.0).contains(&v);
-    let code = value(vr::PROFILE) as i32;
+    let code = value(vr::profile) as i32;
     let checked = match code {
         PULSE => Profile::Pulse {
-            amplitude: finite(vr::PULSE_AMPLITUDE)?,
-            period: check(vr::PULSE_PERIOD, positive, "the period must be > 0 s")?,
+            amplitude: finite(vr::pulse_amplitude)?,
+            period: check(vr::pulse_period, positive, "the period must be > 0 s")?,
             width: check(
-                vr::PULSE_WIDTH,
+                vr::pulse_width,
                 percent,
                 "the pulse width must be within 0..100 %",
             )? / 100.0,
-            start: finite(vr::PULSE_START)?,
+            start: finite(vr::pulse_start)?,
             tau: check(
-                vr::PULSE_TIME_CONSTANT,
+                vr::pulse_time_constant,
                 non_negative,
                 "the time constant must be >= 0 s",
             )?,
         },
         BUMP => Profile::Bump {
-            height: finite(vr::BUMP_HEIGHT)?,
-            length: check(vr::BUMP_LENGTH, positive, "the bump length must be > 0 m")?,
-            speed: check(vr::SPEED, positive, "the speed must be > 0 m/s")?,
-            start: finite(vr::BUMP_START)?,
+            height: finite(vr::bump_height)?,
+            length: check(vr::bump_length, positive, "the bump length must be > 0 m")?,
+            speed: check(vr::speed, positive, "the speed must be > 0 m/s")?,
+            start: finite(vr::bump_start)?,
         },
         SINE => Profile::Sine {
-            amplitude: finite(vr::SINE_AMPLITUDE)?,
+            amplitude: finite(vr::sine_amplitude)?,
             frequency: check(
-                vr::SINE_FREQUENCY,
+                vr::sine_frequency,
                 non_negative,
                 "the frequency must be >= 0 Hz",
             )?,
         },
         SWEEP => Profile::Sweep {
-            amplitude: finite(vr::SWEEP_AMPLITUDE)?,
+            amplitude: finite(vr::sweep_amplitude)?,
             f_start: check(
-                vr::SWEEP_F_START,
+                vr::sweep_f_start,
                 non_negative,
                 "the frequency must be >= 0 Hz",
             )?,
             f_end: check(
-                vr::SWEEP_F_END,
+                vr::sweep_f_end,
                 non_negative,
                 "the frequency must be >= 0 Hz",
             )?,
-            duration: check(vr::SWEEP_DURATION, positive, "the duration must be > 0 s")?,
+            duration: check(vr::sweep_duration, positive, "the duration must be > 0 s")?,
         },
         ISO_RANDOM => {
-            let class = value(vr::ISO_CLASS) as i32;
+            let class = value(vr::iso_class) as i32;
             if !(1..=8).contains(&class) {
                 return Err(ModelError::for_variable(
                     "iso_class",
                     format!("iso_class = {class} is not an ISO 8608 class (1..8 = A..H)"),
                 ));
             }
-            let speed = check(vr::SPEED, positive, "the speed must be > 0 m/s")?;
+            let speed = check(vr::speed, positive, "the speed must be > 0 m/s")?;
             Profile::Random {
-                waves: iso_waves(class, speed, value(vr::ISO_SEED) as i64),
+                waves: iso_waves(class, speed, value(vr::iso_seed) as i64),
             }
         }
         other => {
@@ -230,11 +192,11 @@ impl Model for Road {
         Ok(())
     }
 
-    fn update_outputs(&self, values: &mut [f64], _slopes: &[f64]) {
+    fn update_outputs(&mut self, values: &mut [f64], _slopes: &[f64]) {
         if let Some(profile) = &self.profile {
             let sample = profile.sample(self.time);
-            values[vr::ZR] = sample.zr;
-            values[vr::ZR_DOT] = sample.zr_dot;
+            values[vr::zr] = sample.zr;
+            values[vr::zr_dot] = sample.zr_dot;
         }
     }
 
@@ -249,8 +211,8 @@ impl Model for Road {
             .as_ref()
             .ok_or_else(|| ModelError::new("the model is not initialized"))?;
         let sample = profile.sample(self.time);
-        out[vr::ZR] = sample.zr_dot;
-        out[vr::ZR_DOT] = sample.zr_ddot;
+        out[vr::zr] = sample.zr_dot;
+        out[vr::zr_dot] = sample.zr_ddot;
         Ok(())
     }
 
@@ -290,20 +252,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn value_reference_constants_match_the_table() {
-        assert_eq!(VARIABLES[vr::PROFILE].name, "profile");
-        assert_eq!(VARIABLES[vr::ISO_SEED].name, "iso_seed");
-        assert_eq!(VARIABLES[vr::ZR].name, "zr");
-        assert_eq!(VARIABLES[vr::ZR_DOT].name, "zr_dot");
-    }
-
-    #[test]
     fn bad_parameters_are_named() {
         let cases = [
-            (vr::PROFILE, 9.0, "profile"),
-            (vr::PULSE_PERIOD, -1.0, "pulse_period"),
-            (vr::PULSE_WIDTH, 120.0, "pulse_width"),
-            (vr::PULSE_TIME_CONSTANT, -0.1, "pulse_time_constant"),
+            (vr::profile, 9.0, "profile"),
+            (vr::pulse_period, -1.0, "pulse_period"),
+            (vr::pulse_width, 120.0, "pulse_width"),
+            (vr::pulse_time_constant, -0.1, "pulse_time_constant"),
         ];
         for (index, value, name) in cases {
             let mut values = SPEC.start_values();
@@ -311,13 +265,13 @@ mod tests {
             assert_eq!(profile(&values).expect_err("refused").variable, Some(name));
         }
         let mut values = SPEC.start_values();
-        values[vr::PROFILE] = ISO_RANDOM as f64;
-        values[vr::ISO_CLASS] = 9.0;
+        values[vr::profile] = ISO_RANDOM as f64;
+        values[vr::iso_class] = 9.0;
         assert_eq!(
             profile(&values).expect_err("refused").variable,
             Some("iso_class")
         );
-        values[vr::ISO_CLASS] = 8.0;
+        values[vr::iso_class] = 8.0;
         assert!(profile(&values).is_ok());
     }
 }

@@ -1,0 +1,503 @@
+//! Generic glue from any linear plant to the [`Model`] trait, written once: a plant
+//! supplies its variable table and, for the parameters in the value array, a validated
+//! [`Realisation`] (A, B, C, D, E and the initial state); this module does the rest:
+//! the exact step with zero- and first-order hold and its cache, the outputs, their
+//! derivatives, the FMU state and the modal calculated parameters.
+//!
+//! Inputs are the table's inputs in table order (the columns of B, D and E), outputs
+//! its outputs in table order (the rows of C, D and E). Per step the state, the inputs
+//! and their slopes are laid out once as z = (x, u, u'): the step is x(t + h) =
+//! [Phi G0 G1] z and the outputs are y = [C D E] z, kept as sparse rows.
+
+#![forbid(unsafe_code)]
+
+use super::mechanical::modes::{modes, Motion};
+use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
+use super::{check_saved_finite, saved_flag, Causality, Model, ModelError, ModelSpec};
+use crate::solver::{SolverError, StepCache};
+use nalgebra::DMatrix;
+use std::marker::PhantomData;
+
+/// x' = A x + B u, y = C x + D u + E u', and where the plant starts.
+#[derive(Debug, Clone)]
+pub struct Realisation {
+    pub state_names: Vec<String>,
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    pub c: DMatrix<f64>,
+    pub d: DMatrix<f64>,
+    pub e: DMatrix<f64>,
+    /// x(t0) for the parameters and the inputs at the start.
+    pub initial_state: Vec<f64>,
+    /// The mass matrix's diagonal and the motions, for the modes of a mechanical plant.
+    pub modal: Option<(Vec<f64>, Vec<Motion>)>,
+}
+
+/// A calculated parameter pair that takes a mode's figures: the mode of `motion`.
+#[derive(Debug, Clone, Copy)]
+pub struct ModalParameter {
+    pub motion: &'static str,
+    /// Value reference of its undamped natural frequency [Hz].
+    pub frequency: usize,
+    /// Value reference of its damping ratio.
+    pub damping_ratio: usize,
+}
+
+/// What a linear plant supplies.
+pub trait LinearPlant: Send + 'static {
+    /// The variable table and the rest of the static description.
+    fn spec() -> &'static ModelSpec;
+
+    /// Check the parameters in `values` (naming the culprit) and realise the plant.
+    fn realise(values: &[f64]) -> Result<Realisation, ModelError>;
+
+    /// The calculated parameters that hold modal figures.
+    fn modal_parameters() -> &'static [ModalParameter] {
+        &[]
+    }
+}
+
+/// The value references of a table's inputs and outputs, in table order.
+#[derive(Debug, Clone)]
+pub struct Ports {
+    pub inputs: Vec<usize>,
+    pub outputs: Vec<usize>,
+}
+
+impl Ports {
+    pub fn of(spec: &ModelSpec) -> Self {
+        let with = |causality| {
+            spec.variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == causality)
+                .map(|(vr, _)| vr)
+                .collect()
+        };
+        Ports {
+            inputs: with(Causality::Input),
+            outputs: with(Causality::Output),
+        }
+    }
+
+    /// The column of input `vr` in B, D and E.
+    pub fn input(&self, vr: usize) -> Result<usize, ModelError> {
+        self.inputs
+            .iter()
+            .position(|&i| i == vr)
+            .ok_or_else(|| ModelError::new(format!("value reference {vr} is not an input")))
+    }
+
+    /// The row of output `vr` in C, D and E.
+    pub fn output(&self, vr: usize) -> Result<usize, ModelError> {
+        self.outputs
+            .iter()
+            .position(|&o| o == vr)
+            .ok_or_else(|| ModelError::new(format!("value reference {vr} is not an output")))
+    }
+}
+
+/// A term of an output written as a physical quantity.
+pub enum Term<'a> {
+    /// factor times the coordinate's displacement.
+    Position(&'a Coordinate, f64),
+    /// factor times the coordinate's velocity.
+    Velocity(&'a Coordinate, f64),
+    /// factor times the coordinate's acceleration.
+    Acceleration(&'a Coordinate, f64),
+    /// factor times the input with this value reference.
+    Input(usize, f64),
+    /// factor times the rate of the input with this value reference.
+    InputRate(usize, f64),
+}
+
+/// Builds the [`Realisation`] of a [`Mechanism`], output by output.
+pub struct MechanicalOutputs {
+    first_order: FirstOrder,
+    ports: Ports,
+    rows: Vec<Option<OutputRow>>,
+    masses: Vec<f64>,
+    dof_names: Vec<(&'static str, &'static str)>,
+}
+
+impl MechanicalOutputs {
+    pub fn new(mechanism: &Mechanism, ports: Ports) -> Result<Self, ModelError> {
+        let first_order = mechanism.realise()?;
+        Ok(MechanicalOutputs {
+            rows: vec![None; ports.outputs.len()],
+            first_order,
+            ports,
+            masses: mechanism.masses.clone(),
+            dof_names: mechanism.dof_names.clone(),
+        })
+    }
+
+    pub fn first_order(&self) -> &FirstOrder {
+        &self.first_order
+    }
+
+    /// Output `vr` is the sum of these terms.
+    pub fn define(&mut self, vr: usize, terms: &[Term]) -> Result<(), ModelError> {
+        let fo = &self.first_order;
+        let mut row = fo.row();
+        for term in terms {
+            match *term {
+                Term::Position(g, f) => fo.position(&mut row, g, f),
+                Term::Velocity(g, f) => fo.velocity(&mut row, g, f),
+                Term::Acceleration(g, f) => fo.acceleration(&mut row, g, f),
+                Term::Input(input, f) => fo.input(&mut row, self.ports.input(input)?, f),
+                Term::InputRate(input, f) => fo.input_rate(&mut row, self.ports.input(input)?, f),
+            }
+        }
+        let index = self.ports.output(vr)?;
+        self.rows[index] = Some(row);
+        Ok(())
+    }
+
+    /// The realisation, starting at the physical positions `q0` and velocities `v0`
+    /// under the inputs `u0` (the values at the inputs' value references).
+    pub fn finish(
+        self,
+        q0: &[f64],
+        v0: &[f64],
+        values: &[f64],
+        motions: Vec<Motion>,
+    ) -> Result<Realisation, ModelError> {
+        let MechanicalOutputs {
+            first_order,
+            ports,
+            rows,
+            masses,
+            dof_names,
+        } = self;
+        let rows: Vec<OutputRow> = match rows.iter().position(|r| r.is_none()) {
+            Some(index) => {
+                return Err(ModelError::new(format!(
+                    "output with value reference {} is not defined",
+                    ports.outputs[index]
+                )))
+            }
+            None => rows.into_iter().flatten().collect(),
+        };
+        let (p, n, m) = (rows.len(), first_order.a.nrows(), first_order.inputs());
+        let c = DMatrix::from_fn(p, n, |i, j| rows[i].c[j]);
+        let d = DMatrix::from_fn(p, m, |i, j| rows[i].d[j]);
+        let e = DMatrix::from_fn(p, m, |i, j| rows[i].e[j]);
+        let u0: Vec<f64> = ports.inputs.iter().map(|&vr| values[vr]).collect();
+        let initial_state = first_order.state_from_physical(q0, v0, &u0);
+        // The second state of each degree of freedom is its velocity, shifted by the
+        // tire dampers' share of the inputs where there is one.
+        let state_names = dof_names
+            .iter()
+            .enumerate()
+            .flat_map(|(i, (position, velocity))| {
+                let shifted = (0..m).any(|k| first_order.beta[(i, k)] != 0.0);
+                let velocity = if shifted {
+                    format!("{velocity} - beta u")
+                } else {
+                    velocity.to_string()
+                };
+                [position.to_string(), velocity]
+            })
+            .collect();
+        Ok(Realisation {
+            state_names,
+            a: first_order.a,
+            b: first_order.b,
+            c,
+            d,
+            e,
+            initial_state,
+            modal: Some((masses, motions)),
+        })
+    }
+}
+
+/// y = M z as sparse rows over z = (x, u, u').
+#[derive(Debug, Clone, Default)]
+struct SparseRows {
+    columns: Vec<u16>,
+    coefficients: Vec<f64>,
+    /// End of each row in `columns`.
+    ends: Vec<u32>,
+}
+
+impl SparseRows {
+    fn new(blocks: &[&DMatrix<f64>]) -> Self {
+        let mut rows = SparseRows::default();
+        let count = blocks.first().map_or(0, |b| b.nrows());
+        for i in 0..count {
+            let mut offset = 0;
+            for block in blocks {
+                for j in 0..block.ncols() {
+                    let value = block[(i, j)];
+                    if value != 0.0 {
+                        rows.columns.push((offset + j) as u16);
+                        rows.coefficients.push(value);
+                    }
+                }
+                offset += block.ncols();
+            }
+            rows.ends.push(rows.columns.len() as u32);
+        }
+        rows
+    }
+
+    #[inline]
+    fn apply(&self, z: &[f64], mut write: impl FnMut(usize, f64)) {
+        let mut start = 0;
+        for (i, &end) in self.ends.iter().enumerate() {
+            let end = end as usize;
+            let mut sum = 0.0;
+            for (&column, &coefficient) in self.columns[start..end]
+                .iter()
+                .zip(&self.coefficients[start..end])
+            {
+                sum += coefficient * z.get(column as usize).copied().unwrap_or(0.0);
+            }
+            write(i, sum);
+            start = end;
+        }
+    }
+}
+
+/// What stepping needs once the parameters are checked.
+#[derive(Debug, Clone)]
+struct Prepared {
+    ports: Ports,
+    states: usize,
+    /// z = (x, u, u'); the state lives in its first `states` entries.
+    z: Vec<f64>,
+    next: Vec<f64>,
+    outputs: SparseRows,
+    cache: StepCache,
+}
+
+impl Prepared {
+    fn new(realisation: &Realisation, ports: Ports, state: &[f64]) -> Self {
+        let n = realisation.a.nrows();
+        let m = ports.inputs.len();
+        let mut z = vec![0.0; n + 2 * m];
+        z[..n].copy_from_slice(state);
+        Prepared {
+            outputs: SparseRows::new(&[&realisation.c, &realisation.d, &realisation.e]),
+            ports,
+            states: n,
+            z,
+            next: vec![0.0; n],
+            cache: StepCache::default(),
+        }
+    }
+
+    /// Put the inputs and their slopes into z; whether any slope is nonzero.
+    #[inline]
+    fn load_inputs(&mut self, values: &[f64], slopes: &[f64]) -> bool {
+        let (n, m) = (self.states, self.ports.inputs.len());
+        let mut ramped = false;
+        for (k, &vr) in self.ports.inputs.iter().enumerate() {
+            self.z[n + k] = values.get(vr).copied().unwrap_or(0.0);
+            let slope = slopes.get(vr).copied().unwrap_or(0.0);
+            self.z[n + m + k] = slope;
+            ramped |= slope != 0.0;
+        }
+        ramped
+    }
+
+    fn state(&self) -> &[f64] {
+        &self.z[..self.states]
+    }
+}
+
+/// Any [`LinearPlant`] as a [`Model`].
+pub struct Linear<P> {
+    prepared: Option<Prepared>,
+    plant: PhantomData<fn() -> P>,
+}
+
+impl<P> Default for Linear<P> {
+    fn default() -> Self {
+        Linear {
+            prepared: None,
+            plant: PhantomData,
+        }
+    }
+}
+
+fn not_initialized() -> ModelError {
+    ModelError::new("the model is not initialized")
+}
+
+impl<P: LinearPlant> Linear<P> {
+    fn prepare(
+        values: &[f64],
+        state: Option<&[f64]>,
+    ) -> Result<(Prepared, Realisation), ModelError> {
+        let realisation = P::realise(values)?;
+        let start = state.unwrap_or(&realisation.initial_state);
+        if start.len() != realisation.a.nrows() {
+            return Err(ModelError::new(format!(
+                "the state has {} numbers, expected {}",
+                start.len(),
+                realisation.a.nrows()
+            )));
+        }
+        let prepared = Prepared::new(&realisation, Ports::of(P::spec()), start);
+        Ok((prepared, realisation))
+    }
+
+    /// The modal figures into the calculated parameters.
+    fn write_modes(realisation: &Realisation, values: &mut [f64]) -> Result<(), ModelError> {
+        let wanted = P::modal_parameters();
+        if wanted.is_empty() {
+            return Ok(());
+        }
+        let Some((masses, motions)) = &realisation.modal else {
+            return Err(ModelError::new("the plant has no modal description"));
+        };
+        let found = modes(&realisation.a, masses, motions)
+            .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
+        for parameter in wanted {
+            let mode = found
+                .iter()
+                .find(|m| m.name == parameter.motion)
+                .ok_or_else(|| ModelError::new(format!("no mode of {}", parameter.motion)))?;
+            values[parameter.frequency] = mode.natural_frequency_hz;
+            values[parameter.damping_ratio] = mode.damping_ratio;
+        }
+        Ok(())
+    }
+}
+
+/// Marks a saved state that was taken after initialization.
+const SAVED_PREPARED: f64 = 1.0;
+
+impl<P: LinearPlant> Model for Linear<P> {
+    fn initialize(&mut self, values: &mut [f64], _time: f64) -> Result<(), ModelError> {
+        let (prepared, realisation) = Self::prepare(values, None)?;
+        if let Some(i) = realisation
+            .initial_state
+            .iter()
+            .position(|v| !v.is_finite())
+        {
+            return Err(ModelError::new(format!(
+                "the initial state {} is not finite",
+                realisation.state_names.get(i).map_or("?", |s| s.as_str())
+            )));
+        }
+        Self::write_modes(&realisation, values)?;
+        self.prepared = Some(prepared);
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        values: &[f64],
+        input_slopes: &[f64],
+        _t: f64,
+        h: f64,
+    ) -> Result<(), ModelError> {
+        let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        let ramped = prepared.load_inputs(values, input_slopes);
+        let system = || {
+            P::realise(values)
+                .map(|r| (r.a, r.b))
+                .map_err(|e| SolverError::System(e.to_string()))
+        };
+        let Prepared {
+            z,
+            next,
+            cache,
+            states,
+            ..
+        } = prepared;
+        cache
+            .step(system, z, ramped, h, next)
+            .map_err(|e| ModelError::new(e.to_string()))?;
+        z[..*states].copy_from_slice(next);
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+        let Some(prepared) = self.prepared.as_mut() else {
+            return;
+        };
+        prepared.load_inputs(values, input_slopes);
+        let Prepared {
+            z, outputs, ports, ..
+        } = prepared;
+        outputs.apply(z, |i, y| {
+            if let Some(slot) = ports.outputs.get(i).and_then(|&vr| values.get_mut(vr)) {
+                *slot = y;
+            }
+        });
+    }
+
+    fn output_derivatives(
+        &self,
+        values: &[f64],
+        input_slopes: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
+        let realisation = P::realise(values)?;
+        // y is linear in z = (x, u, u'): y' is the same map at (x', u', u'' = 0), with
+        // x' = A x + B u.
+        let (n, m) = (prepared.states, prepared.ports.inputs.len());
+        let x = nalgebra::DVector::from_column_slice(prepared.state());
+        let u =
+            nalgebra::DVector::from_iterator(m, prepared.ports.inputs.iter().map(|&vr| values[vr]));
+        let x_dot = &realisation.a * x + &realisation.b * u;
+        let mut z_dot = vec![0.0; n + 2 * m];
+        z_dot[..n].copy_from_slice(x_dot.as_slice());
+        for (k, &vr) in prepared.ports.inputs.iter().enumerate() {
+            z_dot[n + k] = input_slopes[vr];
+        }
+        prepared.outputs.apply(&z_dot, |i, y| {
+            if let Some(slot) = prepared
+                .ports
+                .outputs
+                .get(i)
+                .and_then(|&vr| out.get_mut(vr))
+            {
+                *slot = y;
+            }
+        });
+        Ok(())
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        match &self.prepared {
+            Some(p) => std::iter::once(SAVED_PREPARED)
+                .chain(p.state().iter().copied())
+                .collect(),
+            None => vec![0.0],
+        }
+    }
+
+    fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError> {
+        let Some((&flag, x)) = saved.split_first() else {
+            return Err(ModelError::new("the saved model state is empty"));
+        };
+        if !saved_flag(flag)? {
+            if !x.is_empty() {
+                return Err(ModelError::new(format!(
+                    "the saved model state has {} numbers, expected 1 before initialization",
+                    saved.len()
+                )));
+            }
+            self.prepared = None;
+            return Ok(());
+        }
+        let (prepared, realisation) = Self::prepare(values, Some(x)).map_err(|e| {
+            ModelError::new(format!("the saved model state does not fit: {}", e.message))
+        })?;
+        let names: Vec<&str> = realisation.state_names.iter().map(|s| s.as_str()).collect();
+        check_saved_finite(&names, x)?;
+        self.prepared = Some(prepared);
+        Ok(())
+    }
+
+    fn initialized(&self) -> bool {
+        self.prepared.is_some()
+    }
+}
