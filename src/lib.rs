@@ -10,6 +10,7 @@ pub mod analysis;
 pub mod cli;
 pub mod description;
 pub mod fmi2;
+pub mod interface;
 pub mod model;
 pub mod numerics;
 pub mod pack;

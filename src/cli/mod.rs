@@ -1,6 +1,8 @@
 //! The `suspension` command line: argument parsing and the subcommands. Errors are
 //! one line on stderr and exit status 2.
 
+#![forbid(unsafe_code)]
+
 mod analyze;
 mod pack;
 

@@ -4,10 +4,13 @@
 //! left blank, written as a name-based UUID: it changes exactly when the interface does
 //! and is the same on every build.
 
+#![forbid(unsafe_code)]
+
 pub mod html;
 mod xml;
 
-use crate::fmi2::logging::{Category, LOG_ALL};
+use crate::interface::logging::{Category, LOG_ALL};
+use crate::interface::CAPABILITIES;
 use crate::model::{Causality, Initial, ModelEntry, ModelSpec, VarType, Variable};
 use serde::Serialize;
 use std::fmt;
@@ -88,15 +91,18 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
         co_simulation: xml::CoSimulation {
             model_identifier: spec.model_identifier,
             needs_execution_tool: false,
-            can_handle_variable_communication_step_size: true,
-            can_interpolate_inputs: true,
-            max_output_derivative_order: 1,
-            can_run_asynchronuously: false,
-            can_be_instantiated_only_once_per_process: false,
-            can_not_use_memory_management_functions: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-            provides_directional_derivative: false,
+            can_handle_variable_communication_step_size: CAPABILITIES
+                .can_handle_variable_communication_step_size,
+            can_interpolate_inputs: CAPABILITIES.can_interpolate_inputs,
+            max_output_derivative_order: CAPABILITIES.max_output_derivative_order,
+            can_run_asynchronuously: CAPABILITIES.can_run_asynchronuously,
+            can_be_instantiated_only_once_per_process: CAPABILITIES
+                .can_be_instantiated_only_once_per_process,
+            can_not_use_memory_management_functions: CAPABILITIES
+                .can_not_use_memory_management_functions,
+            can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
+            can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
+            provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
         },
         unit_definitions: xml::UnitDefinitions {
             units: spec

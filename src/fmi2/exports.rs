@@ -7,10 +7,10 @@
 
 use super::fmu_state::Snapshot;
 use super::instance::{Instance, Logger, INSTANCE_MAGIC};
-use super::logging::Category;
 use super::state::StateMask;
 use super::types::*;
 use crate::description::cached_guid;
+use crate::interface::logging::Category;
 use crate::model::{VarType, MODELS};
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};

@@ -3,9 +3,9 @@
 //! arguments into them.
 
 use super::fmu_state::Snapshot;
-use super::logging::{Category, CategoryFilter};
 use super::state::{InstanceState, StateMask};
 use super::types::{CallbackFunctions, CallbackLogger, Fmi2ComponentEnvironment, Status};
+use crate::interface::logging::{Category, CategoryFilter};
 use crate::model::{Access, Causality, Model, ModelEntry, ModelError, VarType, Variable};
 use std::ffi::{CStr, CString};
 use std::fmt::Display;

@@ -5,6 +5,5 @@
 pub mod exports;
 pub mod fmu_state;
 pub mod instance;
-pub mod logging;
 pub mod state;
 pub mod types;

@@ -2,6 +2,8 @@
 //! `binaries/<platform>/<modelIdentifier>.so` and `documentation/index.html`, zipped
 //! with deflate and a fixed timestamp so that equal inputs give equal archives.
 
+#![forbid(unsafe_code)]
+
 use crate::description::{html::documentation_page, model_description};
 use crate::model::ModelSpec;
 use std::fmt;
