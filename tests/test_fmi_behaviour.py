@@ -160,6 +160,7 @@ def test_call_in_wrong_state(slave):
     (0.0, math.nan, "must be positive and finite"),
     (0.0, math.inf, "must be positive and finite"),
     (0.25, 0.01, "does not match the instance's time 0"),
+    (1e-6, 0.01, "does not match the instance's time 0"),  # beyond the 1e-9 tolerance
     (0.0, 1.5, "passes the stop time 1"),
 ])
 def test_bad_steps_are_refused(slave, tc, h, expected):
