@@ -114,6 +114,7 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
                         kg: (u.kg != 0).then_some(u.kg),
                         m: (u.m != 0).then_some(u.m),
                         s: (u.s != 0).then_some(u.s),
+                        rad: (u.rad != 0).then_some(u.rad),
                     },
                 })
                 .collect(),

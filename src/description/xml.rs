@@ -82,6 +82,8 @@ pub struct BaseUnit {
     pub m: Option<i32>,
     #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
     pub s: Option<i32>,
+    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
+    pub rad: Option<i32>,
 }
 
 #[derive(Serialize)]

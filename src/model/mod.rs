@@ -3,12 +3,15 @@
 
 #![forbid(unsafe_code)]
 
+pub mod full_car;
+pub mod half_car;
 pub mod lti;
 pub mod mechanical;
 pub mod quarter_car;
 pub mod road;
 pub mod units;
 pub mod variable;
+pub mod vehicle;
 
 pub use variable::{
     access_table, Access, Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType,
@@ -143,7 +146,12 @@ pub fn boxed<T: Model + Default + 'static>() -> Box<dyn Model> {
 }
 
 /// Every model this library serves; a new model is one line here.
-pub static MODELS: &[&ModelEntry] = &[&quarter_car::ENTRY, &road::ENTRY];
+pub static MODELS: &[&ModelEntry] = &[
+    &quarter_car::ENTRY,
+    &road::ENTRY,
+    &half_car::ENTRY,
+    &full_car::ENTRY,
+];
 
 /// The model with this model identifier.
 pub fn find(model_identifier: &str) -> Option<&'static ModelEntry> {

@@ -1,9 +1,25 @@
-//! The SI units the models declare in UnitDefinitions, as exponents of kg, m and s.
+//! The SI units the models declare in UnitDefinitions, as exponents of kg, m, s and rad.
 
 use super::UnitDef;
 
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32) -> UnitDef {
-    UnitDef { name, kg, m, s }
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        rad: 0,
+    }
+}
+
+const fn angular(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> UnitDef {
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        rad,
+    }
 }
 
 pub const KILOGRAM: UnitDef = unit("kg", 1, 0, 0);
@@ -15,3 +31,9 @@ pub const NEWTON: UnitDef = unit("N", 1, 1, -2);
 pub const NEWTON_PER_METRE: UnitDef = unit("N/m", 1, 0, -2);
 pub const NEWTON_SECOND_PER_METRE: UnitDef = unit("N.s/m", 1, 0, -1);
 pub const HERTZ: UnitDef = unit("Hz", 0, 0, -1);
+pub const KILOGRAM_METRE_SQUARED: UnitDef = unit("kg.m2", 1, 2, 0);
+pub const NEWTON_METRE: UnitDef = unit("N.m", 1, 2, -2);
+pub const RADIAN: UnitDef = angular("rad", 0, 0, 0, 1);
+pub const RADIAN_PER_SECOND: UnitDef = angular("rad/s", 0, 0, -1, 1);
+pub const RADIAN_PER_SECOND_SQUARED: UnitDef = angular("rad/s2", 0, 0, -2, 1);
+pub const NEWTON_METRE_PER_RADIAN: UnitDef = angular("N.m/rad", 1, 2, -2, -1);

@@ -317,13 +317,15 @@ pub const fn access_table<const N: usize>(variables: &[Variable; N]) -> [Access;
     out
 }
 
-/// A unit in UnitDefinitions, as exponents of SI base units.
+/// A unit in UnitDefinitions, as exponents of SI base units (and of the radian, which
+/// FMI counts as a base unit of its own).
 #[derive(Debug, Clone, Copy)]
 pub struct UnitDef {
     pub name: &'static str,
     pub kg: i32,
     pub m: i32,
     pub s: i32,
+    pub rad: i32,
 }
 
 /// DefaultExperiment of a model.

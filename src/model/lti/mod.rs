@@ -14,7 +14,7 @@
 use super::mechanical::modes::{modes, Motion};
 use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
 use super::{check_saved_finite, saved_flag, Causality, Model, ModelError, ModelSpec};
-use crate::solver::{SolverError, StepCache};
+use crate::solver::StepCache;
 use nalgebra::DMatrix;
 use std::marker::PhantomData;
 
@@ -265,6 +265,9 @@ impl SparseRows {
 #[derive(Debug, Clone)]
 struct Prepared {
     ports: Ports,
+    /// A and B, for a new step size and for output derivatives.
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
     states: usize,
     /// z = (x, u, u'); the state lives in its first `states` entries.
     z: Vec<f64>,
@@ -281,6 +284,8 @@ impl Prepared {
         z[..n].copy_from_slice(state);
         Prepared {
             outputs: SparseRows::new(&[&realisation.c, &realisation.d, &realisation.e]),
+            a: realisation.a.clone(),
+            b: realisation.b.clone(),
             ports,
             states: n,
             z,
@@ -398,18 +403,16 @@ impl<P: LinearPlant> Model for Linear<P> {
     ) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
         let ramped = prepared.load_inputs(values, input_slopes);
-        let system = || {
-            P::realise(values)
-                .map(|r| (r.a, r.b))
-                .map_err(|e| SolverError::System(e.to_string()))
-        };
         let Prepared {
             z,
             next,
             cache,
             states,
+            a,
+            b,
             ..
         } = prepared;
+        let system = || Ok((a.clone(), b.clone()));
         cache
             .step(system, z, ramped, h, next)
             .map_err(|e| ModelError::new(e.to_string()))?;
@@ -439,14 +442,13 @@ impl<P: LinearPlant> Model for Linear<P> {
         out: &mut [f64],
     ) -> Result<(), ModelError> {
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
-        let realisation = P::realise(values)?;
         // y is linear in z = (x, u, u'): y' is the same map at (x', u', u'' = 0), with
         // x' = A x + B u.
         let (n, m) = (prepared.states, prepared.ports.inputs.len());
         let x = nalgebra::DVector::from_column_slice(prepared.state());
         let u =
             nalgebra::DVector::from_iterator(m, prepared.ports.inputs.iter().map(|&vr| values[vr]));
-        let x_dot = &realisation.a * x + &realisation.b * u;
+        let x_dot = &prepared.a * x + &prepared.b * u;
         let mut z_dot = vec![0.0; n + 2 * m];
         z_dot[..n].copy_from_slice(x_dot.as_slice());
         for (k, &vr) in prepared.ports.inputs.iter().enumerate() {

@@ -10,7 +10,8 @@
 //! holds with u = (zr, Fa), and a jump of zr between steps moves vu by Bt/Mu times
 //! the jump, the impulse the tire damper passes. With Bt = 0 (the seeds), w = vu.
 
-use super::ModelError;
+use crate::model::vehicle::{require, Corner};
+use crate::model::ModelError;
 use nalgebra::{SMatrix, SVector};
 
 /// Number of states: zs, vs, zu, w = vu - (Bt/Mu) zr.
@@ -81,59 +82,24 @@ pub struct StateSpace {
 impl Parameters {
     /// Refuse parameter sets that have no physical meaning, naming the parameter.
     pub fn validate(&self) -> Result<(), ModelError> {
-        let checks: [(&'static str, f64, bool, &str); 6] = [
-            (
-                "Ms",
-                self.ms,
-                self.ms > 0.0,
-                "the sprung mass must be > 0 kg",
-            ),
-            (
-                "Mu",
-                self.mu,
-                self.mu > 0.0,
-                "the unsprung mass must be > 0 kg",
-            ),
-            (
-                "Ks",
-                self.ks,
-                self.ks > 0.0,
-                "the suspension stiffness must be > 0 N/m",
-            ),
-            (
-                "Bs",
-                self.bs,
-                self.bs >= 0.0,
-                "the suspension damping must be >= 0 N.s/m",
-            ),
-            (
-                "Kt",
-                self.kt,
-                self.kt > 0.0,
-                "the tire stiffness must be > 0 N/m",
-            ),
-            (
-                "Bt",
-                self.bt,
-                self.bt >= 0.0,
-                "the tire damping must be >= 0 N.s/m",
-            ),
-        ];
-        for (name, value, ok, rule) in checks {
-            if !value.is_finite() {
-                return Err(ModelError::for_variable(
-                    name,
-                    format!("{name} = {value} is not finite"),
-                ));
-            }
-            if !ok {
-                return Err(ModelError::for_variable(
-                    name,
-                    format!("{name} = {value} is not physical: {rule}"),
-                ));
-            }
+        require(
+            "Ms",
+            self.ms,
+            self.ms > 0.0,
+            "the sprung mass must be > 0 kg",
+        )?;
+        self.corner().validate(["Mu", "Ks", "Bs", "Kt", "Bt"])
+    }
+
+    /// The suspension corner under the body.
+    pub fn corner(&self) -> Corner {
+        Corner {
+            mu: self.mu,
+            ks: self.ks,
+            bs: self.bs,
+            kt: self.kt,
+            bt: self.bt,
         }
-        Ok(())
     }
 
     /// Bt/Mu: how far vu moves per metre of road jump.

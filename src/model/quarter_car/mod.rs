@@ -10,6 +10,7 @@ use super::lti::{
 };
 use super::mechanical::modes::Motion;
 use super::mechanical::{Coordinate, Mechanism};
+use super::vehicle::{CornerOutputs, Placement};
 use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
 
@@ -95,43 +96,33 @@ const WHEEL: usize = 1;
 /// (zs0, vs0, zu0, vu0) = `start` under the inputs in `values`.
 pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realisation, ModelError> {
     let ports = Ports::of(&SPEC);
-    let (road, force) = (ports.input(vr::zr)?, ports.input(vr::Fa)?);
     let mut mechanism = Mechanism::new(
         &[("zs", "vs", p.ms), ("zu", "vu", p.mu)],
         ports.inputs.len(),
     );
     let (body, wheel) = (Coordinate::dof(BODY), Coordinate::dof(WHEEL));
-    let travel = body.minus(&wheel);
-    mechanism.spring(&travel, p.ks);
-    mechanism.damper(&travel, p.bs);
-    mechanism.spring_to_input(&wheel, road, p.kt);
-    mechanism.damper_to_input(&wheel, road, p.bt);
-    // Fa pushes the body up and the wheel down.
-    mechanism.force(&travel, force);
+    let corner = p.corner();
+    let placement = Placement {
+        wheel: WHEEL,
+        mount: body.clone(),
+        road: vr::zr,
+        force: vr::Fa,
+        outputs: CornerOutputs {
+            zu: vr::zu,
+            vu: vr::vu,
+            acc_u: vr::acc_u,
+            susp_defl: vr::susp_defl,
+            tire_defl: vr::tire_defl,
+            susp_force: vr::susp_force,
+            tire_force: vr::tire_force,
+        },
+    };
+    corner.attach(&mut mechanism, &ports, &placement)?;
     let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-    use Term::*;
-    out.define(vr::zs, &[Position(&body, 1.0)])?;
-    out.define(vr::zu, &[Position(&wheel, 1.0)])?;
-    out.define(vr::vs, &[Velocity(&body, 1.0)])?;
-    out.define(vr::vu, &[Velocity(&wheel, 1.0)])?;
-    out.define(vr::acc_s, &[Acceleration(&body, 1.0)])?;
-    out.define(vr::acc_u, &[Acceleration(&wheel, 1.0)])?;
-    out.define(vr::susp_defl, &[Position(&travel, 1.0)])?;
-    out.define(vr::tire_defl, &[Position(&wheel, 1.0), Input(vr::zr, -1.0)])?;
-    let suspension = wheel.minus(&body);
-    out.define(
-        vr::susp_force,
-        &[Position(&suspension, p.ks), Velocity(&suspension, p.bs)],
-    )?;
-    out.define(
-        vr::tire_force,
-        &[
-            Input(vr::zr, p.kt),
-            Position(&wheel, -p.kt),
-            InputRate(vr::zr, p.bt),
-            Velocity(&wheel, -p.bt),
-        ],
-    )?;
+    out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
+    out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;
+    out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])?;
+    corner.define_outputs(&mut out, &placement)?;
     let motions = vec![
         Motion {
             name: "body",

@@ -1,0 +1,397 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{29bab070-3479-535f-87f2-fd82a7e80e60}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="a trace of every FMI call (debug logging)"/>
+    <Category name="logAll" description="every category at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="450.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="3" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="4" description="distance from the centre of gravity back to the rear axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="tw_f" valueReference="5" description="front track width (left wheel at y = +tw_f/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tw_r" valueReference="6" description="rear track width (left wheel at y = +tw_r/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="Mu_f" valueReference="7" description="front unsprung mass M_u of one wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="35.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ks_f" valueReference="8" description="front suspension stiffness K_s of one corner" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="18000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_f" valueReference="9" description="front suspension damping B_s of one corner" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Kt_f" valueReference="10" description="front tire stiffness K_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="160000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bt_f" valueReference="11" description="front tire damping B_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Karb_f" valueReference="12" description="front anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="15000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Mu_r" valueReference="13" description="rear unsprung mass M_u of one wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="35.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ks_r" valueReference="14" description="rear suspension stiffness K_s of one corner" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="20000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_r" valueReference="15" description="rear suspension damping B_s of one corner" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Kt_r" valueReference="16" description="rear tire stiffness K_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="160000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bt_r" valueReference="17" description="rear tire damping B_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Karb_r" valueReference="18" description="rear anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="5000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_seat" valueReference="19" description="seat position ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_seat" valueReference="20" description="seat position left of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.37"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr_fl" valueReference="21" description="road displacement under the front left tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr_fr" valueReference="22" description="road displacement under the front right tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr_rl" valueReference="23" description="road displacement under the rear left tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr_rr" valueReference="24" description="road displacement under the rear right tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa_fl" valueReference="25" description="front left actuator force; + pushes the body up and the wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa_fr" valueReference="26" description="front right actuator force; + pushes the body up and the wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa_rl" valueReference="27" description="rear left actuator force; + pushes the body up and the wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa_rr" valueReference="28" description="rear right actuator force; + pushes the body up and the wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zs" valueReference="29" description="body heave at the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch" valueReference="30" description="body pitch angle, positive nose down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll" valueReference="31" description="body roll angle, positive right side down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs" valueReference="32" description="body heave velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate" valueReference="33" description="body pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate" valueReference="34" description="body roll rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s" valueReference="35" description="body heave acceleration at the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_acc" valueReference="36" description="body pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_acc" valueReference="37" description="body roll acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu_fl" valueReference="38" description="front left unsprung-mass displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu_fl" valueReference="39" description="front left unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u_fl" valueReference="40" description="front left unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_fl" valueReference="41" description="front left suspension deflection: body at the corner minus zu_fl" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl_fl" valueReference="42" description="front left tire deflection zu_fl - zr_fl" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force_fl" valueReference="43" description="front left suspension force on the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_fl" valueReference="44" description="front left dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu_fr" valueReference="45" description="front right unsprung-mass displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu_fr" valueReference="46" description="front right unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u_fr" valueReference="47" description="front right unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_fr" valueReference="48" description="front right suspension deflection: body at the corner minus zu_fr" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl_fr" valueReference="49" description="front right tire deflection zu_fr - zr_fr" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force_fr" valueReference="50" description="front right suspension force on the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_fr" valueReference="51" description="front right dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu_rl" valueReference="52" description="rear left unsprung-mass displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu_rl" valueReference="53" description="rear left unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u_rl" valueReference="54" description="rear left unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_rl" valueReference="55" description="rear left suspension deflection: body at the corner minus zu_rl" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl_rl" valueReference="56" description="rear left tire deflection zu_rl - zr_rl" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force_rl" valueReference="57" description="rear left suspension force on the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_rl" valueReference="58" description="rear left dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu_rr" valueReference="59" description="rear right unsprung-mass displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu_rr" valueReference="60" description="rear right unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u_rr" valueReference="61" description="rear right unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_rr" valueReference="62" description="rear right suspension deflection: body at the corner minus zu_rr" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl_rr" valueReference="63" description="rear right tire deflection zu_rr - zr_rr" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force_rr" valueReference="64" description="rear right suspension force on the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_rr" valueReference="65" description="rear right dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_seat" valueReference="66" description="vertical acceleration at the seat (x_seat, y_seat)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave_freq_hz" valueReference="67" description="undamped natural frequency of the heave mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave_damping_ratio" valueReference="68" description="damping ratio of the heave mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_freq_hz" valueReference="69" description="undamped natural frequency of the pitch mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_damping_ratio" valueReference="70" description="damping ratio of the pitch mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_freq_hz" valueReference="71" description="undamped natural frequency of the roll mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_damping_ratio" valueReference="72" description="damping ratio of the roll mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_f_freq_hz" valueReference="73" description="undamped natural frequency of the front wheel hop (both front wheels together) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_f_damping_ratio" valueReference="74" description="damping ratio of the front wheel hop (both front wheels together) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="axle_roll_f_freq_hz" valueReference="75" description="undamped natural frequency of the front axle roll (front wheels against each other) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle_roll_f_damping_ratio" valueReference="76" description="damping ratio of the front axle roll (front wheels against each other) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_r_freq_hz" valueReference="77" description="undamped natural frequency of the rear wheel hop (both rear wheels together) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_r_damping_ratio" valueReference="78" description="damping ratio of the rear wheel hop (both rear wheels together) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="axle_roll_r_freq_hz" valueReference="79" description="undamped natural frequency of the rear axle roll (rear wheels against each other) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle_roll_r_damping_ratio" valueReference="80" description="damping ratio of the rear axle roll (rear wheels against each other) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies="22 23 24 25 26 27 28 29"/>
+      <Unknown index="37" dependencies="22 23 24 25 26 27 28 29"/>
+      <Unknown index="38" dependencies="22 23 24 25 26 27 28 29"/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies="22"/>
+      <Unknown index="41" dependencies="22 26"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies="22"/>
+      <Unknown index="44" dependencies="22"/>
+      <Unknown index="45" dependencies="22"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies="23"/>
+      <Unknown index="48" dependencies="23 27"/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies="23"/>
+      <Unknown index="51" dependencies="23"/>
+      <Unknown index="52" dependencies="23"/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies="24"/>
+      <Unknown index="55" dependencies="24 28"/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies="24"/>
+      <Unknown index="58" dependencies="24"/>
+      <Unknown index="59" dependencies="24"/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies="25"/>
+      <Unknown index="62" dependencies="25 29"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies="25"/>
+      <Unknown index="65" dependencies="25"/>
+      <Unknown index="66" dependencies="25"/>
+      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

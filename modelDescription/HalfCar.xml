@@ -1,0 +1,255 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{fb835d42-8fd5-5b3d-b8e5-62d4992e6746}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="a trace of every FMI call (debug logging)"/>
+    <Category name="logAll" description="every category at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy" valueReference="1" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="2" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="3" description="distance from the centre of gravity back to the rear axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="Mu_f" valueReference="4" description="front unsprung mass M_u (both front wheels)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="70.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ks_f" valueReference="5" description="front suspension stiffness K_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="36000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_f" valueReference="6" description="front suspension damping B_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Kt_f" valueReference="7" description="front tire stiffness K_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="320000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bt_f" valueReference="8" description="front tire damping B_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Mu_r" valueReference="9" description="rear unsprung mass M_u (both rear wheels)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="70.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ks_r" valueReference="10" description="rear suspension stiffness K_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="40000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_r" valueReference="11" description="rear suspension damping B_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Kt_r" valueReference="12" description="rear tire stiffness K_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="320000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bt_r" valueReference="13" description="rear tire damping B_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_seat" valueReference="14" description="seat position ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr_f" valueReference="15" description="road displacement under the front tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zr_r" valueReference="16" description="road displacement under the rear tire" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa_f" valueReference="17" description="front actuator force; + pushes the body up and the front wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Fa_r" valueReference="18" description="rear actuator force; + pushes the body up and the rear wheel down" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zs" valueReference="19" description="body heave at the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch" valueReference="20" description="body pitch angle, positive nose down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs" valueReference="21" description="body heave velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate" valueReference="22" description="body pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s" valueReference="23" description="body heave acceleration at the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_acc" valueReference="24" description="body pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu_f" valueReference="25" description="front unsprung-mass displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu_f" valueReference="26" description="front unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u_f" valueReference="27" description="front unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_f" valueReference="28" description="front suspension deflection: body at the front axle minus zu_f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl_f" valueReference="29" description="front tire deflection zu_f - zr_f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force_f" valueReference="30" description="front suspension force on the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_f" valueReference="31" description="front dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="zu_r" valueReference="32" description="rear unsprung-mass displacement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vu_r" valueReference="33" description="rear unsprung-mass velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_u_r" valueReference="34" description="rear unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_defl_r" valueReference="35" description="rear suspension deflection: body at the rear axle minus zu_r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_defl_r" valueReference="36" description="rear tire deflection zu_r - zr_r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="susp_force_r" valueReference="37" description="rear suspension force on the body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_r" valueReference="38" description="rear dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_seat" valueReference="39" description="vertical acceleration at the seat, x_seat ahead of the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave_freq_hz" valueReference="40" description="undamped natural frequency of the heave mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave_damping_ratio" valueReference="41" description="damping ratio of the heave mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_freq_hz" valueReference="42" description="undamped natural frequency of the pitch mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_damping_ratio" valueReference="43" description="damping ratio of the pitch mode" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_f_freq_hz" valueReference="44" description="undamped natural frequency of front wheel hop" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_f_damping_ratio" valueReference="45" description="damping ratio of front wheel hop" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_r_freq_hz" valueReference="46" description="undamped natural frequency of rear wheel hop" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_hop_r_damping_ratio" valueReference="47" description="damping ratio of rear wheel hop" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies="16 17 18 19"/>
+      <Unknown index="25" dependencies="16 17 18 19"/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies="16"/>
+      <Unknown index="28" dependencies="16 18"/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies="16"/>
+      <Unknown index="31" dependencies="16"/>
+      <Unknown index="32" dependencies="16"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies="17"/>
+      <Unknown index="35" dependencies="17 19"/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies="17"/>
+      <Unknown index="38" dependencies="17"/>
+      <Unknown index="39" dependencies="17"/>
+      <Unknown index="40" dependencies="16 17 18 19"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

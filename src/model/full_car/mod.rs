@@ -1,0 +1,399 @@
+//! FullCar: heave, pitch and roll of the body and four wheels (7 DOF), each corner a
+//! suspension corner (Mu, Ks, Bs, Kt, Bt) as in QuarterCar, and an anti-roll bar per
+//! axle. Axes and signs as ISO 8855: x forward, y left, z up; pitch positive nose down,
+//! roll positive right side down; a body point at (x, y) moves by z - x pitch + y roll.
+//! Corners fl, fr, rl, rr: front at x = a, rear at x = -b, left at y = +tw/2.
+
+use super::lti::{
+    Linear, LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term,
+};
+use super::mechanical::modes::Motion;
+use super::mechanical::{body_point, Coordinate, Mechanism};
+use super::vehicle::{require, Corner, CornerOutputs, Placement};
+use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+
+crate::variable_table! {
+    Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
+    Ixx: parameter(450.0, "kg.m2", "roll inertia of the body about its centre of gravity"),
+    Iyy: parameter(1800.0, "kg.m2", "pitch inertia of the body about its centre of gravity"),
+    a: parameter(1.2, "m", "distance from the centre of gravity forward to the front axle"),
+    b: parameter(1.4, "m", "distance from the centre of gravity back to the rear axle"),
+    tw_f: parameter(1.5, "m", "front track width (left wheel at y = +tw_f/2)"),
+    tw_r: parameter(1.5, "m", "rear track width (left wheel at y = +tw_r/2)"),
+    Mu_f: parameter(35.0, "kg", "front unsprung mass M_u of one wheel"),
+    Ks_f: parameter(18000.0, "N/m", "front suspension stiffness K_s of one corner"),
+    Bs_f: parameter(1500.0, "N.s/m", "front suspension damping B_s of one corner"),
+    Kt_f: parameter(160000.0, "N/m", "front tire stiffness K_t of one wheel"),
+    Bt_f: parameter(0.0, "N.s/m", "front tire damping B_t of one wheel"),
+    Karb_f: parameter(15000.0, "N.m/rad", "front anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle"),
+    Mu_r: parameter(35.0, "kg", "rear unsprung mass M_u of one wheel"),
+    Ks_r: parameter(20000.0, "N/m", "rear suspension stiffness K_s of one corner"),
+    Bs_r: parameter(1400.0, "N.s/m", "rear suspension damping B_s of one corner"),
+    Kt_r: parameter(160000.0, "N/m", "rear tire stiffness K_t of one wheel"),
+    Bt_r: parameter(0.0, "N.s/m", "rear tire damping B_t of one wheel"),
+    Karb_r: parameter(5000.0, "N.m/rad", "rear anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle"),
+    x_seat: parameter(0.25, "m", "seat position ahead of the centre of gravity"),
+    y_seat: parameter(0.37, "m", "seat position left of the centre of gravity"),
+    zr_fl: input(0.0, "m", "road displacement under the front left tire"),
+    zr_fr: input(0.0, "m", "road displacement under the front right tire"),
+    zr_rl: input(0.0, "m", "road displacement under the rear left tire"),
+    zr_rr: input(0.0, "m", "road displacement under the rear right tire"),
+    Fa_fl: input(0.0, "N", "front left actuator force; + pushes the body up and the wheel down"),
+    Fa_fr: input(0.0, "N", "front right actuator force; + pushes the body up and the wheel down"),
+    Fa_rl: input(0.0, "N", "rear left actuator force; + pushes the body up and the wheel down"),
+    Fa_rr: input(0.0, "N", "rear right actuator force; + pushes the body up and the wheel down"),
+    zs: output("m", "body heave at the centre of gravity"),
+    pitch: output("rad", "body pitch angle, positive nose down"),
+    roll: output("rad", "body roll angle, positive right side down"),
+    vs: output("m/s", "body heave velocity"),
+    pitch_rate: output("rad/s", "body pitch rate"),
+    roll_rate: output("rad/s", "body roll rate"),
+    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
+    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
+    roll_acc: output("rad/s2", "body roll acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
+    zu_fl: output("m", "front left unsprung-mass displacement"),
+    vu_fl: output("m/s", "front left unsprung-mass velocity") <- [zr_fl],
+    acc_u_fl: output("m/s2", "front left unsprung-mass acceleration") <- [zr_fl, Fa_fl],
+    susp_defl_fl: output("m", "front left suspension deflection: body at the corner minus zu_fl"),
+    tire_defl_fl: output("m", "front left tire deflection zu_fl - zr_fl") <- [zr_fl],
+    susp_force_fl: output("N", "front left suspension force on the body") <- [zr_fl],
+    tire_force_fl: output("N", "front left dynamic tire force") <- [zr_fl],
+    zu_fr: output("m", "front right unsprung-mass displacement"),
+    vu_fr: output("m/s", "front right unsprung-mass velocity") <- [zr_fr],
+    acc_u_fr: output("m/s2", "front right unsprung-mass acceleration") <- [zr_fr, Fa_fr],
+    susp_defl_fr: output("m", "front right suspension deflection: body at the corner minus zu_fr"),
+    tire_defl_fr: output("m", "front right tire deflection zu_fr - zr_fr") <- [zr_fr],
+    susp_force_fr: output("N", "front right suspension force on the body") <- [zr_fr],
+    tire_force_fr: output("N", "front right dynamic tire force") <- [zr_fr],
+    zu_rl: output("m", "rear left unsprung-mass displacement"),
+    vu_rl: output("m/s", "rear left unsprung-mass velocity") <- [zr_rl],
+    acc_u_rl: output("m/s2", "rear left unsprung-mass acceleration") <- [zr_rl, Fa_rl],
+    susp_defl_rl: output("m", "rear left suspension deflection: body at the corner minus zu_rl"),
+    tire_defl_rl: output("m", "rear left tire deflection zu_rl - zr_rl") <- [zr_rl],
+    susp_force_rl: output("N", "rear left suspension force on the body") <- [zr_rl],
+    tire_force_rl: output("N", "rear left dynamic tire force") <- [zr_rl],
+    zu_rr: output("m", "rear right unsprung-mass displacement"),
+    vu_rr: output("m/s", "rear right unsprung-mass velocity") <- [zr_rr],
+    acc_u_rr: output("m/s2", "rear right unsprung-mass acceleration") <- [zr_rr, Fa_rr],
+    susp_defl_rr: output("m", "rear right suspension deflection: body at the corner minus zu_rr"),
+    tire_defl_rr: output("m", "rear right tire deflection zu_rr - zr_rr") <- [zr_rr],
+    susp_force_rr: output("N", "rear right suspension force on the body") <- [zr_rr],
+    tire_force_rr: output("N", "rear right dynamic tire force") <- [zr_rr],
+    acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
+    heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
+    heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
+    pitch_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the pitch mode"),
+    pitch_damping_ratio: calculated_parameter(None, "damping ratio of the pitch mode"),
+    roll_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the roll mode"),
+    roll_damping_ratio: calculated_parameter(None, "damping ratio of the roll mode"),
+    wheel_hop_f_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the front wheel hop (both front wheels together) mode"),
+    wheel_hop_f_damping_ratio: calculated_parameter(None, "damping ratio of the front wheel hop (both front wheels together) mode"),
+    axle_roll_f_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the front axle roll (front wheels against each other) mode"),
+    axle_roll_f_damping_ratio: calculated_parameter(None, "damping ratio of the front axle roll (front wheels against each other) mode"),
+    wheel_hop_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the rear wheel hop (both rear wheels together) mode"),
+    wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear wheel hop (both rear wheels together) mode"),
+    axle_roll_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the rear axle roll (rear wheels against each other) mode"),
+    axle_roll_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear axle roll (rear wheels against each other) mode"),
+}
+
+static UNITS: [UnitDef; 14] = [
+    units::KILOGRAM,
+    units::KILOGRAM_METRE_SQUARED,
+    units::METRE,
+    units::METRE_PER_SECOND,
+    units::METRE_PER_SECOND_SQUARED,
+    units::NEWTON,
+    units::NEWTON_PER_METRE,
+    units::NEWTON_SECOND_PER_METRE,
+    units::NEWTON_METRE_PER_RADIAN,
+    units::RADIAN,
+    units::RADIAN_PER_SECOND,
+    units::RADIAN_PER_SECOND_SQUARED,
+    units::SECOND,
+    units::HERTZ,
+];
+
+pub static SPEC: ModelSpec = ModelSpec {
+    model_name: "FullCar",
+    model_identifier: "FullCar",
+    description: "7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, \
+                  with exact steps",
+    variables: &VARIABLES,
+    access: &ACCESS,
+    units: &UNITS,
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 5.0,
+        step_size: 1e-3,
+    },
+    documentation_html: include_str!("documentation.html"),
+};
+
+pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Linear<FullCar>>);
+
+/// The full car as a linear plant.
+pub struct FullCar;
+
+const HEAVE: usize = 0;
+const PITCH: usize = 1;
+const ROLL: usize = 2;
+/// The wheels' degrees of freedom, in the order fl, fr, rl, rr.
+const WHEELS: [usize; 4] = [3, 4, 5, 6];
+
+const FRONT: [usize; 5] = [vr::Mu_f, vr::Ks_f, vr::Bs_f, vr::Kt_f, vr::Bt_f];
+const REAR: [usize; 5] = [vr::Mu_r, vr::Ks_r, vr::Bs_r, vr::Kt_r, vr::Bt_r];
+
+fn names(vrs: [usize; 5]) -> [&'static str; 5] {
+    vrs.map(|i| VARIABLES[i].name)
+}
+
+impl LinearPlant for FullCar {
+    fn spec() -> &'static ModelSpec {
+        &SPEC
+    }
+
+    fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
+        let v = |vr: usize| values[vr];
+        let (ms, ixx, iyy) = (v(vr::Ms), v(vr::Ixx), v(vr::Iyy));
+        let (a, b, tw_f, tw_r) = (v(vr::a), v(vr::b), v(vr::tw_f), v(vr::tw_r));
+        require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
+        require("Ixx", ixx, ixx > 0.0, "the roll inertia must be > 0 kg.m2")?;
+        require("Iyy", iyy, iyy > 0.0, "the pitch inertia must be > 0 kg.m2")?;
+        require(
+            "a",
+            a,
+            a > 0.0,
+            "the front axle must be ahead of the centre of gravity (a > 0 m)",
+        )?;
+        require(
+            "b",
+            b,
+            b > 0.0,
+            "the rear axle must be behind the centre of gravity (b > 0 m)",
+        )?;
+        require(
+            "tw_f",
+            tw_f,
+            tw_f > 0.0,
+            "the front track width must be > 0 m",
+        )?;
+        require(
+            "tw_r",
+            tw_r,
+            tw_r > 0.0,
+            "the rear track width must be > 0 m",
+        )?;
+        let (karb_f, karb_r) = (v(vr::Karb_f), v(vr::Karb_r));
+        require(
+            "Karb_f",
+            karb_f,
+            karb_f >= 0.0,
+            "the anti-roll bar stiffness must be >= 0 N.m/rad",
+        )?;
+        require(
+            "Karb_r",
+            karb_r,
+            karb_r >= 0.0,
+            "the anti-roll bar stiffness must be >= 0 N.m/rad",
+        )?;
+        let (x_seat, y_seat) = (v(vr::x_seat), v(vr::y_seat));
+        require("x_seat", x_seat, true, "")?;
+        require("y_seat", y_seat, true, "")?;
+        let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
+        front.validate(names(FRONT))?;
+        rear.validate(names(REAR))?;
+        let corners = [front, front, rear, rear];
+        // Where each corner sits: (x, y) of its mount on the body.
+        let positions = [
+            (a, tw_f / 2.0),
+            (a, -tw_f / 2.0),
+            (-b, tw_r / 2.0),
+            (-b, -tw_r / 2.0),
+        ];
+
+        let ports = Ports::of(&SPEC);
+        let mut mechanism = Mechanism::new(
+            &[
+                ("zs", "vs", ms),
+                ("pitch", "pitch_rate", iyy),
+                ("roll", "roll_rate", ixx),
+                ("zu_fl", "vu_fl", front.mu),
+                ("zu_fr", "vu_fr", front.mu),
+                ("zu_rl", "vu_rl", rear.mu),
+                ("zu_rr", "vu_rr", rear.mu),
+            ],
+            ports.inputs.len(),
+        );
+        let at = |x: f64, y: f64| body_point(HEAVE, Some(PITCH), Some(ROLL), x, y);
+        let mount = |i: usize| at(positions[i].0, positions[i].1);
+        let placements = [
+            Placement {
+                wheel: WHEELS[0],
+                mount: mount(0),
+                road: vr::zr_fl,
+                force: vr::Fa_fl,
+                outputs: CornerOutputs {
+                    zu: vr::zu_fl,
+                    vu: vr::vu_fl,
+                    acc_u: vr::acc_u_fl,
+                    susp_defl: vr::susp_defl_fl,
+                    tire_defl: vr::tire_defl_fl,
+                    susp_force: vr::susp_force_fl,
+                    tire_force: vr::tire_force_fl,
+                },
+            },
+            Placement {
+                wheel: WHEELS[1],
+                mount: mount(1),
+                road: vr::zr_fr,
+                force: vr::Fa_fr,
+                outputs: CornerOutputs {
+                    zu: vr::zu_fr,
+                    vu: vr::vu_fr,
+                    acc_u: vr::acc_u_fr,
+                    susp_defl: vr::susp_defl_fr,
+                    tire_defl: vr::tire_defl_fr,
+                    susp_force: vr::susp_force_fr,
+                    tire_force: vr::tire_force_fr,
+                },
+            },
+            Placement {
+                wheel: WHEELS[2],
+                mount: mount(2),
+                road: vr::zr_rl,
+                force: vr::Fa_rl,
+                outputs: CornerOutputs {
+                    zu: vr::zu_rl,
+                    vu: vr::vu_rl,
+                    acc_u: vr::acc_u_rl,
+                    susp_defl: vr::susp_defl_rl,
+                    tire_defl: vr::tire_defl_rl,
+                    susp_force: vr::susp_force_rl,
+                    tire_force: vr::tire_force_rl,
+                },
+            },
+            Placement {
+                wheel: WHEELS[3],
+                mount: mount(3),
+                road: vr::zr_rr,
+                force: vr::Fa_rr,
+                outputs: CornerOutputs {
+                    zu: vr::zu_rr,
+                    vu: vr::vu_rr,
+                    acc_u: vr::acc_u_rr,
+                    susp_defl: vr::susp_defl_rr,
+                    tire_defl: vr::tire_defl_rr,
+                    susp_force: vr::susp_force_rr,
+                    tire_force: vr::tire_force_rr,
+                },
+            },
+        ];
+        for (corner, placement) in corners.iter().zip(&placements) {
+            corner.attach(&mut mechanism, &ports, placement)?;
+        }
+        // The anti-roll bars: a torsion spring on body roll minus axle roll.
+        let roll = Coordinate::dof(ROLL);
+        for (karb, tw, left, right) in [
+            (karb_f, tw_f, WHEELS[0], WHEELS[1]),
+            (karb_r, tw_r, WHEELS[2], WHEELS[3]),
+        ] {
+            let axle_roll = Coordinate::dof(left)
+                .minus(&Coordinate::dof(right))
+                .scaled(1.0 / tw);
+            mechanism.spring(&roll.minus(&axle_roll), karb);
+        }
+
+        let mut out = MechanicalOutputs::new(&mechanism, ports)?;
+        let (heave, pitch) = (Coordinate::dof(HEAVE), Coordinate::dof(PITCH));
+        use Term::*;
+        out.define(vr::zs, &[Position(&heave, 1.0)])?;
+        out.define(vr::pitch, &[Position(&pitch, 1.0)])?;
+        out.define(vr::roll, &[Position(&roll, 1.0)])?;
+        out.define(vr::vs, &[Velocity(&heave, 1.0)])?;
+        out.define(vr::pitch_rate, &[Velocity(&pitch, 1.0)])?;
+        out.define(vr::roll_rate, &[Velocity(&roll, 1.0)])?;
+        out.define(vr::acc_s, &[Acceleration(&heave, 1.0)])?;
+        out.define(vr::pitch_acc, &[Acceleration(&pitch, 1.0)])?;
+        out.define(vr::roll_acc, &[Acceleration(&roll, 1.0)])?;
+        out.define(vr::acc_seat, &[Acceleration(&at(x_seat, y_seat), 1.0)])?;
+        for (corner, placement) in corners.iter().zip(&placements) {
+            corner.define_outputs(&mut out, placement)?;
+        }
+        let pair = |left: usize, right: usize, sign: f64| {
+            Coordinate(vec![(left, 0.5), (right, 0.5 * sign)])
+        };
+        let motions = vec![
+            Motion {
+                name: "heave",
+                coordinate: heave,
+            },
+            Motion {
+                name: "pitch",
+                coordinate: pitch,
+            },
+            Motion {
+                name: "roll",
+                coordinate: roll,
+            },
+            Motion {
+                name: "wheel_hop_f",
+                coordinate: pair(WHEELS[0], WHEELS[1], 1.0),
+            },
+            Motion {
+                name: "axle_roll_f",
+                coordinate: pair(WHEELS[0], WHEELS[1], -1.0),
+            },
+            Motion {
+                name: "wheel_hop_r",
+                coordinate: pair(WHEELS[2], WHEELS[3], 1.0),
+            },
+            Motion {
+                name: "axle_roll_r",
+                coordinate: pair(WHEELS[2], WHEELS[3], -1.0),
+            },
+        ];
+        out.finish(&[], &[], values, motions)
+    }
+
+    fn modal_parameters() -> &'static [ModalParameter] {
+        &MODAL
+    }
+}
+
+static MODAL: [ModalParameter; 7] = [
+    ModalParameter {
+        motion: "heave",
+        frequency: vr::heave_freq_hz,
+        damping_ratio: vr::heave_damping_ratio,
+    },
+    ModalParameter {
+        motion: "pitch",
+        frequency: vr::pitch_freq_hz,
+        damping_ratio: vr::pitch_damping_ratio,
+    },
+    ModalParameter {
+        motion: "roll",
+        frequency: vr::roll_freq_hz,
+        damping_ratio: vr::roll_damping_ratio,
+    },
+    ModalParameter {
+        motion: "wheel_hop_f",
+        frequency: vr::wheel_hop_f_freq_hz,
+        damping_ratio: vr::wheel_hop_f_damping_ratio,
+    },
+    ModalParameter {
+        motion: "axle_roll_f",
+        frequency: vr::axle_roll_f_freq_hz,
+        damping_ratio: vr::axle_roll_f_damping_ratio,
+    },
+    ModalParameter {
+        motion: "wheel_hop_r",
+        frequency: vr::wheel_hop_r_freq_hz,
+        damping_ratio: vr::wheel_hop_r_damping_ratio,
+    },
+    ModalParameter {
+        motion: "axle_roll_r",
+        frequency: vr::axle_roll_r_freq_hz,
+        damping_ratio: vr::axle_roll_r_damping_ratio,
+    },
+];

@@ -1,0 +1,249 @@
+//! HalfCar: the pitch plane of a car (4 DOF): body heave zs and pitch at the centre of
+//! gravity, front and rear wheel, each axle a suspension corner (Mu, Ks, Bs, Kt, Bt)
+//! with both of its wheels lumped together. Axes and signs as ISO 8855: x forward,
+//! z up, pitch positive nose down; the front axle at x = a, the rear at x = -b, so the
+//! body at the front axle is zs - a pitch and at the rear zs + b pitch.
+
+use super::lti::{
+    Linear, LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term,
+};
+use super::mechanical::modes::Motion;
+use super::mechanical::{body_point, Coordinate, Mechanism};
+use super::vehicle::{require, Corner, CornerOutputs, Placement};
+use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+
+crate::variable_table! {
+    Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
+    Iyy: parameter(1800.0, "kg.m2", "pitch inertia of the body about its centre of gravity"),
+    a: parameter(1.2, "m", "distance from the centre of gravity forward to the front axle"),
+    b: parameter(1.4, "m", "distance from the centre of gravity back to the rear axle"),
+    Mu_f: parameter(70.0, "kg", "front unsprung mass M_u (both front wheels)"),
+    Ks_f: parameter(36000.0, "N/m", "front suspension stiffness K_s (both sides)"),
+    Bs_f: parameter(3000.0, "N.s/m", "front suspension damping B_s (both sides)"),
+    Kt_f: parameter(320000.0, "N/m", "front tire stiffness K_t (both tires)"),
+    Bt_f: parameter(0.0, "N.s/m", "front tire damping B_t (both tires)"),
+    Mu_r: parameter(70.0, "kg", "rear unsprung mass M_u (both rear wheels)"),
+    Ks_r: parameter(40000.0, "N/m", "rear suspension stiffness K_s (both sides)"),
+    Bs_r: parameter(2800.0, "N.s/m", "rear suspension damping B_s (both sides)"),
+    Kt_r: parameter(320000.0, "N/m", "rear tire stiffness K_t (both tires)"),
+    Bt_r: parameter(0.0, "N.s/m", "rear tire damping B_t (both tires)"),
+    x_seat: parameter(0.25, "m", "seat position ahead of the centre of gravity"),
+    zr_f: input(0.0, "m", "road displacement under the front tire"),
+    zr_r: input(0.0, "m", "road displacement under the rear tire"),
+    Fa_f: input(0.0, "N", "front actuator force; + pushes the body up and the front wheel down"),
+    Fa_r: input(0.0, "N", "rear actuator force; + pushes the body up and the rear wheel down"),
+    zs: output("m", "body heave at the centre of gravity"),
+    pitch: output("rad", "body pitch angle, positive nose down"),
+    vs: output("m/s", "body heave velocity"),
+    pitch_rate: output("rad/s", "body pitch rate"),
+    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r],
+    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_f, zr_r, Fa_f, Fa_r],
+    zu_f: output("m", "front unsprung-mass displacement"),
+    vu_f: output("m/s", "front unsprung-mass velocity") <- [zr_f],
+    acc_u_f: output("m/s2", "front unsprung-mass acceleration") <- [zr_f, Fa_f],
+    susp_defl_f: output("m", "front suspension deflection: body at the front axle minus zu_f"),
+    tire_defl_f: output("m", "front tire deflection zu_f - zr_f") <- [zr_f],
+    susp_force_f: output("N", "front suspension force on the body") <- [zr_f],
+    tire_force_f: output("N", "front dynamic tire force") <- [zr_f],
+    zu_r: output("m", "rear unsprung-mass displacement"),
+    vu_r: output("m/s", "rear unsprung-mass velocity") <- [zr_r],
+    acc_u_r: output("m/s2", "rear unsprung-mass acceleration") <- [zr_r, Fa_r],
+    susp_defl_r: output("m", "rear suspension deflection: body at the rear axle minus zu_r"),
+    tire_defl_r: output("m", "rear tire deflection zu_r - zr_r") <- [zr_r],
+    susp_force_r: output("N", "rear suspension force on the body") <- [zr_r],
+    tire_force_r: output("N", "rear dynamic tire force") <- [zr_r],
+    acc_seat: output("m/s2", "vertical acceleration at the seat, x_seat ahead of the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r],
+    heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
+    heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
+    pitch_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the pitch mode"),
+    pitch_damping_ratio: calculated_parameter(None, "damping ratio of the pitch mode"),
+    wheel_hop_f_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of front wheel hop"),
+    wheel_hop_f_damping_ratio: calculated_parameter(None, "damping ratio of front wheel hop"),
+    wheel_hop_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of rear wheel hop"),
+    wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of rear wheel hop"),
+}
+
+static UNITS: [UnitDef; 13] = [
+    units::KILOGRAM,
+    units::KILOGRAM_METRE_SQUARED,
+    units::METRE,
+    units::METRE_PER_SECOND,
+    units::METRE_PER_SECOND_SQUARED,
+    units::NEWTON,
+    units::NEWTON_PER_METRE,
+    units::NEWTON_SECOND_PER_METRE,
+    units::RADIAN,
+    units::RADIAN_PER_SECOND,
+    units::RADIAN_PER_SECOND_SQUARED,
+    units::SECOND,
+    units::HERTZ,
+];
+
+pub static SPEC: ModelSpec = ModelSpec {
+    model_name: "HalfCar",
+    model_identifier: "HalfCar",
+    description: "4-DOF half car (pitch plane): body heave and pitch, front and rear \
+                  wheel, with exact steps",
+    variables: &VARIABLES,
+    access: &ACCESS,
+    units: &UNITS,
+    default_experiment: DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 5.0,
+        step_size: 1e-3,
+    },
+    documentation_html: include_str!("documentation.html"),
+};
+
+pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Linear<HalfCar>>);
+
+/// The half car as a linear plant.
+pub struct HalfCar;
+
+const HEAVE: usize = 0;
+const PITCH: usize = 1;
+const WHEEL_F: usize = 2;
+const WHEEL_R: usize = 3;
+
+const FRONT: [usize; 5] = [vr::Mu_f, vr::Ks_f, vr::Bs_f, vr::Kt_f, vr::Bt_f];
+const REAR: [usize; 5] = [vr::Mu_r, vr::Ks_r, vr::Bs_r, vr::Kt_r, vr::Bt_r];
+
+fn names(vrs: [usize; 5]) -> [&'static str; 5] {
+    vrs.map(|i| VARIABLES[i].name)
+}
+
+impl LinearPlant for HalfCar {
+    fn spec() -> &'static ModelSpec {
+        &SPEC
+    }
+
+    fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
+        let (ms, iyy, a, b) = (
+            values[vr::Ms],
+            values[vr::Iyy],
+            values[vr::a],
+            values[vr::b],
+        );
+        require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
+        require("Iyy", iyy, iyy > 0.0, "the pitch inertia must be > 0 kg.m2")?;
+        require(
+            "a",
+            a,
+            a > 0.0,
+            "the front axle must be ahead of the centre of gravity (a > 0 m)",
+        )?;
+        require(
+            "b",
+            b,
+            b > 0.0,
+            "the rear axle must be behind the centre of gravity (b > 0 m)",
+        )?;
+        let x_seat = values[vr::x_seat];
+        require("x_seat", x_seat, true, "")?;
+        let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
+        front.validate(names(FRONT))?;
+        rear.validate(names(REAR))?;
+
+        let ports = Ports::of(&SPEC);
+        let mut mechanism = Mechanism::new(
+            &[
+                ("zs", "vs", ms),
+                ("pitch", "pitch_rate", iyy),
+                ("zu_f", "vu_f", front.mu),
+                ("zu_r", "vu_r", rear.mu),
+            ],
+            ports.inputs.len(),
+        );
+        let at = |x: f64| body_point(HEAVE, Some(PITCH), None, x, 0.0);
+        let front_place = Placement {
+            wheel: WHEEL_F,
+            mount: at(a),
+            road: vr::zr_f,
+            force: vr::Fa_f,
+            outputs: CornerOutputs {
+                zu: vr::zu_f,
+                vu: vr::vu_f,
+                acc_u: vr::acc_u_f,
+                susp_defl: vr::susp_defl_f,
+                tire_defl: vr::tire_defl_f,
+                susp_force: vr::susp_force_f,
+                tire_force: vr::tire_force_f,
+            },
+        };
+        let rear_place = Placement {
+            wheel: WHEEL_R,
+            mount: at(-b),
+            road: vr::zr_r,
+            force: vr::Fa_r,
+            outputs: CornerOutputs {
+                zu: vr::zu_r,
+                vu: vr::vu_r,
+                acc_u: vr::acc_u_r,
+                susp_defl: vr::susp_defl_r,
+                tire_defl: vr::tire_defl_r,
+                susp_force: vr::susp_force_r,
+                tire_force: vr::tire_force_r,
+            },
+        };
+        front.attach(&mut mechanism, &ports, &front_place)?;
+        rear.attach(&mut mechanism, &ports, &rear_place)?;
+        let mut out = MechanicalOutputs::new(&mechanism, ports)?;
+        let (heave, pitch) = (Coordinate::dof(HEAVE), Coordinate::dof(PITCH));
+        use Term::*;
+        out.define(vr::zs, &[Position(&heave, 1.0)])?;
+        out.define(vr::pitch, &[Position(&pitch, 1.0)])?;
+        out.define(vr::vs, &[Velocity(&heave, 1.0)])?;
+        out.define(vr::pitch_rate, &[Velocity(&pitch, 1.0)])?;
+        out.define(vr::acc_s, &[Acceleration(&heave, 1.0)])?;
+        out.define(vr::pitch_acc, &[Acceleration(&pitch, 1.0)])?;
+        out.define(vr::acc_seat, &[Acceleration(&at(x_seat), 1.0)])?;
+        front.define_outputs(&mut out, &front_place)?;
+        rear.define_outputs(&mut out, &rear_place)?;
+        let motions = vec![
+            Motion {
+                name: "heave",
+                coordinate: heave,
+            },
+            Motion {
+                name: "pitch",
+                coordinate: pitch,
+            },
+            Motion {
+                name: "wheel_hop_f",
+                coordinate: Coordinate::dof(WHEEL_F),
+            },
+            Motion {
+                name: "wheel_hop_r",
+                coordinate: Coordinate::dof(WHEEL_R),
+            },
+        ];
+        out.finish(&[], &[], values, motions)
+    }
+
+    fn modal_parameters() -> &'static [ModalParameter] {
+        &MODAL
+    }
+}
+
+static MODAL: [ModalParameter; 4] = [
+    ModalParameter {
+        motion: "heave",
+        frequency: vr::heave_freq_hz,
+        damping_ratio: vr::heave_damping_ratio,
+    },
+    ModalParameter {
+        motion: "pitch",
+        frequency: vr::pitch_freq_hz,
+        damping_ratio: vr::pitch_damping_ratio,
+    },
+    ModalParameter {
+        motion: "wheel_hop_f",
+        frequency: vr::wheel_hop_f_freq_hz,
+        damping_ratio: vr::wheel_hop_f_damping_ratio,
+    },
+    ModalParameter {
+        motion: "wheel_hop_r",
+        frequency: vr::wheel_hop_r_freq_hz,
+        damping_ratio: vr::wheel_hop_r_damping_ratio,
+    },
+];
