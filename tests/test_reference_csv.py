@@ -21,7 +21,14 @@ RELATIVE_TOLERANCE = 1e-14
 SCENARIOS = {
     "QuarterCar": {"Ms": 320.0, "Mu": 42.0, "Bs": 1800.0, "Bt": 150.0, "zs0": 0.01, "vu0": -0.2},
     "Road": {"profile": 5, "iso_class": 4, "iso_seed": 7, "speed": 20.0},
+    "HalfCar": {"Iyy": 1650.0, "Bt_f": 120.0, "Bs_r": 2500.0, "x_seat": 0.4},
+    "FullCar": {"Ixx": 480.0, "Bt_r": 90.0, "Karb_f": 18000.0, "y_seat": -0.35},
 }
+
+
+# Every RECORD_EVERY-th row is kept (one per cycle of the four step sizes), to keep the
+# files small.
+RECORD_EVERY = 4
 
 
 def grid():
@@ -69,7 +76,7 @@ def run(model):
             fmu.doStep(t, h)
             rows.append([times[k + 1]] + fmu.getReal(slave.refs(outputs)))
         fmu.terminate()
-        return ["time"] + outputs, np.array(rows)
+        return ["time"] + outputs, np.array(rows[::RECORD_EVERY])
     finally:
         slave.close()
 

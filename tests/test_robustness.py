@@ -9,25 +9,47 @@ import subprocess
 
 import pytest
 
-from conftest import HEADERS, LIBRARY, ROOT
+import fmpy
+
+from conftest import FMU_DIR, HEADERS, LIBRARY, ROOT
 
 SOURCE = ROOT / "tests" / "c" / "robustness.c"
 
 
+# Per model: a fixed mass, a stiffness that must be > 0, a damping, the road input, a
+# second input, the first output, the number of (contiguous) outputs.
+LAYOUT = {
+    "QuarterCar": ("Ms", "Kt", "Bs", "zr", "Fa", "zs", "tire_force"),
+    "HalfCar": ("Ms", "Kt_f", "Bs_f", "zr_f", "Fa_r", "zs", "acc_seat"),
+    "FullCar": ("Ms", "Kt_r", "Bs_r", "zr_fl", "Fa_rr", "zs", "acc_seat"),
+}
+
+
 @pytest.fixture(scope="module")
-def robustness(tmp_path_factory, quarter_car_description):
+def executable(tmp_path_factory):
     if not (HEADERS / "fmi2Functions.h").is_file():
         pytest.fail(f"{HEADERS} has no FMI headers: run scripts/copy-fmi-headers (scripts/test does)")
     exe = tmp_path_factory.mktemp("c") / "robustness"
     subprocess.run(["gcc", "-std=c11", "-D_GNU_SOURCE", "-Wall", "-Wextra", "-Werror", "-pthread", "-g",
                     f"-I{HEADERS}", str(SOURCE), "-o", str(exe), "-ldl", "-lm"], check=True)
+    return exe
+
+
+@pytest.fixture(params=sorted(LAYOUT), scope="module")
+def robustness(request, executable):
+    model = request.param
+    description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
+    vr = {v.name: v.valueReference for v in description.modelVariables}
+    ms, kt, bs, zr, second, first, last = (vr[n] for n in LAYOUT[model])
+    layout = f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)}"
+    env = dict(os.environ, ROBUSTNESS_LAYOUT=layout)
 
     def run(*mode, valgrind=False):
-        command = [str(exe), str(LIBRARY), quarter_car_description.guid, *map(str, mode)]
+        command = [str(executable), str(LIBRARY), description.guid, *map(str, mode)]
         if valgrind:
             command = ["valgrind", "--tool=memcheck", "--leak-check=full",
                        "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=99"] + command
-        return subprocess.run(command, capture_output=True, text=True, timeout=1200)
+        return subprocess.run(command, capture_output=True, text=True, timeout=1200, env=env)
 
     return run
 

@@ -1,5 +1,5 @@
 /*
- * Robustness of the QuarterCar library, compiled against the official FMI 2.0 headers:
+ * Robustness of one model of the library, compiled against the official FMI 2.0 headers:
  *
  *   robustness LIBRARY GUID hostile        the hostile-input catalogue
  *   robustness LIBRARY GUID cycles N       N instantiate/initialize/step/free cycles
@@ -7,7 +7,10 @@
  *   robustness LIBRARY GUID instances N    N live instances stepped round robin
  *
  * Each mode prints one summary line and exits non-zero on any failed check. Meant to
- * run under valgrind memcheck as well as on its own.
+ * run under valgrind memcheck as well as on its own. The model is QuarterCar unless
+ * ROBUSTNESS_LAYOUT gives another's value references, comma-separated: a fixed mass
+ * parameter, a stiffness that must be > 0, a damping, the road input, a second input,
+ * the first of the contiguous outputs, their number, and the number of variables.
  */
 #include <dlfcn.h>
 #include <limits.h>
@@ -65,7 +68,28 @@ static void expect(const char *what, int line, fmi2Status got, fmi2Status want, 
         }                                                                      \
     } while (0)
 
-enum { VR_MS = 0, VR_KT = 4, VR_BS = 3, VR_ZR = 10, VR_FA = 11, VR_ZS = 12, N_OUT = 10 };
+/* The model's layout (QuarterCar's by default; see ROBUSTNESS_LAYOUT). */
+enum { MAX_OUT = 64 };
+static fmi2ValueReference VR_MS = 0, VR_KT = 4, VR_BS = 3, VR_ZR = 10, VR_FA = 11, VR_ZS = 12;
+static size_t N_OUT = 10;
+static fmi2ValueReference N_VARS = 26;
+
+static int read_layout(const char *text) {
+    unsigned long v[8];
+    if (sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+               &v[6], &v[7]) != 8 || v[6] == 0 || v[6] > MAX_OUT) {
+        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 8 comma-separated numbers, outputs 1..%d\n", MAX_OUT);
+        return 0;
+    }
+    VR_MS = v[0]; VR_KT = v[1]; VR_BS = v[2]; VR_ZR = v[3]; VR_FA = v[4]; VR_ZS = v[5];
+    N_OUT = v[6]; N_VARS = v[7];
+    return 1;
+}
+
+/* The value references of the outputs. */
+static void output_refs(fmi2ValueReference *out) {
+    for (size_t i = 0; i < N_OUT; i++) out[i] = VR_ZS + (fmi2ValueReference)i;
+}
 
 static fmi2Component make(const char *name) {
     return Instantiate(name, fmi2CoSimulation, guid, NULL, &callbacks, fmi2False, fmi2False);
@@ -86,7 +110,8 @@ static double road(int k, int variant) { return 0.01 * (1 + variant) * sin(0.01 
 /* n steps of h with a road input; outputs after the last step into y. */
 static int run(fmi2Component c, int n, double h, int variant, double *y) {
     const fmi2ValueReference zr = VR_ZR;
-    const fmi2ValueReference out[N_OUT] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+    fmi2ValueReference out[MAX_OUT];
+    output_refs(out);
     for (int k = 0; k < n; k++) {
         double value = road(k, variant);
         if (SetReal(c, &zr, 1, &value) != fmi2OK) return 0;
@@ -205,7 +230,7 @@ static void hostile(void) {
     };
     for (size_t i = 0; i < sizeof refusals / sizeof refusals[0]; i++) {
         fmi2Component r = ready();
-        fmi2ValueReference one = VR_ZR, bad = 26, worst = UINT_MAX, out = VR_ZS, ms = VR_MS;
+        fmi2ValueReference one = VR_ZR, bad = N_VARS, worst = UINT_MAX, out = VR_ZS, ms = VR_MS;
         fmi2Integer order0 = 0, order2 = 2;
         fmi2Real nan_ = NAN, inf_ = INFINITY, ninf = -INFINITY, value = 1.0;
         const char *unknown_category = "logNonsense";
@@ -298,7 +323,7 @@ static void hostile(void) {
 
     /* Reset and reuse gives the same results as a fresh instance. */
     {
-        double fresh[N_OUT], reused[N_OUT];
+        double fresh[MAX_OUT], reused[MAX_OUT];
         fmi2Component a = ready(), b = ready();
         CHECK(run(a, 300, 1e-3, 2, fresh));
         CHECK(run(b, 120, 1e-3, 5, reused));
@@ -307,7 +332,7 @@ static void hostile(void) {
         EnterInitializationMode(b);
         ExitInitializationMode(b);
         CHECK(run(b, 300, 1e-3, 2, reused));
-        CHECK(memcmp(fresh, reused, sizeof fresh) == 0);
+        CHECK(memcmp(fresh, reused, N_OUT * sizeof fresh[0]) == 0);
         FreeInstance(a);
         FreeInstance(b);
     }
@@ -335,15 +360,16 @@ static void hostile(void) {
         fmi2FMUstate copy = NULL;
         EXPECT(DeSerializeFMUstate(b, bytes, size, &copy), fmi2OK);
         EXPECT(SetFMUstate(b, copy), fmi2OK);
-        double ya[N_OUT], yb[N_OUT];
-        const fmi2ValueReference outs[N_OUT] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+        double ya[MAX_OUT], yb[MAX_OUT];
+        fmi2ValueReference outs[MAX_OUT];
+        output_refs(outs);
         for (int k = 2; k < 50; k++) {
             DoStep(a, k * 0.1, 0.1, fmi2True);
             DoStep(b, k * 0.1, 0.1, fmi2True);
         }
         GetReal(a, outs, N_OUT, ya);
         GetReal(b, outs, N_OUT, yb);
-        CHECK(memcmp(ya, yb, sizeof ya) == 0);
+        CHECK(memcmp(ya, yb, N_OUT * sizeof ya[0]) == 0);
         free(bytes);
         FreeInstance(a); /* frees s */
         FreeInstance(b); /* frees copy */
@@ -354,7 +380,7 @@ static void hostile(void) {
 static void cycles(int n) {
     for (int i = 0; i < n; i++) {
         fmi2Component c = ready();
-        double y[N_OUT];
+        double y[MAX_OUT];
         fmi2FMUstate s = NULL;
         size_t size = 0;
         if (!c || !run(c, 10, 1e-3, i % 4, y) || GetFMUstate(c, &s) != fmi2OK ||
@@ -375,7 +401,7 @@ static void cycles(int n) {
 
 struct job {
     int variant;
-    double y[N_OUT];
+    double y[MAX_OUT];
     int ok;
 };
 
@@ -413,7 +439,8 @@ static void threads(int n) {
 static void instances(int n) {
     fmi2Component *all = calloc((size_t)n, sizeof *all);
     const fmi2ValueReference zr = VR_ZR;
-    const fmi2ValueReference out[N_OUT] = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+    fmi2ValueReference out[MAX_OUT];
+    output_refs(out);
     int live = 0;
     for (int i = 0; i < n; i++) {
         all[i] = ready();
@@ -428,11 +455,11 @@ static void instances(int n) {
     }
     /* Each instance equals a lone instance driven the same way. */
     for (int variant = 0; variant < 7 && variant < n; variant++) {
-        double together[N_OUT], alone[N_OUT];
+        double together[MAX_OUT], alone[MAX_OUT];
         fmi2Component solo = ready();
         cases++;
         if (GetReal(all[variant], out, N_OUT, together) != fmi2OK || !run(solo, steps, 1e-3, variant, alone) ||
-            memcmp(together, alone, sizeof alone) != 0) {
+            memcmp(together, alone, N_OUT * sizeof alone[0]) != 0) {
             failed++;
             fprintf(stderr, "FAIL: instance %d differs from a lone instance\n", variant);
         }
@@ -456,6 +483,8 @@ int main(int argc, char **argv) {
     }
     if (fmi2_resolve(library) != 0) return 2;
     guid = argv[2];
+    const char *layout = getenv("ROBUSTNESS_LAYOUT");
+    if (layout && !read_layout(layout)) return 2;
     int n = argc > 4 ? atoi(argv[4]) : 0;
     if (strcmp(argv[3], "hostile") == 0) hostile();
     else if (strcmp(argv[3], "cycles") == 0) cycles(n);
