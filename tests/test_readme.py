@@ -16,3 +16,16 @@ def test_readme_fmpy_example_runs(tmp_path, monkeypatch, capsys):
     runpy.run_path(str(script))
     low, high = map(float, capsys.readouterr().out.split()[-2:])
     assert low < -1.0 and high > 1.0  # a 4 cm bump shakes the body by more than 1 m/s2
+
+
+def test_readme_full_car_example_runs(tmp_path, monkeypatch, capsys):
+    readme = (ROOT / "README.md").read_text()
+    block = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "FullCar.fmu" in b]
+    assert block, "README has no FullCar example"
+    script = tmp_path / "full_car.py"
+    script.write_text(block[0])
+    monkeypatch.chdir(ROOT)
+    runpy.run_path(str(script))
+    pitch_min, roll_max = map(float, capsys.readouterr().out.split()[-2:])
+    assert pitch_min < -1e-3  # nose up while the front is on the step and the rear is not
+    assert roll_max < 1e-12   # equal left and right roads: no roll
