@@ -11,6 +11,7 @@ use std::time::Instant;
 use suspension_fmu::description::cached_guid;
 use suspension_fmu::model::quarter_car::equations::Parameters;
 use suspension_fmu::model::quarter_car::ENTRY;
+use suspension_fmu::model::{find, Causality, ModelEntry};
 
 type Component = *mut c_void;
 type Instantiate = unsafe extern "C" fn(
@@ -89,12 +90,17 @@ const OUTPUTS: [c_uint; 10] = [12, 13, 14, 15, 16, 17, 18, 19, 20, 21];
 
 impl Fmu {
     fn ready(&self) -> Component {
+        self.ready_model(&self.guid)
+    }
+
+    /// A fresh initialized instance of the model with this GUID.
+    fn ready_model(&self, guid: &CString) -> Component {
         // SAFETY: valid arguments for a fresh instance; NULL callbacks are tolerated.
         unsafe {
             let c = (self.instantiate)(
                 c"bench".as_ptr(),
                 1,
-                self.guid.as_ptr(),
+                guid.as_ptr(),
                 std::ptr::null(),
                 std::ptr::null(),
                 0,
@@ -452,6 +458,11 @@ fn main() {
         }),
     );
 
+    let others: Vec<(String, f64, f64, f64)> = ["HalfCar", "FullCar"]
+        .iter()
+        .map(|id| model_figures(&fmu, id, h))
+        .collect();
+
     println!();
     println!("ratios:");
     println!(
@@ -478,6 +489,116 @@ fn main() {
         "  N = 100,000 / N = 1 per instance-step {:>7.2}   (target <= 3)",
         per_instance[3] / per_instance[0]
     );
+    for (id, cycle, floor, change) in others {
+        println!(
+            "  {id:<10} cycle / floor             {:>8.2};  step-size change {:.2} us",
+            cycle / floor,
+            change / 1000.0
+        );
+    }
+}
+
+/// The value references of a model's inputs and outputs.
+fn ports(entry: &ModelEntry) -> (Vec<c_uint>, Vec<c_uint>) {
+    let with = |causality| {
+        (0..entry.spec.variables.len() as c_uint)
+            .filter(|&i| entry.spec.variables[i as usize].causality == causality)
+            .collect()
+    };
+    (with(Causality::Input), with(Causality::Output))
+}
+
+/// A model's fixed-step cycle (SetReal of every input, DoStep, GetReal of every
+/// output), its arithmetic floor (the same empty call and dense [Phi G0] z and [C D] z
+/// products of its sizes) and a step-size change. Returns (id, cycle, floor, change).
+fn model_figures(fmu: &Fmu, id: &str, h: f64) -> (String, f64, f64, f64) {
+    let entry = find(id).expect("registered model");
+    let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
+    let (inputs, outputs) = ports(entry);
+    let (m, p) = (inputs.len(), outputs.len());
+    // The number of states: what the model saves after initialization, less its flag.
+    let n = {
+        let mut model = (entry.create)();
+        let mut values = entry.spec.start_values();
+        model.initialize(&mut values, 0.0).expect("defaults");
+        model.save_state().len() - 1
+    };
+    println!();
+    let c = fmu.ready_model(&guid);
+    let mut u = vec![0.0; m];
+    let mut y = vec![0.0; p];
+    let mut t = 0.0;
+    let step = |c: Component, t: f64, h: f64, u: &mut [f64], y: &mut [f64], k: usize| {
+        u[0] = 0.01 * (k % 7) as f64;
+        // SAFETY: c is live and initialized; the arrays match their lengths.
+        unsafe {
+            (fmu.set_real)(c, inputs.as_ptr(), m, u.as_mut_ptr());
+            (fmu.do_step)(c, t, h, 1);
+            (fmu.get_real)(c, outputs.as_ptr(), p, y.as_mut_ptr());
+        }
+    };
+    let cycle = report(
+        &format!("{id}: cycle, SetReal({m} inputs) + DoStep + GetReal({p} outputs)"),
+        measure(100_000, |count| {
+            for k in 0..count {
+                step(c, t, h, &mut u, &mut y, k);
+                t += h;
+            }
+            black_box(&y);
+        }),
+    );
+    let mut k_total = 0u64;
+    let change = report(
+        &format!("{id}: cycle with a new step size every step"),
+        measure(500, |count| {
+            for k in 0..count {
+                k_total += 1;
+                let size = 1e-3 * (1.0 + ((k_total as f64) * 0.618_033_988_749_895).fract());
+                step(c, t, size, &mut u, &mut y, k);
+                t += size;
+            }
+            black_box(&y);
+        }),
+    );
+    // SAFETY: c is live and not used afterwards.
+    unsafe { (fmu.free)(c) };
+    // The floor: an empty call and the dense products of this model's sizes.
+    let step_rows = vec![0.001; n * (n + m)];
+    let output_rows = vec![0.001; p * (n + m)];
+    let mut z = vec![0.0; n + m];
+    let mut next = vec![0.0; n];
+    let call = black_box(empty_call as extern "C" fn(*mut FloorState) -> c_int);
+    let mut dummy = FloorState {
+        phi: [[0.0; 4]; 4],
+        g0: [[0.0; 2]; 4],
+        c: [[0.0; 4]; 10],
+        d: [[0.0; 2]; 10],
+        x: [0.0; 4],
+        u: [0.0; 2],
+        y: [0.0; 10],
+    };
+    let floor = report(
+        &format!(
+            "{id}: floor, empty call + [Phi G0] z ({n}x{}) + [C D] z ({p}x{})",
+            n + m,
+            n + m
+        ),
+        measure(200_000, |count| {
+            for k in 0..count {
+                call(&mut dummy);
+                z[n] = 0.01 * (k % 7) as f64;
+                for (out, row) in next.iter_mut().zip(step_rows.chunks_exact(n + m)) {
+                    *out = row.iter().zip(&z).map(|(a, b)| a * b).sum();
+                }
+                z[..n].copy_from_slice(&next);
+                for (out, row) in y.iter_mut().zip(output_rows.chunks_exact(n + m)) {
+                    *out = row.iter().zip(&z).map(|(a, b)| a * b).sum();
+                }
+            }
+            black_box(&y);
+        }),
+    );
+    (id.to_string(), cycle, floor, change)
 }
 
 fn cpu_model() -> String {
