@@ -1,5 +1,7 @@
 """Turn `suspension analyze --bode` CSV (and its --json report, for the mode
-frequencies) into a PNG Bode plot of zs/zr, acc_s/zr, susp_defl/zr and tire_defl/zr."""
+frequencies) into a PNG Bode plot: for the quarter car zs/zr, acc_s/zr, susp_defl/zr
+and tire_defl/zr; for another model (--model HalfCar, FullCar) every reported
+response to its first road input."""
 
 import argparse
 import csv
@@ -20,15 +22,32 @@ PLOTTED = [
 
 
 def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit(f"plot-bode: cannot read {path}: {e.strerror}")
     if not rows:
         sys.exit(f"plot-bode: {path} has no data rows")
-    missing = [f"{n}_magnitude_db" for n, _ in PLOTTED if f"{n}_magnitude_db" not in rows[0]]
-    if "frequency_hz" not in rows[0] or missing:
-        sys.exit(f"plot-bode: {path} is not `suspension analyze --bode` output (missing {missing or 'frequency_hz'})")
-    columns = {key: [float(r[key]) for r in rows] for key in rows[0]}
-    return columns
+    if "frequency_hz" not in rows[0] or not any(k.endswith("_magnitude_db") for k in rows[0]):
+        sys.exit(f"plot-bode: {path} is not `suspension analyze --bode` output (no frequency_hz "
+                 "or magnitude columns)")
+    try:
+        return {key: [float(r[key]) for r in rows] for key in rows[0]}
+    except (TypeError, ValueError):
+        sys.exit(f"plot-bode: {path} has a value that is not a number")
+
+
+def curves(data):
+    """(column stem, label) pairs to plot: the quarter car's four, or every response
+    to the first road input of another model."""
+    names = [k[: -len("_magnitude_db")] for k in data if k.endswith("_magnitude_db")]
+    if all(n in names for n, _ in PLOTTED):
+        return PLOTTED
+    road = next((n.split("/")[1] for n in names if n.split("/")[1].startswith("zr")), None)
+    if road is None:
+        sys.exit("plot-bode: the CSV has no response to a road input (zr...)")
+    return [(n, n) for n in names if n.endswith("/" + road)]
 
 
 def main():
@@ -40,30 +59,35 @@ def main():
     data = read_csv(args.csv)
     try:
         with open(args.analysis) as f:
-            modes = json.load(f)["modes"]
-    except (OSError, ValueError, KeyError) as e:
+            report = json.load(f)
+        modes = report["modes"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
         sys.exit(f"plot-bode: cannot read the modes from {args.analysis}: {e}")
+    title = report.get("model", "Quarter car") if isinstance(report, dict) else "Quarter car"
 
     f = data["frequency_hz"]
     fig, (mag, phase) = plt.subplots(2, 1, sharex=True, figsize=(9, 7))
-    for name, label in PLOTTED:
+    for name, label in curves(data):
         mag.semilogx(f, data[f"{name}_magnitude_db"], label=label)
         phase.semilogx(f, data[f"{name}_phase_deg"], label=label)
-    for mode, style in zip(modes, ["--", ":"]):
+    for i, (mode, style) in enumerate(zip(modes, ["--", ":", "-.", (0, (1, 3)), "--", ":", "-."])):
         for ax in (mag, phase):
             ax.axvline(mode["natural_frequency_hz"], color="gray", linestyle=style)
-        mag.annotate(f"{mode['name']}\n{mode['natural_frequency_hz']:.2f} Hz",
-                     (mode["natural_frequency_hz"], 0.97), xycoords=("data", "axes fraction"),
+        mag.annotate(f"{mode['name']} {mode['natural_frequency_hz']:.2f} Hz",
+                     (mode["natural_frequency_hz"], 0.97 - 0.06 * (i % 4)), xycoords=("data", "axes fraction"),
                      ha="left", va="top", fontsize=8, color="dimgray")
     mag.set_ylabel("magnitude [dB]")
     phase.set_ylabel("phase [deg]")
     phase.set_xlabel("frequency [Hz]")
-    mag.set_title("Quarter car: road-to-response Bode plot")
+    mag.set_title(f"{title}: road-to-response Bode plot")
     mag.grid(True, which="both", alpha=0.3)
     phase.grid(True, which="both", alpha=0.3)
     mag.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
-    fig.savefig(args.png, dpi=110)
+    try:
+        fig.savefig(args.png, dpi=110)
+    except OSError as e:
+        sys.exit(f"plot-bode: cannot write {args.png}: {e.strerror}")
     print(f"wrote {args.png}")
 
 

@@ -4,4 +4,5 @@
 #![forbid(unsafe_code)]
 
 pub use crate::numerics::linear;
+pub mod plant;
 pub mod quarter_car;

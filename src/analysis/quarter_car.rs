@@ -25,6 +25,24 @@ pub enum Stability {
 }
 
 impl Stability {
+    /// The verdict for these eigenvalues and their largest real part; a real part
+    /// within 1e-9 of the largest magnitude counts as zero.
+    pub fn of(eigenvalues: &[C64]) -> (Stability, f64) {
+        let largest_real_part = eigenvalues
+            .iter()
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let tolerance = 1e-9 * eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        let stability = if largest_real_part < -tolerance {
+            Stability::AsymptoticallyStable
+        } else if largest_real_part <= tolerance {
+            Stability::MarginallyStable
+        } else {
+            Stability::Unstable
+        };
+        (stability, largest_real_part)
+    }
+
     pub fn describe(self) -> &'static str {
         match self {
             Stability::AsymptoticallyStable => "asymptotically stable",
@@ -114,18 +132,19 @@ pub fn modes(parameters: &Parameters) -> Result<Vec<Mode>, AnalysisError> {
     let values = quarter_car::SPEC.start_values();
     let realisation = quarter_car::realise(parameters, [0.0; 4], &values)
         .map_err(|e| AnalysisError(e.to_string()))?;
-    let Some((masses, motions)) = &realisation.modal else {
+    let Some(mechanics) = &realisation.mechanics else {
         return Err(AnalysisError(
             "the quarter car has no modal description".into(),
         ));
     };
-    let generic = mechanical_modes(&realisation.a, masses, motions).map_err(|e| {
-        if e.message.contains("converge") {
-            no_convergence()
-        } else {
-            AnalysisError(e.to_string())
-        }
-    })?;
+    let generic =
+        mechanical_modes(&realisation.a, &mechanics.masses, &mechanics.motions).map_err(|e| {
+            if e.message.contains("converge") {
+                no_convergence()
+            } else {
+                AnalysisError(e.to_string())
+            }
+        })?;
     Ok(generic
         .into_iter()
         .map(|m| Mode {
@@ -155,19 +174,7 @@ pub fn analyze(parameters: &Parameters) -> Result<Analysis, AnalysisError> {
     let ss = parameters.state_space();
     let (a, b, c, d) = (a_matrix(&ss), b_matrix(&ss), c_matrix(&ss), d_matrix(&ss));
     let eigenvalues = linear::eigenvalues(&a).ok_or_else(no_convergence)?;
-    let largest_real_part = eigenvalues
-        .iter()
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
-    let tolerance = 1e-9 * scale;
-    let stability = if largest_real_part < -tolerance {
-        Stability::AsymptoticallyStable
-    } else if largest_real_part <= tolerance {
-        Stability::MarginallyStable
-    } else {
-        Stability::Unstable
-    };
+    let (stability, largest_real_part) = Stability::of(&eigenvalues);
     let w = linear::krylov_scale(&eigenvalues);
     let controllability = INPUT_SETS
         .iter()

@@ -10,6 +10,7 @@ use crate::analysis::quarter_car::{
 use crate::model::quarter_car::equations::{
     Parameters, INPUTS, INPUT_NAMES, OUTPUTS, OUTPUT_NAMES, STATES, STATE_NAMES,
 };
+use crate::model::{find, ModelEntry, MODELS};
 use nalgebra::DMatrix;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -17,15 +18,105 @@ use std::path::PathBuf;
 
 const PARAMETER_NAMES: [&str; 6] = ["Ms", "Mu", "Ks", "Bs", "Kt", "Bt"];
 
-/// What the command line asked for.
+/// The options every model's analysis takes besides its parameters.
 #[derive(Debug)]
-struct Request {
-    parameters: Parameters,
-    json: bool,
-    bode: Option<PathBuf>,
-    fmin: f64,
-    fmax: f64,
-    points: usize,
+pub(super) struct Options {
+    pub(super) json: bool,
+    pub(super) bode: Option<PathBuf>,
+    pub(super) fmin: f64,
+    pub(super) fmax: f64,
+    pub(super) points: usize,
+}
+
+/// Parse `--param NAME=VALUE` (handed to `param`), `--json` and the Bode options,
+/// checking them all before any work starts.
+pub(super) fn parse_options(
+    args: &[String],
+    mut param: impl FnMut(&str, &str) -> Result<(), CliError>,
+) -> Result<Options, CliError> {
+    let mut options = Options {
+        json: false,
+        bode: None,
+        fmin: 0.1,
+        fmax: 100.0,
+        points: 400,
+    };
+    let mut iter = args.iter();
+    while let Some(arg) = iter.next() {
+        if arg == "--json" {
+            options.json = true;
+            continue;
+        }
+        let Some(value) = iter.next().filter(|v| !v.starts_with("--")) else {
+            return Err(CliError::usage(format!("{arg} needs a value")));
+        };
+        match arg.as_str() {
+            "--param" => {
+                let (name, text) = value.split_once('=').ok_or_else(|| {
+                    CliError::usage(format!("--param {value}: expected NAME=VALUE"))
+                })?;
+                param(name, text)?;
+            }
+            "--bode" => options.bode = Some(PathBuf::from(value)),
+            "--fmin" => options.fmin = number("--fmin", value)?,
+            "--fmax" => options.fmax = number("--fmax", value)?,
+            "--points" => {
+                options.points = value
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|&n| n >= 2)
+                    .ok_or_else(|| {
+                        CliError::usage(format!("--points: \"{value}\" is not an integer >= 2"))
+                    })?;
+            }
+            other => {
+                return Err(CliError::usage(format!(
+                    "analyze: unknown argument \"{other}\" (expected --model, --param, --json, --bode, --fmin, --fmax, --points)"
+                )))
+            }
+        }
+    }
+    if !(options.fmin > 0.0 && options.fmax > options.fmin) {
+        return Err(CliError::usage(format!(
+            "--fmin {} and --fmax {} must satisfy 0 < fmin < fmax",
+            options.fmin, options.fmax
+        )));
+    }
+    if options.bode.is_none()
+        && args
+            .iter()
+            .any(|a| a == "--fmin" || a == "--fmax" || a == "--points")
+    {
+        return Err(CliError::usage(
+            "--fmin, --fmax and --points need --bode FILE.csv",
+        ));
+    }
+    Ok(options)
+}
+
+/// Print the report or the JSON, and write the Bode CSV when asked.
+pub(super) fn finish(
+    options: &Options,
+    report: impl FnOnce() -> String,
+    json: impl FnOnce() -> Value,
+    csv: Option<String>,
+) -> Result<String, CliError> {
+    let mut out = if options.json {
+        let mut text = serde_json::to_string_pretty(&json())
+            .map_err(|e| CliError::usage(format!("cannot write JSON: {e}")))?;
+        text.push('\n');
+        text
+    } else {
+        report()
+    };
+    if let (Some(path), Some(csv)) = (&options.bode, csv) {
+        std::fs::write(path, csv)
+            .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
+        if !options.json {
+            let _ = writeln!(out, "\nBode data written to {}", path.display());
+        }
+    }
+    Ok(out)
 }
 
 fn set_parameter(p: &mut Parameters, name: &str, value: f64) {
@@ -43,7 +134,7 @@ fn parameter_values(p: &Parameters) -> [f64; 6] {
     [p.ms, p.mu, p.ks, p.bs, p.kt, p.bt]
 }
 
-fn number(option: &str, text: &str) -> Result<f64, CliError> {
+pub(super) fn number(option: &str, text: &str) -> Result<f64, CliError> {
     match text.trim().parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
         _ => Err(CliError::usage(format!(
@@ -52,105 +143,72 @@ fn number(option: &str, text: &str) -> Result<f64, CliError> {
     }
 }
 
-fn parse(args: &[String]) -> Result<Request, CliError> {
-    let mut request = Request {
-        parameters: Parameters::default(),
-        json: false,
-        bode: None,
-        fmin: 0.1,
-        fmax: 100.0,
-        points: 400,
-    };
-    let mut iter = args.iter();
-    while let Some(arg) = iter.next() {
-        if arg == "--json" {
-            request.json = true;
-            continue;
+fn parse(args: &[String]) -> Result<(Parameters, Options), CliError> {
+    let mut parameters = Parameters::default();
+    let options = parse_options(args, |name, text| {
+        if !PARAMETER_NAMES.contains(&name) {
+            return Err(CliError::usage(format!(
+                "--param: unknown parameter \"{name}\" (expected one of {})",
+                PARAMETER_NAMES.join(", ")
+            )));
         }
-        let Some(value) = iter.next().filter(|v| !v.starts_with("--")) else {
-            return Err(CliError::usage(format!("{arg} needs a value")));
-        };
-        match arg.as_str() {
-            "--param" => {
-                let (name, text) = value.split_once('=').ok_or_else(|| {
-                    CliError::usage(format!("--param {value}: expected NAME=VALUE"))
-                })?;
-                if !PARAMETER_NAMES.contains(&name) {
-                    return Err(CliError::usage(format!(
-                        "--param: unknown parameter \"{name}\" (expected one of {})",
-                        PARAMETER_NAMES.join(", ")
-                    )));
-                }
-                let v = number(&format!("--param {name}"), text)?;
-                set_parameter(&mut request.parameters, name, v);
-            }
-            "--bode" => request.bode = Some(PathBuf::from(value)),
-            "--fmin" => request.fmin = number("--fmin", value)?,
-            "--fmax" => request.fmax = number("--fmax", value)?,
-            "--points" => {
-                request.points = value
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|&n| n >= 2)
-                    .ok_or_else(|| {
-                        CliError::usage(format!("--points: \"{value}\" is not an integer >= 2"))
-                    })?;
-            }
-            other => {
-                return Err(CliError::usage(format!(
-                    "analyze: unknown argument \"{other}\" (expected --param, --json, --bode, --fmin, --fmax, --points)"
-                )))
-            }
-        }
-    }
-    if !(request.fmin > 0.0 && request.fmax > request.fmin) {
-        return Err(CliError::usage(format!(
-            "--fmin {} and --fmax {} must satisfy 0 < fmin < fmax",
-            request.fmin, request.fmax
-        )));
-    }
-    if request.bode.is_none()
-        && args
-            .iter()
-            .any(|a| a == "--fmin" || a == "--fmax" || a == "--points")
-    {
-        return Err(CliError::usage(
-            "--fmin, --fmax and --points need --bode FILE.csv",
-        ));
-    }
-    request
-        .parameters
+        let v = number(&format!("--param {name}"), text)?;
+        set_parameter(&mut parameters, name, v);
+        Ok(())
+    })?;
+    parameters
         .validate()
         .map_err(|e| CliError::usage(format!("--param {e}")))?;
-    Ok(request)
+    Ok((parameters, options))
 }
 
 pub fn analyze(args: &[String]) -> Result<String, CliError> {
-    let request = parse(args)?;
-    let analysis = run_analysis(&request.parameters).map_err(|e| CliError::usage(e.to_string()))?;
-    let csv = match &request.bode {
+    let (model, rest) = take_model(args)?;
+    if let Some(entry) = model.filter(|e| e.spec.model_identifier != "QuarterCar") {
+        return super::analyze_plant::analyze(entry, &rest);
+    }
+    let (parameters, options) = parse(&rest)?;
+    let analysis = run_analysis(&parameters).map_err(|e| CliError::usage(e.to_string()))?;
+    let csv = match &options.bode {
         Some(_) => {
-            let frequencies = log_frequencies(request.fmin, request.fmax, request.points);
-            Some(bode_csv(&request.parameters, &frequencies)?)
+            let frequencies = log_frequencies(options.fmin, options.fmax, options.points);
+            Some(bode_csv(&parameters, &frequencies)?)
         }
         None => None,
     };
-    let mut out = if request.json {
-        let mut text = serde_json::to_string_pretty(&to_json(&analysis))
-            .map_err(|e| CliError::usage(format!("cannot write JSON: {e}")))?;
-        text.push('\n');
-        text
-    } else {
-        report(&analysis)
-    };
-    if let (Some(path), Some(csv)) = (&request.bode, csv) {
-        std::fs::write(path, csv)
-            .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
-        if !request.json {
-            let _ = writeln!(out, "\nBode data written to {}", path.display());
+    finish(&options, || report(&analysis), || to_json(&analysis), csv)
+}
+
+/// `--model NAME` out of the arguments: the registered model (None when not given).
+fn take_model(args: &[String]) -> Result<(Option<&'static ModelEntry>, Vec<String>), CliError> {
+    let mut rest = Vec::new();
+    let mut model = None;
+    let mut iter = args.iter();
+    while let Some(arg) = iter.next() {
+        if arg != "--model" {
+            rest.push(arg.clone());
+            continue;
+        }
+        let linear: Vec<&str> = MODELS
+            .iter()
+            .filter(|e| e.realise.is_some())
+            .map(|e| e.spec.model_identifier)
+            .collect();
+        let name = iter
+            .next()
+            .filter(|v| !v.starts_with("--"))
+            .ok_or_else(|| CliError::usage("--model needs a value"))?;
+        let entry = find(name).filter(|e| e.realise.is_some()).ok_or_else(|| {
+            CliError::usage(format!(
+                "--model: \"{name}\" is not a linear model (expected one of {})",
+                linear.join(", ")
+            ))
+        })?;
+        if model.replace(entry).is_some() {
+            return Err(CliError::usage("--model given twice"));
         }
     }
-    Ok(out)
+    Ok((model, rest))
 }
 
 fn bode_csv(parameters: &Parameters, frequencies: &[f64]) -> Result<String, CliError> {
@@ -170,7 +228,7 @@ fn bode_csv(parameters: &Parameters, frequencies: &[f64]) -> Result<String, CliE
     Ok(csv)
 }
 
-fn rows(m: &DMatrix<f64>) -> Value {
+pub(super) fn rows(m: &DMatrix<f64>) -> Value {
     Value::Array(
         (0..m.nrows())
             .map(|i| json!((0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<f64>>()))
@@ -178,7 +236,7 @@ fn rows(m: &DMatrix<f64>) -> Value {
     )
 }
 
-fn complex_pair(l: &C64) -> Value {
+pub(super) fn complex_pair(l: &C64) -> Value {
     json!([l.re, l.im])
 }
 
@@ -245,7 +303,7 @@ fn to_json(a: &Analysis) -> Value {
     })
 }
 
-fn matrix_text(
+pub(super) fn matrix_text(
     out: &mut String,
     title: &str,
     m: &DMatrix<f64>,
@@ -271,7 +329,7 @@ fn matrix_text(
 }
 
 /// A number in a compact form that lines up: plain for moderate magnitudes.
-struct Sci(f64);
+pub(super) struct Sci(pub(super) f64);
 
 impl std::fmt::Display for Sci {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -290,7 +348,7 @@ impl std::fmt::Display for Sci {
     }
 }
 
-fn polynomial(coefficients: &[f64]) -> String {
+pub(super) fn polynomial(coefficients: &[f64]) -> String {
     let n = coefficients.len().saturating_sub(1);
     let terms: Vec<String> = coefficients
         .iter()

@@ -4,6 +4,7 @@
 #![forbid(unsafe_code)]
 
 mod analyze;
+mod analyze_plant;
 mod pack;
 
 use std::fmt;
@@ -34,8 +35,10 @@ pub const USAGE: &str = "usage: suspension <command> [options]
 
 commands:
   pack [--lib FILE] [--out DIR]   write target/fmu/<Model>.fmu for every model
-  analyze [--param NAME=VALUE]... [--json] [--bode FILE.csv [--fmin HZ] [--fmax HZ] [--points N]]
-                                  seed 1's analyses of the quarter car (NAME: Ms Mu Ks Bs Kt Bt)
+  analyze [--model MODEL] [--param NAME=VALUE]... [--json] [--bode FILE.csv [--fmin HZ] [--fmax HZ] [--points N]]
+                                  seed 1's analyses of a linear model: QuarterCar (the default;
+                                  NAME: Ms Mu Ks Bs Kt Bt), HalfCar or FullCar (NAME: any of its
+                                  real parameters)
   describe [--out DIR]            write modelDescription/<Model>.xml for every model
   variables [MODEL]               print the variable table as Markdown
   help                            print this text";

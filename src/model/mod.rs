@@ -122,10 +122,15 @@ pub fn check_saved_finite(names: &[&str], saved: &[f64]) -> Result<(), ModelErro
     }
 }
 
+/// Realises a linear plant for the parameters in a value array (for the analyses).
+pub type Realiser = fn(&[f64]) -> Result<lti::Realisation, ModelError>;
+
 /// A model the library can instantiate: its static description and a constructor.
 pub struct ModelEntry {
     pub spec: &'static ModelSpec,
     pub create: fn() -> Box<dyn Model>,
+    /// For a linear plant: its realisation, which the analyses work on.
+    pub realise: Option<Realiser>,
     /// The GUID, filled on first use (see `description::cached_guid`).
     pub guid_cache: std::sync::OnceLock<[u8; 38]>,
 }
@@ -135,6 +140,17 @@ impl ModelEntry {
         ModelEntry {
             spec,
             create,
+            realise: None,
+            guid_cache: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// The entry of a linear plant: the generic glue as its model, and its realisation.
+    pub const fn linear<P: lti::LinearPlant>(spec: &'static ModelSpec) -> Self {
+        ModelEntry {
+            spec,
+            create: boxed::<lti::Linear<P>>,
+            realise: Some(P::realise),
             guid_cache: std::sync::OnceLock::new(),
         }
     }

@@ -4,13 +4,11 @@
 //! roll positive right side down; a body point at (x, y) moves by z - x pitch + y roll.
 //! Corners fl, fr, rl, rr: front at x = a, rear at x = -b, left at y = +tw/2.
 
-use super::lti::{
-    Linear, LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term,
-};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
 use super::mechanical::modes::Motion;
 use super::mechanical::{body_point, Coordinate, Mechanism};
 use super::vehicle::{require, Corner, CornerOutputs, Placement};
-use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -129,7 +127,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     documentation_html: include_str!("documentation.html"),
 };
 
-pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Linear<FullCar>>);
+pub static ENTRY: ModelEntry = ModelEntry::linear::<FullCar>(&SPEC);
 
 /// The full car as a linear plant.
 pub struct FullCar;
@@ -223,7 +221,8 @@ impl LinearPlant for FullCar {
                 ("zu_rr", "vu_rr", rear.mu),
             ],
             ports.inputs.len(),
-        );
+        )
+        .with_rotations(&[PITCH, ROLL]);
         let at = |x: f64, y: f64| body_point(HEAVE, Some(PITCH), Some(ROLL), x, y);
         let mount = |i: usize| at(positions[i].0, positions[i].1);
         let placements = [

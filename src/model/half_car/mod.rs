@@ -4,13 +4,11 @@
 //! z up, pitch positive nose down; the front axle at x = a, the rear at x = -b, so the
 //! body at the front axle is zs - a pitch and at the rear zs + b pitch.
 
-use super::lti::{
-    Linear, LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term,
-};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
 use super::mechanical::modes::Motion;
 use super::mechanical::{body_point, Coordinate, Mechanism};
 use super::vehicle::{require, Corner, CornerOutputs, Placement};
-use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -95,7 +93,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     documentation_html: include_str!("documentation.html"),
 };
 
-pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Linear<HalfCar>>);
+pub static ENTRY: ModelEntry = ModelEntry::linear::<HalfCar>(&SPEC);
 
 /// The half car as a linear plant.
 pub struct HalfCar;
@@ -153,7 +151,8 @@ impl LinearPlant for HalfCar {
                 ("zu_r", "vu_r", rear.mu),
             ],
             ports.inputs.len(),
-        );
+        )
+        .with_rotations(&[PITCH]);
         let at = |x: f64| body_point(HEAVE, Some(PITCH), None, x, 0.0);
         let front_place = Placement {
             wheel: WHEEL_F,

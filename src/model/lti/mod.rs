@@ -29,8 +29,19 @@ pub struct Realisation {
     pub e: DMatrix<f64>,
     /// x(t0) for the parameters and the inputs at the start.
     pub initial_state: Vec<f64>,
-    /// The mass matrix's diagonal and the motions, for the modes of a mechanical plant.
-    pub modal: Option<(Vec<f64>, Vec<Motion>)>,
+    /// What a mechanical plant adds: masses, motions, which coordinates are vertical.
+    pub mechanics: Option<Mechanics>,
+}
+
+/// The second-order facts behind a mechanical plant's realisation.
+#[derive(Debug, Clone)]
+pub struct Mechanics {
+    /// The mass matrix's diagonal: masses [kg] and inertias [kg.m2].
+    pub masses: Vec<f64>,
+    /// The named motions that name the modes.
+    pub motions: Vec<Motion>,
+    /// Whether gravity acts on each degree of freedom (vertical, not a rotation).
+    pub vertical: Vec<bool>,
 }
 
 /// A calculated parameter pair that takes a mode's figures: the mode of `motion`.
@@ -117,6 +128,7 @@ pub struct MechanicalOutputs {
     ports: Ports,
     rows: Vec<Option<OutputRow>>,
     masses: Vec<f64>,
+    vertical: Vec<bool>,
     dof_names: Vec<(&'static str, &'static str)>,
 }
 
@@ -128,6 +140,7 @@ impl MechanicalOutputs {
             first_order,
             ports,
             masses: mechanism.masses.clone(),
+            vertical: mechanism.vertical.clone(),
             dof_names: mechanism.dof_names.clone(),
         })
     }
@@ -168,6 +181,7 @@ impl MechanicalOutputs {
             ports,
             rows,
             masses,
+            vertical,
             dof_names,
         } = self;
         let rows: Vec<OutputRow> = match rows.iter().position(|r| r.is_none()) {
@@ -208,7 +222,11 @@ impl MechanicalOutputs {
             d,
             e,
             initial_state,
-            modal: Some((masses, motions)),
+            mechanics: Some(Mechanics {
+                masses,
+                motions,
+                vertical,
+            }),
         })
     }
 }
@@ -356,10 +374,10 @@ impl<P: LinearPlant> Linear<P> {
         if wanted.is_empty() {
             return Ok(());
         }
-        let Some((masses, motions)) = &realisation.modal else {
+        let Some(mechanics) = &realisation.mechanics else {
             return Err(ModelError::new("the plant has no modal description"));
         };
-        let found = modes(&realisation.a, masses, motions)
+        let found = modes(&realisation.a, &mechanics.masses, &mechanics.motions)
             .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
         for parameter in wanted {
             let mode = found

@@ -89,6 +89,9 @@ pub struct Mechanism {
     pub input_stiffness: DMatrix<f64>,
     /// Cu: generalised force per unit rate of each input.
     pub input_damping: DMatrix<f64>,
+    /// Whether each degree of freedom is a vertical displacement (gravity acts on it)
+    /// rather than a rotation.
+    pub vertical: Vec<bool>,
 }
 
 impl Mechanism {
@@ -103,7 +106,19 @@ impl Mechanism {
             damping: DMatrix::zeros(n, n),
             input_stiffness: DMatrix::zeros(n, inputs),
             input_damping: DMatrix::zeros(n, inputs),
+            vertical: vec![true; n],
         }
+    }
+
+    /// Mark these degrees of freedom as rotations (pitch, roll): gravity does not act
+    /// on them directly.
+    pub fn with_rotations(mut self, dofs: &[usize]) -> Self {
+        for &dof in dofs {
+            if let Some(v) = self.vertical.get_mut(dof) {
+                *v = false;
+            }
+        }
+        self
     }
 
     pub fn dofs(&self) -> usize {

@@ -5,13 +5,11 @@
 
 pub mod equations;
 
-use super::lti::{
-    Linear, LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term,
-};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
 use super::mechanical::modes::Motion;
 use super::mechanical::{Coordinate, Mechanism};
 use super::vehicle::{CornerOutputs, Placement};
-use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
 
 crate::variable_table! {
@@ -71,7 +69,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     documentation_html: include_str!("documentation.html"),
 };
 
-pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Linear<QuarterCar>>);
+pub static ENTRY: ModelEntry = ModelEntry::linear::<QuarterCar>(&SPEC);
 
 /// The quarter car as a linear plant.
 pub struct QuarterCar;
@@ -191,7 +189,7 @@ mod tests {
 
     #[test]
     fn static_equilibrium_stays_at_rest_and_step_settles_to_road() {
-        let mut model = Linear::<QuarterCar>::default();
+        let mut model = crate::model::lti::Linear::<QuarterCar>::default();
         let mut values = SPEC.start_values();
         let slopes = vec![0.0; values.len()];
         model
