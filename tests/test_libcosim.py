@@ -55,3 +55,39 @@ def test_libcosim_agrees_with_fmpy(quarter_car_fmu):
         error = np.max(np.abs(cosim[:, i] - expected)) / peak
         print(f"libcosim vs fmpy {name}: {error:.1e}")
         assert error <= 1e-12, (name, error)
+
+
+def test_libcosim_runs_the_full_car_like_fmpy():
+    """The FullCar under libcosim: a road on each wheel through the override
+    manipulator, parameters as initial values; the same as fmpy's run."""
+    from conftest import FMU_DIR
+    from test_vehicles import run_fmu
+
+    path = str(FMU_DIR / "FullCar.fmu")
+    params = {"Bt_f": 150.0, "Karb_r": 8000.0}
+    steps = 1000
+    grid = np.arange(steps + 1) * (STEP_NS * 1e-9)
+    corners = ["fl", "fr", "rl", "rr"]
+    zr = np.stack([road(grid - 0.1 * i) for i in range(4)], axis=1)
+    outputs = ["zs", "pitch", "roll", "acc_seat", "zu_fl", "tire_force_rr"]
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_step_size(step_size=STEP_NS)
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name="full_car"))
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    for name, value in params.items():
+        assert execution.real_initial_value(index, refs[name], value)
+    manipulator = CosimManipulator.create_override()
+    observer = CosimObserver.create_last_value()
+    assert execution.add_manipulator(manipulator) and execution.add_observer(observer)
+    road_refs = [refs[f"zr_{c}"] for c in corners]
+    samples = np.empty((steps, len(outputs)))
+    for k in range(steps):
+        assert manipulator.slave_real_values(index, road_refs, [float(v) for v in zr[k]])
+        assert execution.step(), f"libcosim step {k} failed"
+        samples[k] = observer.last_real_values(index, [refs[n] for n in outputs])
+    expected, _, _ = run_fmu("FullCar", params, grid, zr, np.zeros_like(zr), outputs)
+    for i, name in enumerate(outputs):
+        peak = np.max(np.abs(expected[name][1:]))
+        assert peak > 0
+        error = np.max(np.abs(samples[:, i] - expected[name][1:])) / peak
+        assert error <= 1e-12, (name, error)
