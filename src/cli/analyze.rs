@@ -41,11 +41,18 @@ pub(super) fn parse_options(
         fmax: 100.0,
         points: 400,
     };
+    const TAKES_VALUE: [&str; 5] = ["--param", "--bode", "--fmin", "--fmax", "--points"];
+    let mut given: Vec<&str> = Vec::new();
     let mut iter = args.iter();
     while let Some(arg) = iter.next() {
         if arg == "--json" {
             options.json = true;
             continue;
+        }
+        if !TAKES_VALUE.contains(&arg.as_str()) {
+            return Err(CliError::usage(format!(
+                "analyze: unknown argument \"{arg}\" (expected --model, --param, --json, --bode, --fmin, --fmax, --points; see --help)"
+            )));
         }
         let Some(value) = iter.next().filter(|v| !v.starts_with("--")) else {
             return Err(CliError::usage(format!("{arg} needs a value")));
@@ -55,26 +62,42 @@ pub(super) fn parse_options(
                 let (name, text) = value.split_once('=').ok_or_else(|| {
                     CliError::usage(format!("--param {value}: expected NAME=VALUE"))
                 })?;
+                if given.contains(&name) {
+                    return Err(CliError::usage(format!(
+                        "--param {name} is given twice; give each parameter once"
+                    )));
+                }
+                given.push(name);
                 param(name, text)?;
             }
-            "--bode" => options.bode = Some(PathBuf::from(value)),
-            "--fmin" => options.fmin = number("--fmin", value)?,
-            "--fmax" => options.fmax = number("--fmax", value)?,
-            "--points" => {
-                options.points = value
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|&n| n >= 2)
-                    .ok_or_else(|| {
-                        CliError::usage(format!("--points: \"{value}\" is not an integer >= 2"))
-                    })?;
-            }
-            other => {
-                return Err(CliError::usage(format!(
-                    "analyze: unknown argument \"{other}\" (expected --model, --param, --json, --bode, --fmin, --fmax, --points)"
-                )))
+            _ => {
+                let count = args.iter().filter(|a| *a == arg).count();
+                if count > 1 {
+                    return Err(CliError::usage(format!("{arg} is given {count} times")));
+                }
+                match arg.as_str() {
+                    "--bode" => options.bode = Some(PathBuf::from(value)),
+                    "--fmin" => options.fmin = number("--fmin", value)?,
+                    "--fmax" => options.fmax = number("--fmax", value)?,
+                    _ => {
+                        options.points = value
+                            .parse::<usize>()
+                            .ok()
+                            .filter(|&n| n >= 2)
+                            .ok_or_else(|| {
+                                CliError::usage(format!(
+                                    "--points: \"{value}\" is not an integer >= 2"
+                                ))
+                            })?;
+                    }
+                }
             }
         }
+    }
+    if options.json && options.bode.as_deref() == Some(std::path::Path::new("-")) {
+        return Err(CliError::usage(
+            "--bode - and --json both write to standard output; give --bode a file",
+        ));
     }
     if !(options.fmin > 0.0 && options.fmax > options.fmin) {
         return Err(CliError::usage(format!(
@@ -110,6 +133,9 @@ pub(super) fn finish(
         report()
     };
     if let (Some(path), Some(csv)) = (&options.bode, csv) {
+        if path.as_os_str() == "-" {
+            return Ok(csv);
+        }
         std::fs::write(path, csv)
             .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
         if !options.json {

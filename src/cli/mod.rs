@@ -31,7 +31,7 @@ impl fmt::Display for CliError {
     }
 }
 
-pub const USAGE: &str = "usage: suspension <command> [options]
+pub const USAGE: &str = "usage: suspension <command> [options]   (suspension <command> --help for one)
 
 commands:
   pack [--lib FILE] [--out DIR]   write target/fmu/<Model>.fmu for every model
@@ -41,19 +41,66 @@ commands:
                                   real parameters)
   describe [--out DIR]            write modelDescription/<Model>.xml for every model
   variables [MODEL]               print the variable table as Markdown
-  help                            print this text";
+  help, --help                    print this text
+  --version                       print the version";
+
+/// What each subcommand's `--help` prints.
+const HELP_PACK: &str = "usage: suspension pack [--lib FILE] [--out DIR]
+
+Write <DIR>/<Model>.fmu for every model (QuarterCar, Road, HalfCar, FullCar) from the
+built library.
+  --lib FILE   the shared library to pack (default: libsuspension_fmu next to this binary;
+               refused when older than the sources)
+  --out DIR    where to write the FMUs (default: target/fmu)";
+
+const HELP_DESCRIBE: &str = "usage: suspension describe [--out DIR]
+
+Write <DIR>/<Model>.xml, the modelDescription.xml of every model.
+  --out DIR    where to write (default: modelDescription/ in the source tree)";
+
+const HELP_VARIABLES: &str = "usage: suspension variables [MODEL]
+
+Print the variable table of MODEL (QuarterCar, Road, HalfCar, FullCar; default: all)
+as the Markdown table the README shows.";
+
+const HELP_ANALYZE: &str =
+    "usage: suspension analyze [--model MODEL] [--param NAME=VALUE]... [--json]
+                          [--bode FILE.csv|- [--fmin HZ] [--fmax HZ] [--points N]]
+
+Seed 1's analyses of a linear model for one parameter set: state space, eigenvalues,
+modes, stability, controllability, observability, transfer functions, static deflections.
+  --model MODEL       QuarterCar (default), HalfCar or FullCar
+  --param NAME=VALUE  set a parameter (QuarterCar: Ms Mu Ks Bs Kt Bt; HalfCar and FullCar:
+                      any of their real parameters); each at most once; others keep defaults
+  --json              print one JSON object instead of the report
+  --bode FILE.csv     also write Bode data (magnitude dB, unwrapped phase) of every transfer
+                      function; `-` writes only the CSV, to standard output
+  --fmin HZ           lowest frequency (default 0.1)
+  --fmax HZ           highest frequency (default 100)
+  --points N          number of log-spaced frequencies, at least 2 (default 400)";
+
+/// `--help` or `-h` among the arguments.
+fn wants_help(args: &[String]) -> bool {
+    args.iter().any(|a| a == "--help" || a == "-h")
+}
 
 /// Run the command line; returns what to print on stdout.
 pub fn run(args: &[String]) -> Result<String, CliError> {
     let Some((command, rest)) = args.split_first() else {
         return Err(CliError::usage(USAGE));
     };
+    let help = |text: &str| Ok(format!("{text}\n"));
     match command.as_str() {
+        "pack" if wants_help(rest) => help(HELP_PACK),
+        "analyze" if wants_help(rest) => help(HELP_ANALYZE),
+        "describe" if wants_help(rest) => help(HELP_DESCRIBE),
+        "variables" if wants_help(rest) => help(HELP_VARIABLES),
         "pack" => pack::pack(rest),
         "analyze" => analyze::analyze(rest),
         "describe" => pack::describe(rest),
         "variables" => pack::variables(rest),
-        "help" | "--help" | "-h" => Ok(format!("{USAGE}\n")),
+        "help" | "--help" | "-h" => help(USAGE),
+        "--version" | "-V" | "version" => Ok(format!("suspension {}\n", env!("CARGO_PKG_VERSION"))),
         other => Err(CliError::usage(format!(
             "unknown command \"{other}\"; try `suspension help`"
         ))),
