@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{29bab070-3479-535f-87f2-fd82a7e80e60}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{24026355-8570-56df-81a4-cb96bc5b4e0b}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -296,6 +296,9 @@
     </ScalarVariable>
     <ScalarVariable name="axle_roll_r_damping_ratio" valueReference="80" description="damping ratio of the rear axle roll (rear wheels against each other) mode" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="start_in_equilibrium" valueReference="81" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

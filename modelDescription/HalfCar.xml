@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{fb835d42-8fd5-5b3d-b8e5-62d4992e6746}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{125bd864-a9ab-5089-9b00-dd216ffa7e39}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -194,6 +194,9 @@
     </ScalarVariable>
     <ScalarVariable name="wheel_hop_r_damping_ratio" valueReference="47" description="damping ratio of rear wheel hop" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="start_in_equilibrium" valueReference="48" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

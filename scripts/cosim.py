@@ -22,7 +22,12 @@ def parse_params(pairs, option):
         if not sep:
             sys.exit(f"cosim: {option} {pair}: expected NAME=VALUE")
         try:
+            if name == "start_in_equilibrium":
+                params[name] = {"1": 1, "true": 1, "0": 0, "false": 0}[value.lower()]
+                continue
             params[name] = int(value) if name in ("profile", "iso_class", "iso_seed") else float(value)
+        except KeyError:
+            sys.exit(f"cosim: {option} {name}: \"{value}\" is not true, false, 1 or 0")
         except ValueError:
             sys.exit(f"cosim: {option} {name}: \"{value}\" is not a number")
     return params
@@ -51,6 +56,8 @@ class Slave:
         for name, value in params.items():
             if self.types[name] == "Integer":
                 self.fmu.setInteger([self.vr[name]], [int(value)])
+            elif self.types[name] == "Boolean":
+                self.fmu.setBoolean([self.vr[name]], [bool(value)])
             else:
                 self.fmu.setReal([self.vr[name]], [float(value)])
 
@@ -109,6 +116,8 @@ def run_libcosim(road_params, car_params, stop, step):
             reference, _ = refs[index][name]
             if name in ("profile", "iso_class", "iso_seed"):
                 assert execution.integer_initial_value(index, reference, int(value))
+            elif name == "start_in_equilibrium":
+                assert execution.boolean_initial_value(index, reference, bool(value))
             else:
                 assert execution.real_initial_value(index, reference, float(value))
     if execution.connect_real_variables(road, refs[road]["zr"][0], car, refs[car]["zr"][0]) < 0:
@@ -145,6 +154,10 @@ def main():
             sys.exit(f"cosim: {FMU_DIR / name} is missing: run scripts/build-fmu")
     road_params = parse_params(args.road_param, "--road-param")
     car_params = parse_params(args.car_param, "--car-param")
+    if road_params.get("profile") == 5:
+        # The ISO road does not start at zero: start the car at rest on it, unless asked
+        # otherwise (--car-param start_in_equilibrium=false).
+        car_params.setdefault("start_in_equilibrium", 1)
     if args.importer == "fmpy":
         rows = run_fmpy(road_params, car_params, args.stop, args.step, args.derivatives)
     else:

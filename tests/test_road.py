@@ -211,3 +211,18 @@ def test_seed2_experiments_write_every_run_and_figure(tmp_path):
     lows = [np.genfromtxt(tmp_path / f"experiment_A_Ms_{m:.2f}.csv", delimiter=",", names=True)["zs"].min()
             for m in (4.29, 4.59, 4.79)]
     assert lows[0] > lows[1] > lows[2]
+
+
+@pytest.mark.parametrize("importer", ["fmpy", "libcosim"])
+def test_cosim_starts_the_car_at_rest_on_the_iso_road(tmp_path, importer):
+    """The ISO road starts away from zero (class D: -22 mm for seed 1); the car starts
+    in its static equilibrium on it by default, without a start-up transient."""
+    road = ["--road-param", "profile=5", "--road-param", "iso_class=4", "--stop", "0.2"]
+    at_rest = cosim(tmp_path, *road, "--importer", importer)
+    zr0 = cosim(tmp_path, *road)["zr"][0]  # the road at t = 0 (fmpy's first row holds it)
+    assert abs(zr0) > 0.01
+    # After the first step (the road held at zr0) the car still rests on it.
+    assert abs(at_rest["zu"][0] - zr0) < 1e-9 and abs(at_rest["zs"][0] - zr0) < 1e-9
+    assert abs(at_rest["tire_force"][0]) < 1e-6
+    dropped = cosim(tmp_path, *road, "--car-param", "start_in_equilibrium=false")
+    assert np.max(np.abs(dropped["tire_force"][:50])) > 1000.0  # the transient it avoids

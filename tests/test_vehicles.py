@@ -227,3 +227,38 @@ def test_non_physical_parameters_are_refused_by_name(model, name, value):
         assert message.startswith(f"fmi2ExitInitializationMode: {name}:") and "not physical" in message
     finally:
         slave.close()
+
+
+@pytest.mark.parametrize("model", ["QuarterCar", "HalfCar", "FullCar"])
+def test_start_in_equilibrium_starts_at_rest_on_the_road(model):
+    """start_in_equilibrium: the state solves A x + B u = 0 for the inputs set in
+    initialization mode, so nothing moves when they are held; for the quarter car in
+    closed form: zu = zr and zs = zr + Fa/Ks."""
+    slave = drive.Slave(str(FMU_DIR / f"{model}.fmu"))
+    try:
+        fmu = slave.fmu
+        variables = slave.description.modelVariables
+        inputs = [v.name for v in variables if v.causality == "input"]
+        outputs = [v.name for v in variables if v.causality == "output"]
+        values = [0.02 + 0.01 * i if n.startswith("zr") else 150.0 * (i + 1) for i, n in enumerate(inputs)]
+        fmu.setupExperiment(startTime=0.0, stopTime=2.0)
+        fmu.enterInitializationMode()
+        fmu.setBoolean(slave.refs(["start_in_equilibrium"]), [True])
+        fmu.setReal(slave.refs(inputs), values)
+        fmu.exitInitializationMode()
+        start = dict(zip(outputs, fmu.getReal(slave.refs(outputs))))
+        for k in range(20):
+            fmu.doStep(0.1 * k, 0.1)
+        end = dict(zip(outputs, fmu.getReal(slave.refs(outputs))))
+        scale = max(abs(v) for v in start.values())
+        for name in outputs:
+            assert abs(end[name] - start[name]) <= 1e-9 * scale, name
+            if name.startswith(("acc", "pitch_acc", "roll_acc")) or name.endswith("_rate") or name.startswith("v"):
+                assert abs(start[name]) <= 1e-9 * scale, name
+        if model == "QuarterCar":
+            zr, fa = values
+            assert start["zu"] == pytest.approx(zr, rel=1e-12)
+            assert start["zs"] == pytest.approx(zr + fa / 16000.0, rel=1e-12)
+            assert start["tire_force"] == pytest.approx(0.0, abs=1e-9)
+    finally:
+        slave.close()

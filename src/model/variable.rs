@@ -152,6 +152,25 @@ impl Variable {
         }
     }
 
+    /// A fixed boolean parameter (a switch) with an exact start value.
+    pub const fn boolean_parameter(
+        name: &'static str,
+        start: bool,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Boolean,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Some(if start { 1.0 } else { 0.0 }),
+            unit: None,
+            description,
+            depends_on_inputs: &[],
+        }
+    }
+
     /// A fixed real parameter without a unit (a ratio, a percentage).
     pub const fn plain_parameter(
         name: &'static str,

@@ -92,6 +92,7 @@ crate::variable_table! {
     wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear wheel hop (both rear wheels together) mode"),
     axle_roll_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the rear axle roll (rear wheels against each other) mode"),
     axle_roll_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear axle roll (rear wheels against each other) mode"),
+    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state"),
 }
 
 static UNITS: [UnitDef; 14] = [

@@ -59,6 +59,7 @@ crate::variable_table! {
     wheel_hop_f_damping_ratio: calculated_parameter(None, "damping ratio of front wheel hop"),
     wheel_hop_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of rear wheel hop"),
     wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of rear wheel hop"),
+    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state"),
 }
 
 static UNITS: [UnitDef; 13] = [

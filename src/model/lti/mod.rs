@@ -13,7 +13,7 @@
 
 use super::mechanical::modes::{modes, Motion};
 use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
-use super::{check_saved_finite, saved_flag, Causality, Model, ModelError, ModelSpec};
+use super::{check_saved_finite, saved_flag, Causality, Model, ModelError, ModelSpec, VarType};
 use crate::solver::StepCache;
 use nalgebra::DMatrix;
 use std::marker::PhantomData;
@@ -68,11 +68,17 @@ pub trait LinearPlant: Send + 'static {
     }
 }
 
-/// The value references of a table's inputs and outputs, in table order.
+/// The name of the switch every linear plant may declare (a boolean parameter): start
+/// in the static equilibrium for the inputs at the start time.
+pub const EQUILIBRIUM_SWITCH: &str = "start_in_equilibrium";
+
+/// The value references of a table's inputs and outputs, in table order, and of the
+/// equilibrium switch if the table has one.
 #[derive(Debug, Clone)]
 pub struct Ports {
     pub inputs: Vec<usize>,
     pub outputs: Vec<usize>,
+    pub equilibrium: Option<usize>,
 }
 
 impl Ports {
@@ -88,6 +94,11 @@ impl Ports {
         Ports {
             inputs: with(Causality::Input),
             outputs: with(Causality::Output),
+            equilibrium: spec.variables.iter().position(|v| {
+                v.name == EQUILIBRIUM_SWITCH
+                    && v.var_type == VarType::Boolean
+                    && v.causality == Causality::Parameter
+            }),
         }
     }
 
@@ -391,12 +402,45 @@ impl<P: LinearPlant> Linear<P> {
     }
 }
 
+/// The state at rest for the inputs in `values`: A x + B u = 0.
+fn equilibrium(
+    realisation: &Realisation,
+    ports: &Ports,
+    values: &[f64],
+) -> Result<nalgebra::DVector<f64>, ModelError> {
+    let u = nalgebra::DVector::from_iterator(
+        ports.inputs.len(),
+        ports.inputs.iter().map(|&vr| values[vr]),
+    );
+    let rhs = -(&realisation.b * u);
+    realisation
+        .a
+        .clone()
+        .lu()
+        .solve(&rhs)
+        .filter(|x| x.iter().all(|v| v.is_finite()))
+        .ok_or_else(|| {
+            ModelError::for_variable(
+                EQUILIBRIUM_SWITCH,
+                "the plant has no unique static equilibrium (A is singular)",
+            )
+        })
+}
+
 /// Marks a saved state that was taken after initialization.
 const SAVED_PREPARED: f64 = 1.0;
 
 impl<P: LinearPlant> Model for Linear<P> {
     fn initialize(&mut self, values: &mut [f64], _time: f64) -> Result<(), ModelError> {
-        let (prepared, realisation) = Self::prepare(values, None)?;
+        let (mut prepared, realisation) = Self::prepare(values, None)?;
+        let at_rest = prepared
+            .ports
+            .equilibrium
+            .is_some_and(|vr| values[vr] != 0.0);
+        if at_rest {
+            let x = equilibrium(&realisation, &prepared.ports, values)?;
+            prepared.z[..prepared.states].copy_from_slice(x.as_slice());
+        }
         if let Some(i) = realisation
             .initial_state
             .iter()

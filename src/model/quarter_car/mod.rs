@@ -39,6 +39,7 @@ crate::variable_table! {
     wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)"),
     body_damping_ratio: calculated_parameter(None, "damping ratio of the body-bounce mode (above 1 when overdamped)"),
     wheel_damping_ratio: calculated_parameter(None, "damping ratio of the wheel-hop mode (above 1 when overdamped)"),
+    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state"),
 }
 
 static UNITS: [UnitDef; 9] = [
