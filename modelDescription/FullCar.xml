@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{24026355-8570-56df-81a4-cb96bc5b4e0b}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{de492f11-cb6a-5f8e-a7e7-fa5d70be970a}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -78,37 +78,37 @@
     <ScalarVariable name="Mu_f" valueReference="7" description="front unsprung mass M_u of one wheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="35.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ks_f" valueReference="8" description="front suspension stiffness K_s of one corner" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ks_f" valueReference="8" description="front suspension stiffness K_s of one corner" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="18000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bs_f" valueReference="9" description="front suspension damping B_s of one corner" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bs_f" valueReference="9" description="front suspension damping B_s of one corner" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kt_f" valueReference="10" description="front tire stiffness K_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kt_f" valueReference="10" description="front tire stiffness K_t of one wheel" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="160000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bt_f" valueReference="11" description="front tire damping B_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bt_f" valueReference="11" description="front tire damping B_t of one wheel" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Karb_f" valueReference="12" description="front anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Karb_f" valueReference="12" description="front anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m/rad" start="15000.0"/>
     </ScalarVariable>
     <ScalarVariable name="Mu_r" valueReference="13" description="rear unsprung mass M_u of one wheel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="35.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ks_r" valueReference="14" description="rear suspension stiffness K_s of one corner" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ks_r" valueReference="14" description="rear suspension stiffness K_s of one corner" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="20000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bs_r" valueReference="15" description="rear suspension damping B_s of one corner" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bs_r" valueReference="15" description="rear suspension damping B_s of one corner" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="1400.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kt_r" valueReference="16" description="rear tire stiffness K_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kt_r" valueReference="16" description="rear tire stiffness K_t of one wheel" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="160000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bt_r" valueReference="17" description="rear tire damping B_t of one wheel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bt_r" valueReference="17" description="rear tire damping B_t of one wheel" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Karb_r" valueReference="18" description="rear anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Karb_r" valueReference="18" description="rear anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m/rad" start="5000.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_seat" valueReference="19" description="seat position ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">

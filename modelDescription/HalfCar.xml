@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{125bd864-a9ab-5089-9b00-dd216ffa7e39}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{791cf270-4041-5e57-a77d-11433f2f0fed}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -66,31 +66,31 @@
     <ScalarVariable name="Mu_f" valueReference="4" description="front unsprung mass M_u (both front wheels)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="70.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ks_f" valueReference="5" description="front suspension stiffness K_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ks_f" valueReference="5" description="front suspension stiffness K_s (both sides)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="36000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bs_f" valueReference="6" description="front suspension damping B_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bs_f" valueReference="6" description="front suspension damping B_s (both sides)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="3000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kt_f" valueReference="7" description="front tire stiffness K_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kt_f" valueReference="7" description="front tire stiffness K_t (both tires)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="320000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bt_f" valueReference="8" description="front tire damping B_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bt_f" valueReference="8" description="front tire damping B_t (both tires)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Mu_r" valueReference="9" description="rear unsprung mass M_u (both rear wheels)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="70.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ks_r" valueReference="10" description="rear suspension stiffness K_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ks_r" valueReference="10" description="rear suspension stiffness K_s (both sides)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="40000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bs_r" valueReference="11" description="rear suspension damping B_s (both sides)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bs_r" valueReference="11" description="rear suspension damping B_s (both sides)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2800.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kt_r" valueReference="12" description="rear tire stiffness K_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kt_r" valueReference="12" description="rear tire stiffness K_t (both tires)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="320000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bt_r" valueReference="13" description="rear tire damping B_t (both tires)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bt_r" valueReference="13" description="rear tire damping B_t (both tires)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_seat" valueReference="14" description="seat position ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">

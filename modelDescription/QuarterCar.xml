@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{aa88dc83-afa6-52d6-b8ee-0c95803f2974}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{a5e2d9e4-fbe2-57ae-a0aa-3951ad7a55d4}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -45,16 +45,16 @@
     <ScalarVariable name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="35.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="16000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bs" valueReference="3" description="suspension damping coefficient B_s" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bs" valueReference="3" description="suspension damping coefficient B_s" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kt" valueReference="4" description="tire vertical stiffness K_t" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Kt" valueReference="4" description="tire vertical stiffness K_t" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="160000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Bt" valueReference="5" description="tire damping coefficient B_t (0 in the seeds)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Bt" valueReference="5" description="tire damping coefficient B_t (0 in the seeds)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="zs0" valueReference="6" description="initial sprung-mass displacement Z_s(t0)" causality="parameter" variability="fixed" initial="exact">

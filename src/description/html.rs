@@ -2,12 +2,21 @@
 //! from the variable table.
 
 use super::format_real;
-use crate::model::ModelSpec;
+use crate::model::{ModelSpec, Variability, Variable};
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+
+/// The causality, with "(tunable)" for parameters that may change between steps.
+fn causality_label(v: &Variable) -> String {
+    if v.variability == Variability::Tunable {
+        format!("{} (tunable)", v.causality.xml_name())
+    } else {
+        v.causality.xml_name().to_string()
+    }
 }
 
 /// The FMU's documentation page: what the model is, its equations, its variables.
@@ -18,7 +27,7 @@ pub fn documentation_page(spec: &ModelSpec) -> String {
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),
             vr,
-            v.causality.xml_name(),
+            causality_label(v),
             v.start.map(format_real).unwrap_or_default(),
             escape(v.unit.unwrap_or("")),
             escape(v.description),
@@ -45,7 +54,7 @@ pub fn markdown_table(spec: &ModelSpec) -> String {
         out.push_str(&format!(
             "| `{}` | {} | {} | {} | {} |\n",
             v.name,
-            v.causality.xml_name(),
+            causality_label(v),
             v.start.map(format_real).unwrap_or_default(),
             v.unit.unwrap_or(""),
             v.description.replace('|', "\\|"),

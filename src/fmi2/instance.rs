@@ -381,15 +381,21 @@ impl Instance {
             InstanceState::Instantiated | InstanceState::InitializationMode
         );
         let access: &[Access] = self.entry.spec.access;
+        let mut retunes = false;
         for (&vr, &value) in vrs.iter().zip(new_values) {
             let value = convert(value);
             match access.get(vr as usize) {
-                Some(a) if a.is(expected) && a.settable(before_init) && value.is_finite() => {}
+                Some(a) if a.is(expected) && a.settable(before_init) && value.is_finite() => {
+                    retunes |= !before_init && a.tunable_parameter();
+                }
                 Some(a) if a.is(expected) => {
                     return self.refuse_set(function, vr, before_init, value)
                 }
                 _ => return self.refuse_lookup(vr, expected, function),
             }
+        }
+        if retunes {
+            return self.set_tuned(function, vrs, new_values, convert);
         }
         let values: &mut [f64] = &mut self.values;
         for (&vr, &value) in vrs.iter().zip(new_values) {
@@ -400,6 +406,30 @@ impl Instance {
         if !vrs.is_empty() {
             self.outputs_current = false;
         }
+        Status::Ok
+    }
+
+    /// A set that changes tunable parameters after initialization: the model checks
+    /// the new values and retunes before anything is written.
+    #[cold]
+    fn set_tuned<T: Copy>(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        new_values: &[T],
+        convert: impl Fn(T) -> f64,
+    ) -> Status {
+        let mut tuned = self.values.clone();
+        for (&vr, &value) in vrs.iter().zip(new_values) {
+            if let Some(slot) = tuned.get_mut(vr as usize) {
+                *slot = convert(value);
+            }
+        }
+        if let Err(error) = self.model.retune(&self.values, &mut tuned) {
+            return self.fail_model(function, error);
+        }
+        self.values = tuned;
+        self.outputs_current = false;
         Status::Ok
     }
 

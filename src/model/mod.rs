@@ -99,6 +99,15 @@ pub trait Model: Send {
 
     /// Whether initialization has checked the parameters and set up the state.
     fn initialized(&self) -> bool;
+
+    /// Tunable parameters changed after initialization: `current` holds the values in
+    /// force, `tuned` the same with the new parameter values. Check them as
+    /// initialization does, keep the physical state continuous, and update the
+    /// calculated parameters in `tuned`. On error nothing changes.
+    fn retune(&mut self, current: &[f64], tuned: &mut [f64]) -> Result<(), ModelError> {
+        let _ = (current, tuned);
+        Err(ModelError::new("this model has no tunable parameters"))
+    }
 }
 
 /// The "initialized" marker that saved model states begin with: exactly 0 or 1.

@@ -216,6 +216,15 @@ impl Variable {
         }
     }
 
+    /// The same parameter, tunable: settable between steps after initialization (the
+    /// model checks and applies the new value at once).
+    pub const fn tunable(self) -> Self {
+        Variable {
+            variability: Variability::Tunable,
+            ..self
+        }
+    }
+
     /// The same output with direct feedthrough from these inputs (value references).
     pub const fn depends_on(self, inputs: &'static [usize]) -> Self {
         Variable {
@@ -280,6 +289,7 @@ impl Access {
     const SET_BEFORE_INIT: u8 = 8;
     const SET_AFTER_INIT: u8 = 16;
     const COMPUTED: u8 = 32;
+    const TUNABLE_PARAMETER: u8 = 64;
 
     pub const fn of(v: &Variable) -> Access {
         let mut bits = match v.var_type {
@@ -295,6 +305,11 @@ impl Access {
         }
         if v.computed() {
             bits |= Self::COMPUTED;
+        }
+        if matches!(v.causality, Causality::Parameter)
+            && matches!(v.variability, Variability::Tunable)
+        {
+            bits |= Self::TUNABLE_PARAMETER;
         }
         Access(bits)
     }
@@ -322,6 +337,12 @@ impl Access {
     #[inline]
     pub fn computed(self) -> bool {
         self.0 & Self::COMPUTED != 0
+    }
+
+    /// A tunable parameter: setting it after initialization retunes the model.
+    #[inline]
+    pub fn tunable_parameter(self) -> bool {
+        self.0 & Self::TUNABLE_PARAMETER != 0
     }
 }
 
@@ -394,14 +415,15 @@ impl ModelSpec {
 ///     tire_defl: output("m", "tire deflection Z_u - Z_r") <- [zr],
 /// }
 /// ```
-/// Each row is `name: constructor(arguments)` with a [`Variable`] constructor, and for
-/// outputs optionally `<- [inputs]` for their direct feedthrough. It defines, in the
+/// Each row is `name: constructor(arguments)` with a [`Variable`] constructor, then
+/// optionally modifiers such as `.tunable()`, and for outputs optionally `<- [inputs]`
+/// for their direct feedthrough. It defines, in the
 /// calling module, `vr::<name>` (the value reference, numbered from 0 in order),
 /// `VARIABLE_COUNT`, the const `TABLE`, `VARIABLES` and `ACCESS`. A misspelt name in a
 /// dependency or in the model's code does not compile.
 #[macro_export]
 macro_rules! variable_table {
-    ($($name:ident : $kind:ident ( $($arg:expr),* $(,)? ) $(<- [$($dep:ident),* $(,)?])?),* $(,)?) => {
+    ($($name:ident : $kind:ident ( $($arg:expr),* $(,)? ) $(. $modifier:ident ())* $(<- [$($dep:ident),* $(,)?])?),* $(,)?) => {
         #[allow(non_camel_case_types, dead_code, clippy::upper_case_acronyms)]
         #[repr(usize)]
         enum Row { $($name,)* __Count }
@@ -417,6 +439,7 @@ macro_rules! variable_table {
 
         const TABLE: [$crate::model::Variable; VARIABLE_COUNT] = [
             $($crate::model::Variable::$kind(stringify!($name), $($arg),*)
+                $(.$modifier())*
                 $(.depends_on(&[$(vr::$dep),*]))?),*
         ];
 

@@ -42,6 +42,8 @@ pub struct Mechanics {
     pub motions: Vec<Motion>,
     /// Whether gravity acts on each degree of freedom (vertical, not a rotation).
     pub vertical: Vec<bool>,
+    /// M^-1 Cu: the velocity state of degree of freedom i is q'_i - (beta u)_i.
+    pub beta: DMatrix<f64>,
 }
 
 /// A calculated parameter pair that takes a mode's figures: the mode of `motion`.
@@ -237,6 +239,7 @@ impl MechanicalOutputs {
                 masses,
                 motions,
                 vertical,
+                beta: first_order.beta,
             }),
         })
     }
@@ -563,5 +566,26 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn initialized(&self) -> bool {
         self.prepared.is_some()
+    }
+
+    fn retune(&mut self, current: &[f64], tuned: &mut [f64]) -> Result<(), ModelError> {
+        let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
+        let before = P::realise(current)?;
+        let (mut next, after) = Self::prepare(tuned, Some(prepared.state()))?;
+        Self::write_modes(&after, tuned)?;
+        // Keep the physical velocities continuous: w = q' - beta u, so a change of the
+        // tire dampers (beta) moves w by (beta_old - beta_new) u for the inputs in force.
+        if let (Some(old), Some(new)) = (&before.mechanics, &after.mechanics) {
+            let u = nalgebra::DVector::from_iterator(
+                next.ports.inputs.len(),
+                next.ports.inputs.iter().map(|&vr| current[vr]),
+            );
+            let shift = (&old.beta - &new.beta) * u;
+            for (dof, delta) in shift.iter().enumerate() {
+                next.z[2 * dof + 1] += delta;
+            }
+        }
+        self.prepared = Some(next);
+        Ok(())
     }
 }
