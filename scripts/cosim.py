@@ -1,8 +1,17 @@
-"""Road.fmu driving QuarterCar.fmu: a small fmpy master and the same pair under
-libcosim (libcosimpy) with a connection between the two FMUs. Writes a CSV."""
+"""Road.fmu driving QuarterCar.fmu: a small fmpy master, or the same pair under
+libcosim (libcosimpy) with a connection road.zr -> car.zr. Writes a CSV with one row
+per output interval from t = 0, each value at the time in its row.
+
+Every argument is checked before the run: parameter names and types against the
+FMUs' model descriptions, their values by initializing both FMUs once (the FMUs'
+own checks, reported in one line), the step against the stop time and the output
+interval, the output file's folder."""
 
 import argparse
 import csv
+import ctypes
+import math
+import os
 import pathlib
 import shutil
 import sys
@@ -11,75 +20,205 @@ import tempfile
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU_DIR = ROOT / "target" / "fmu"
+# Where the FMUs are: target/fmu, or SUSPENSION_FMU_DIR (for trying other builds).
+FMU_DIR = pathlib.Path(os.environ.get("SUSPENSION_FMU_DIR", ROOT / "target" / "fmu"))
 CAR_OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl", "tire_defl", "tire_force"]
+DEFAULT_OUT = ROOT / "target" / "cosim" / "cosim.csv"
 
 
-def parse_params(pairs, option):
+class UsageError(Exception):
+    """A bad argument: one line on stderr, exit status 2."""
+
+
+def fail(message):
+    print(f"cosim: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def parameters_of(model):
+    """{name: type} of a model's parameters, from its committed model description."""
+    import fmpy
+
+    description = fmpy.read_model_description(str(ROOT / "modelDescription" / f"{model}.xml"))
+    return {v.name: v.type for v in description.modelVariables if v.causality == "parameter"}
+
+
+def parse_params(pairs, option, model):
+    """NAME=VALUE pairs, checked against the model's parameters and their types."""
+    known = parameters_of(model)
     params = {}
     for pair in pairs or []:
-        name, sep, value = pair.partition("=")
+        name, sep, text = pair.partition("=")
         if not sep:
-            sys.exit(f"cosim: {option} {pair}: expected NAME=VALUE")
-        try:
-            if name == "start_in_equilibrium":
-                params[name] = {"1": 1, "true": 1, "0": 0, "false": 0}[value.lower()]
-                continue
-            params[name] = int(value) if name in ("profile", "iso_class", "iso_seed") else float(value)
-        except KeyError:
-            sys.exit(f"cosim: {option} {name}: \"{value}\" is not true, false, 1 or 0")
-        except ValueError:
-            sys.exit(f"cosim: {option} {name}: \"{value}\" is not a number")
+            raise UsageError(f"{option} {pair}: expected NAME=VALUE")
+        if name not in known:
+            raise UsageError(f"{option} {name}: {model} has no parameter \"{name}\" "
+                             f"(see --help for the names)")
+        if name in params:
+            raise UsageError(f"{option} {name} is given twice")
+        kind = known[name]
+        if kind == "Boolean":
+            value = {"1": True, "true": True, "0": False, "false": False}.get(text.lower())
+            if value is None:
+                raise UsageError(f"{option} {name}: \"{text}\" is not true, false, 1 or 0")
+        elif kind == "Integer":
+            try:
+                value = int(text)
+            except ValueError:
+                raise UsageError(f"{option} {name}: \"{text}\" is not an integer") from None
+        else:
+            try:
+                value = float(text)
+            except ValueError:
+                raise UsageError(f"{option} {name}: \"{text}\" is not a number") from None
+            if not math.isfinite(value):
+                raise UsageError(f"{option} {name}: {text} is not finite")
+        params[name] = value
     return params
 
 
+# Error messages of every instance: fmpy's logger proxy passes all instances'
+# messages to the logger registered last, so they are collected in one place.
+ERRORS = []
+
+
 class Slave:
+    """An fmpy instance whose FMU error messages are recorded; it always cleans up."""
+
     def __init__(self, path, name):
         import fmpy
-        from fmpy.fmi2 import FMU2Slave
+        from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+        from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE
+        from fmpy.logging import addLoggerProxy
 
         self.description = fmpy.read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.description.modelVariables}
         self.types = {v.name: v.type for v in self.description.modelVariables}
         self.dir = tempfile.mkdtemp(prefix="cosim-")
-        fmpy.extract(str(path), self.dir)
-        self.fmu = FMU2Slave(guid=self.description.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.description.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
+        self.fmu = None
+        try:
+            fmpy.extract(str(path), self.dir)
+            self.fmu = FMU2Slave(guid=self.description.guid, unzipDirectory=self.dir,
+                                 modelIdentifier=self.description.coSimulation.modelIdentifier,
+                                 instanceName=name)
+            self.callbacks = fmi2CallbackFunctions()
+            self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+            self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(lambda n, s: None)
+            self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(lambda p: None)
+            addLoggerProxy(ctypes.byref(self.callbacks))
+            self.fmu.instantiate(callbacks=self.callbacks)
+        except BaseException:
+            self.close()
+            raise
+
+    @staticmethod
+    def _log(env, name, status, category, message):
+        if status >= 3:
+            ERRORS.append((name.decode(errors="replace"), message.decode(errors="replace")))
 
     def start(self, params, stop):
-        unknown = sorted(set(params) - set(self.vr))
-        if unknown:
-            raise SystemExit(f"cosim: unknown parameter(s) {', '.join(unknown)} for {self.description.modelName}")
-        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-        self.fmu.enterInitializationMode()
-        for name, value in params.items():
-            if self.types[name] == "Integer":
-                self.fmu.setInteger([self.vr[name]], [int(value)])
-            elif self.types[name] == "Boolean":
-                self.fmu.setBoolean([self.vr[name]], [bool(value)])
-            else:
-                self.fmu.setReal([self.vr[name]], [float(value)])
+        from fmpy.fmi1 import FMICallException
+
+        try:
+            self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+            self.fmu.enterInitializationMode()
+            for name, value in params.items():
+                if self.types[name] == "Integer":
+                    self.fmu.setInteger([self.vr[name]], [int(value)])
+                elif self.types[name] == "Boolean":
+                    self.fmu.setBoolean([self.vr[name]], [bool(value)])
+                else:
+                    self.fmu.setReal([self.vr[name]], [float(value)])
+        except FMICallException:
+            raise UsageError(self.refusal()) from None
+
+    def exit_initialization(self):
+        from fmpy.fmi1 import FMICallException
+
+        try:
+            self.fmu.exitInitializationMode()
+        except FMICallException:
+            raise UsageError(self.refusal()) from None
+
+    def refusal(self):
+        mine = [m for name, m in ERRORS if name == self.fmu.instanceName]
+        reason = mine[-1] if mine else "refused without a message"
+        return f"{self.description.modelName}: {reason}"
 
     def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self.dir, ignore_errors=True)
+        try:
+            if self.fmu is not None:
+                self.fmu.freeInstance()
+        except Exception:  # noqa: BLE001 - cleaning up after a failure
+            pass
+        finally:
+            shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def run_fmpy(road_params, car_params, stop, step, derivatives=False):
-    """Step both FMUs; the car sees the road's zr at the start of each step (and its
-    zr_dot as input derivative with `derivatives`)."""
-    road, car = Slave(FMU_DIR / "Road.fmu", "road"), Slave(FMU_DIR / "QuarterCar.fmu", "car")
+def start_pair(road_params, car_params, stop):
+    """Road and car initialized, the car's zr at the road's start value."""
+    road = Slave(FMU_DIR / "Road.fmu", "road")
+    try:
+        car = Slave(FMU_DIR / "QuarterCar.fmu", "car")
+    except BaseException:
+        road.close()
+        raise
     try:
         road.start(road_params, stop)
         car.start(car_params, stop)
-        road.fmu.exitInitializationMode()
-        zr, zr_dot = road.fmu.getReal([road.vr["zr"], road.vr["zr_dot"]])
+        road.exit_initialization()
+        zr = road.fmu.getReal([road.vr["zr"]])[0]
         car.fmu.setReal([car.vr["zr"]], [zr])
-        car.fmu.exitInitializationMode()
+        car.exit_initialization()
+    except BaseException:
+        road.close()
+        car.close()
+        raise
+    return road, car
+
+
+def initial_row(road, car):
+    return [0.0, road.fmu.getReal([road.vr["zr"]])[0]] + car.fmu.getReal([car.vr[v] for v in CAR_OUTPUTS])
+
+
+def check_parameters(road_params, car_params, stop):
+    """Initialize both FMUs once with the parameters: their own checks, before any run.
+    Returns the t = 0 row."""
+    road, car = start_pair(road_params, car_params, stop)
+    try:
+        return initial_row(road, car)
+    finally:
+        road.close()
+        car.close()
+
+
+class Progress:
+    """A progress line on stderr for long runs, only when stderr is a terminal."""
+
+    def __init__(self, stop):
+        self.stop = stop
+        self.on = sys.stderr.isatty() and stop >= 10.0
+        self.shown = -1
+
+    def update(self, t):
+        if self.on and int(100 * t / self.stop) > self.shown:
+            self.shown = int(100 * t / self.stop)
+            print(f"\rcosim: {t:.1f} s of {self.stop:g} s ({self.shown} %)", end="", file=sys.stderr)
+
+    def done(self):
+        if self.on:
+            print(file=sys.stderr)
+
+
+def run_fmpy(road_params, car_params, stop, step, derivatives=False, every=1):
+    """Step both FMUs; the car sees the road's zr at the start of each step (and its
+    zr_dot as input derivative with `derivatives`). One row each `every` steps from
+    t = 0: time, the road's zr at that time, the car's outputs at that time."""
+    road, car = start_pair(road_params, car_params, stop)
+    progress = Progress(stop)
+    try:
+        rows = [initial_row(road, car)]
         n = int(round(stop / step))
-        rows = []
         for k in range(n):
             t = k * step
             zr, zr_dot = road.fmu.getReal([road.vr["zr"], road.vr["zr_dot"]])
@@ -88,15 +227,21 @@ def run_fmpy(road_params, car_params, stop, step, derivatives=False):
                 car.fmu.setRealInputDerivatives([car.vr["zr"]], [1], [zr_dot])
             road.fmu.doStep(t, step)
             car.fmu.doStep(t, step)
-            rows.append([(k + 1) * step, zr] + car.fmu.getReal([car.vr[v] for v in CAR_OUTPUTS]))
+            if (k + 1) % every == 0:
+                rows.append([(k + 1) * step, road.fmu.getReal([road.vr["zr"]])[0]]
+                            + car.fmu.getReal([car.vr[v] for v in CAR_OUTPUTS]))
+                progress.update((k + 1) * step)
         return np.array(rows)
     finally:
+        progress.done()
         road.close()
         car.close()
 
 
-def run_libcosim(road_params, car_params, stop, step):
-    """The same pair under libcosim: road.zr connected to car.zr."""
+def run_libcosim(road_params, car_params, stop, step, first_row, every=1):
+    """The same pair under libcosim: road.zr connected to car.zr. libcosim's observer
+    reports values only after a step, so the t = 0 row is the one the parameter check
+    read from the same FMUs initialized with the same parameters."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -109,66 +254,123 @@ def run_libcosim(road_params, car_params, stop, step):
     car = execution.add_local_slave(CosimLocalSlave(fmu_path=str(FMU_DIR / "QuarterCar.fmu"), instance_name="car"))
     refs = {index: {v.name.decode(): (v.reference, v.type) for v in execution.slave_variables(index)}
             for index in (road, car)}
+    types = {road: parameters_of("Road"), car: parameters_of("QuarterCar")}
     for index, params in ((road, road_params), (car, car_params)):
         for name, value in params.items():
-            if name not in refs[index]:
-                raise SystemExit(f"cosim: unknown parameter {name}")
-            reference, _ = refs[index][name]
-            if name in ("profile", "iso_class", "iso_seed"):
-                assert execution.integer_initial_value(index, reference, int(value))
-            elif name == "start_in_equilibrium":
-                assert execution.boolean_initial_value(index, reference, bool(value))
+            reference = refs[index][name][0]
+            kind = types[index][name]
+            if kind == "Integer":
+                ok = execution.integer_initial_value(index, reference, int(value))
+            elif kind == "Boolean":
+                ok = execution.boolean_initial_value(index, reference, bool(value))
             else:
-                assert execution.real_initial_value(index, reference, float(value))
+                ok = execution.real_initial_value(index, reference, float(value))
+            if not ok:
+                raise UsageError(f"libcosim refused the initial value {name} = {value}")
     if execution.connect_real_variables(road, refs[road]["zr"][0], car, refs[car]["zr"][0]) < 0:
-        raise SystemExit("cosim: libcosim refused the connection road.zr -> car.zr")
+        raise UsageError("libcosim refused the connection road.zr -> car.zr")
     observer = CosimObserver.create_last_value()
     assert execution.add_observer(observer)
-    n = int(round(stop / step))
     out_refs = [refs[car][v][0] for v in CAR_OUTPUTS]
-    rows = []
-    for k in range(n):
-        zr = observer.last_real_values(road, [refs[road]["zr"][0]])[0] if k else None
-        if not execution.step():
-            raise SystemExit(f"cosim: libcosim step {k} failed")
-        rows.append([(k + 1) * step, zr if zr is not None else float("nan")]
-                    + observer.last_real_values(car, out_refs))
+    rows = [first_row]
+    progress = Progress(stop)
+    try:
+        for k in range(int(round(stop / step))):
+            if not execution.step():
+                raise UsageError(f"libcosim step {k} failed")
+            if (k + 1) % every == 0:
+                zr = observer.last_real_values(road, [refs[road]["zr"][0]])[0]
+                rows.append([(k + 1) * step, zr] + observer.last_real_values(car, out_refs))
+                progress.update((k + 1) * step)
+    finally:
+        progress.done()
     return np.array(rows)
 
 
-def main():
-    parser = argparse.ArgumentParser(prog="cosim", description=__doc__)
-    parser.add_argument("--road-param", action="append", metavar="NAME=VALUE", help="a Road parameter")
-    parser.add_argument("--car-param", action="append", metavar="NAME=VALUE", help="a QuarterCar parameter")
-    parser.add_argument("--stop", type=float, default=4.0)
-    parser.add_argument("--step", type=float, default=1e-3)
-    parser.add_argument("--importer", choices=["fmpy", "libcosim"], default="fmpy")
-    parser.add_argument("--derivatives", action="store_true",
-                        help="fmpy only: pass zr_dot as QuarterCar's input derivative (first-order hold)")
-    parser.add_argument("--out", default="cosim.csv")
-    args = parser.parse_args()
-    if not (args.stop > 0 and args.step > 0):
-        sys.exit("cosim: --stop and --step must be positive")
+def multiple(value, unit):
+    """The whole number of `unit` in `value`, or None when it is not one."""
+    count = round(value / unit)
+    return count if count >= 1 and abs(count * unit - value) <= 1e-9 * value else None
+
+
+def parser():
+    try:
+        road_names = ", ".join(parameters_of("Road"))
+        car_names = ", ".join(parameters_of("QuarterCar"))
+    except Exception:  # noqa: BLE001 - help must work even without the descriptions
+        road_names = car_names = "(see modelDescription/)"
+    p = argparse.ArgumentParser(
+        prog="cosim", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=f"Road parameters: {road_names}\n\nQuarterCar parameters: {car_names}\n\n"
+               "With the ISO 8608 road (profile=5) the car starts at rest on the road "
+               "(start_in_equilibrium=true) unless --car-param says otherwise.")
+    p.add_argument("--road-param", action="append", metavar="NAME=VALUE",
+                   help="a Road parameter (repeatable; default: the Road defaults)")
+    p.add_argument("--car-param", action="append", metavar="NAME=VALUE",
+                   help="a QuarterCar parameter (repeatable; default: the QuarterCar defaults)")
+    p.add_argument("--stop", type=float, default=4.0, help="stop time in s (default: 4)")
+    p.add_argument("--step", type=float, default=1e-3,
+                   help="communication step in s; the stop time must be a whole number of steps "
+                        "(default: 0.001)")
+    p.add_argument("--output-interval", type=float, default=None, metavar="SECONDS",
+                   help="time between CSV rows, a whole number of steps (default: every step)")
+    p.add_argument("--importer", choices=["fmpy", "libcosim"], default="fmpy",
+                   help="the master (default: fmpy)")
+    p.add_argument("--derivatives", action="store_true",
+                   help="fmpy only: pass zr_dot as QuarterCar's input derivative (first-order hold)")
+    p.add_argument("--out", default=str(DEFAULT_OUT),
+                   help=f"the CSV to write (default: {DEFAULT_OUT.relative_to(ROOT)})")
+    return p
+
+
+def check_arguments(args):
+    """Everything that can be checked without the FMUs' help; returns (steps per row)."""
+    if not (math.isfinite(args.stop) and math.isfinite(args.step) and args.stop > 0 and args.step > 0):
+        raise UsageError("--stop and --step must be positive finite numbers")
+    if multiple(args.stop, args.step) is None:
+        raise UsageError(f"--stop {args.stop:g} is not a whole number of steps of {args.step:g} s")
+    every = 1
+    if args.output_interval is not None:
+        every = multiple(args.output_interval, args.step) if args.output_interval > 0 else None
+        if every is None:
+            raise UsageError(f"--output-interval {args.output_interval:g} is not a whole number of "
+                             f"steps of {args.step:g} s")
+    if args.derivatives and args.importer != "fmpy":
+        raise UsageError("--derivatives needs --importer fmpy (libcosim passes values only)")
     for name in ("Road.fmu", "QuarterCar.fmu"):
         if not (FMU_DIR / name).is_file():
-            sys.exit(f"cosim: {FMU_DIR / name} is missing: run scripts/build-fmu")
-    road_params = parse_params(args.road_param, "--road-param")
-    car_params = parse_params(args.car_param, "--car-param")
-    if road_params.get("profile") == 5:
-        # The ISO road does not start at zero: start the car at rest on it, unless asked
-        # otherwise (--car-param start_in_equilibrium=false).
-        car_params.setdefault("start_in_equilibrium", 1)
-    if args.importer == "fmpy":
-        rows = run_fmpy(road_params, car_params, args.stop, args.step, args.derivatives)
-    else:
-        if args.derivatives:
-            sys.exit("cosim: --derivatives needs --importer fmpy (libcosim passes values only)")
-        rows = run_libcosim(road_params, car_params, args.stop, args.step)
+            raise UsageError(f"{FMU_DIR / name} is missing: run scripts/build-fmu")
+    out = pathlib.Path(args.out)
+    if out.is_dir():
+        raise UsageError(f"--out {out} is a folder, not a file")
+    folder = out.parent
+    if out == DEFAULT_OUT:
+        folder.mkdir(parents=True, exist_ok=True)
+    if not folder.is_dir() or not os.access(folder, os.W_OK):
+        raise UsageError(f"--out {out}: the folder {folder} does not exist or is not writable")
+    return every
+
+
+def main():
+    args = parser().parse_args()
+    try:
+        every = check_arguments(args)
+        road_params = parse_params(args.road_param, "--road-param", "Road")
+        car_params = parse_params(args.car_param, "--car-param", "QuarterCar")
+        if road_params.get("profile") == 5:
+            car_params.setdefault("start_in_equilibrium", True)
+        first_row = check_parameters(road_params, car_params, args.stop)
+        if args.importer == "fmpy":
+            rows = run_fmpy(road_params, car_params, args.stop, args.step, args.derivatives, every)
+        else:
+            rows = run_libcosim(road_params, car_params, args.stop, args.step, first_row, every)
+    except UsageError as e:
+        fail(str(e))
     with open(args.out, "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["time", "zr"] + CAR_OUTPUTS)
         writer.writerows(rows.tolist())
-    print(f"wrote {args.out} ({len(rows)} steps with {args.importer})")
+    print(f"wrote {args.out} ({len(rows)} rows from t = 0 to {args.stop:g} s with {args.importer})")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,10 @@
 numpy), the ISO 8608 variance against the PSD integral, bad parameters, and the
 Road + QuarterCar pair under fmpy and libcosim against QuarterCar alone."""
 
+import os
+import pathlib
 import subprocess
+import tempfile
 
 import numpy as np
 import pytest
@@ -173,8 +176,12 @@ def test_fmpy_pair_libcosim_pair_and_quarter_car_alone_agree(tmp_path, quarter_c
     for name in ["zs", "zu", "vs", "vu", "acc_s"]:
         peak = np.max(np.abs(alone[name]))
         assert peak > 0
-        assert np.max(np.abs(pair[name] - alone[name][1:])) <= 1e-12 * peak, name
-        assert np.max(np.abs(libcosim[name] - alone[name][1:])) <= 1e-12 * peak, name
+        assert np.max(np.abs(pair[name] - alone[name])) <= 1e-12 * peak, name
+        assert np.max(np.abs(libcosim[name] - alone[name])) <= 1e-12 * peak, name
+    # Each row's zr is the road at the row's time, from t = 0, under both masters.
+    for run in (pair, libcosim):
+        assert run["time"][0] == 0.0 and np.allclose(run["time"], grid, atol=1e-12)
+        assert np.max(np.abs(run["zr"] - zr)) <= 1e-12 * np.max(np.abs(zr))
 
 
 def test_pair_with_input_derivatives(tmp_path):
@@ -186,12 +193,52 @@ def test_pair_with_input_derivatives(tmp_path):
     assert 1e-6 < difference < 0.5 * np.max(np.abs(held["zs"]))
 
 
-def test_cosim_refuses_bad_arguments(tmp_path):
-    run = subprocess.run([str(COSIM), "--road-param", "bogus=1", "--out", str(tmp_path / "x.csv")],
-                         capture_output=True, text=True)
-    assert run.returncode != 0 and "unknown parameter" in run.stderr
-    run = subprocess.run([str(COSIM), "--importer", "libcosim", "--derivatives"], capture_output=True, text=True)
-    assert run.returncode != 0 and "--derivatives needs --importer fmpy" in run.stderr
+def cosim_dirs():
+    return set(pathlib.Path(tempfile.gettempdir()).glob("cosim-*"))
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--road-param", "bogus=1"], 'Road has no parameter "bogus"'),
+    (["--car-param", "Ms=-1"], "QuarterCar: fmi2ExitInitializationMode: Ms: Ms = -1 is not physical"),
+    (["--car-param", "Ms=-1", "--importer", "libcosim"], "Ms = -1 is not physical"),
+    (["--road-param", "profile=9", "--importer", "libcosim"], "profile"),
+    (["--road-param", "profile=2.5"], '"2.5" is not an integer'),
+    (["--step", "0.3", "--stop", "1"], "--stop 1 is not a whole number of steps of 0.3 s"),
+    (["--output-interval", "0.0015"], "--output-interval 0.0015 is not a whole number of steps"),
+    (["--out", "/nonexistent/x.csv"], "the folder /nonexistent does not exist"),
+    (["--importer", "libcosim", "--derivatives"], "--derivatives needs --importer fmpy"),
+    (["--car-param", "Ms=300", "--car-param", "Ms=310"], "--car-param Ms is given twice"),
+])
+def test_cosim_refuses_bad_arguments_in_one_line(tmp_path, args, message):
+    before = cosim_dirs()
+    args = args if "--out" in args else args + ["--out", str(tmp_path / "x.csv")]
+    run = subprocess.run([str(COSIM), *args], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2, run.stderr
+    assert message in run.stderr and len(run.stderr.strip().splitlines()) == 1, run.stderr
+    assert run.stderr.startswith("cosim: ")
+    assert list(tmp_path.iterdir()) == []  # nothing written
+    assert cosim_dirs() <= before  # nothing left in the temporary folder
+
+
+def test_cosim_output_interval_and_clean_temporary_folder(tmp_path):
+    before = cosim_dirs()
+    out = tmp_path / "every10ms.csv"
+    run = subprocess.run([str(COSIM), "--road-param", "profile=3", "--stop", "1", "--output-interval", "0.01",
+                          "--out", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert len(data) == 101 and np.allclose(data["time"], np.arange(101) * 0.01, atol=1e-12)
+    assert np.max(np.abs(data["zr"] - 0.02 * np.sin(2 * np.pi * data["time"]))) < 1e-12
+    assert cosim_dirs() <= before
+
+
+def test_cosim_help_lists_options_defaults_and_parameters():
+    run = subprocess.run([str(COSIM), "--help"], capture_output=True, text=True)
+    assert run.returncode == 0
+    for text in ["--road-param", "--car-param", "--stop", "default: 4", "--step", "default: 0.001",
+                 "--output-interval", "--importer", "--derivatives", "--out", "target/cosim/cosim.csv",
+                 "pulse_amplitude", "iso_class", "Ms, Mu, Ks, Bs, Kt, Bt", "start_in_equilibrium"]:
+        assert text in run.stdout, text
 
 
 def test_seed2_experiments_write_every_run_and_figure(tmp_path):
@@ -219,10 +266,34 @@ def test_cosim_starts_the_car_at_rest_on_the_iso_road(tmp_path, importer):
     in its static equilibrium on it by default, without a start-up transient."""
     road = ["--road-param", "profile=5", "--road-param", "iso_class=4", "--stop", "0.2"]
     at_rest = cosim(tmp_path, *road, "--importer", importer)
-    zr0 = cosim(tmp_path, *road)["zr"][0]  # the road at t = 0 (fmpy's first row holds it)
+    zr0 = at_rest["zr"][0]  # the road at t = 0
     assert abs(zr0) > 0.01
     # After the first step (the road held at zr0) the car still rests on it.
-    assert abs(at_rest["zu"][0] - zr0) < 1e-9 and abs(at_rest["zs"][0] - zr0) < 1e-9
-    assert abs(at_rest["tire_force"][0]) < 1e-6
+    assert abs(at_rest["zu"][1] - zr0) < 1e-9 and abs(at_rest["zs"][1] - zr0) < 1e-9
+    assert abs(at_rest["tire_force"][1]) < 1e-6
     dropped = cosim(tmp_path, *road, "--car-param", "start_in_equilibrium=false")
     assert np.max(np.abs(dropped["tire_force"][:50])) > 1000.0  # the transient it avoids
+
+
+def test_seed2_experiments_without_fmus_says_so_in_one_line(tmp_path):
+    env = dict(os.environ, SUSPENSION_FMU_DIR=str(tmp_path / "nothing"))
+    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--out", str(tmp_path / "out")],
+                         capture_output=True, text=True, env=env, timeout=60)
+    assert run.returncode != 0
+    assert run.stderr.startswith("seed2-experiments: ") and "is missing: run scripts/build-fmu" in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_readme_commands_write_under_target_only():
+    """The README's shell commands name no output file outside target/."""
+    import re
+
+    readme = (ROOT / "README.md").read_text()
+    commands = "\n".join(re.findall(r"```sh\n(.*?)```", readme, re.S))
+    for match in re.finditer(r"(?:--out|--bode|>)\s+(\S+)", commands):
+        target = match.group(1)
+        assert target.startswith(("target/", "-")), f"README writes {target} outside target/"
+    for line in commands.splitlines():
+        if line.startswith("scripts/plot-bode"):
+            assert line.split()[3].startswith("target/"), line
