@@ -9,6 +9,7 @@ laboratory-scale set and the road below are assumptions (see the README)."""
 
 import argparse
 import csv
+import os
 import pathlib
 import sys
 
@@ -34,10 +35,19 @@ def run(experiment, ms):
 
 def main():
     parser = argparse.ArgumentParser(prog="seed2-experiments", description=__doc__)
-    parser.add_argument("--out", default=str(cosim.ROOT / "target" / "seed2"), help="folder for CSVs and PNGs")
+    parser.add_argument("--out", default=str(cosim.ROOT / "target" / "seed2"),
+                        help="folder for CSVs and PNGs (default: target/seed2)")
     args = parser.parse_args()
+    for name in ("Road.fmu", "QuarterCar.fmu"):
+        if not (cosim.FMU_DIR / name).is_file():
+            sys.exit(f"seed2-experiments: {cosim.FMU_DIR / name} is missing: run scripts/build-fmu")
     out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        sys.exit(f"seed2-experiments: cannot create {out}: {e.strerror}")
+    if not os.access(out, os.W_OK):
+        sys.exit(f"seed2-experiments: {out} is not writable")
     import matplotlib
 
     matplotlib.use("Agg")

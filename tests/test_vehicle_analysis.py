@@ -165,3 +165,14 @@ def test_plot_bode_plots_the_full_car(tmp_path):
                               str(png)], capture_output=True, text=True)
     assert missing.returncode != 0 and missing.stderr.startswith("plot-bode: cannot read")
     assert len(missing.stderr.strip().splitlines()) == 1
+
+
+def test_plot_bode_refuses_an_unwritable_png(tmp_path):
+    csv_path, json_path = tmp_path / "b.csv", tmp_path / "a.json"
+    run = subprocess.run([str(SUSPENSION), "analyze", "--json", "--bode", str(csv_path), "--points", "5"],
+                         capture_output=True, text=True)
+    json_path.write_text(run.stdout)
+    plot = subprocess.run([str(ROOT / "scripts" / "plot-bode"), str(csv_path), str(json_path),
+                           "/nonexistent/folder/b.png"], capture_output=True, text=True)
+    assert plot.returncode != 0 and plot.stderr.startswith("plot-bode: cannot write /nonexistent/folder/b.png")
+    assert len(plot.stderr.strip().splitlines()) == 1
