@@ -29,3 +29,17 @@ def test_readme_full_car_example_runs(tmp_path, monkeypatch, capsys):
     pitch_min, roll_max = map(float, capsys.readouterr().out.split()[-2:])
     assert pitch_min < -1e-3  # nose up while the front is on the step and the rear is not
     assert roll_max < 1e-12   # equal left and right roads: no roll
+
+
+def test_fmpy_plot_result_works_in_the_pinned_environment(monkeypatch):
+    """fmpy's own plotting (fmpy.util.plot_result, `fmpy simulate --show-plot`) needs
+    plotly, which the pinned environment carries; rendered here as JSON, not a window."""
+    import fmpy
+    import fmpy.util
+    import plotly.graph_objects
+
+    shown = []
+    monkeypatch.setattr(plotly.graph_objects.Figure, "show", lambda figure, *a, **k: shown.append(figure))
+    result = fmpy.simulate_fmu(str(ROOT / "target" / "fmu" / "QuarterCar.fmu"), stop_time=0.5)
+    fmpy.util.plot_result(result, names=["zs"])
+    assert len(shown) == 1 and "zs" in str(shown[0].to_dict())
