@@ -1,7 +1,7 @@
 """Mutation testing through the built library: apply each mutant of a catalogue
 (tests/mutants.toml) to a private copy of the tree, rebuild the FMUs, run the fast
 part of the suite (pytest first, where most bugs are caught, then cargo's unit
-tests), and report caught / missed with the first failing test.
+tests, unit and integration), and report caught / missed with the first failing test.
 
 The working tree is never touched: the copy lives in target/mutants/tree and keeps
 its own build directory, so later runs rebuild incrementally."""
@@ -100,7 +100,7 @@ def suite(python, with_valgrind):
     if tests.returncode != 0:
         return True, first_failure(tests.stdout, r"^FAILED (\S+)") if "FAILED" in tests.stdout \
             else first_failure(tests.stdout + tests.stderr, r"^(ERROR \S+)")
-    unit = run(["cargo", "test", "--release", "--locked", "--quiet", "--lib"])
+    unit = run(["cargo", "test", "--release", "--locked", "--quiet"])
     if unit.returncode != 0:
         return True, "cargo test: " + first_failure(unit.stdout + unit.stderr, r"^---- (\S+) stdout ----")
     return False, ""
