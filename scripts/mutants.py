@@ -59,7 +59,8 @@ def sync_tree():
         source, target = ROOT / name, TREE / name
         if not target.is_file() or target.read_bytes() != source.read_bytes():
             target.parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(source, target)
+            shutil.copyfile(source, target)  # a fresh mtime, so that cargo rebuilds
+            shutil.copymode(source, target)
     venv = TREE / ".venv"
     if not venv.exists():
         venv.symlink_to(ROOT / ".venv")
