@@ -232,6 +232,13 @@ def test_cosim_output_interval_and_clean_temporary_folder(tmp_path):
     assert cosim_dirs() <= before
 
 
+def test_cosim_long_run_shows_no_progress_line_when_not_a_terminal(tmp_path):
+    run = subprocess.run([str(COSIM), "--stop", "12", "--output-interval", "1", "--out", str(tmp_path / "l.csv")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0 and run.stderr == ""
+    assert len(np.genfromtxt(tmp_path / "l.csv", delimiter=",", names=True)) == 13
+
+
 def test_cosim_help_lists_options_defaults_and_parameters():
     run = subprocess.run([str(COSIM), "--help"], capture_output=True, text=True)
     assert run.returncode == 0

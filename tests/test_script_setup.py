@@ -55,3 +55,18 @@ def test_a_failed_install_says_so_and_leaves_no_half_environment(tmp_path):
     assert "installing the pinned Python environment" in run.stderr
     assert "could not install .venv" in run.stderr
     assert not (root / ".venv").exists()
+
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("script", ["build-fmu", "test", "mutants", "cosim", "plot-bode",
+                                    "seed2-experiments", "copy-fmi-headers"])
+def test_every_script_explains_itself_without_working(script, tmp_path):
+    command = [str(ROOT / "scripts" / script), "--help"]
+    if script == "copy-fmi-headers":
+        command = [sys.executable] + command
+    run = subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert "usage" in run.stdout.lower() or run.stdout.startswith("Mutation testing")
+    assert list(tmp_path.iterdir()) == []
