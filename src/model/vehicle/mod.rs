@@ -175,3 +175,49 @@ impl Corner {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const NAMES: CornerNames = ["Mu_x", "Ks_x", "Bs_x", "Kt_x", "Bt_x"];
+
+    fn corner() -> Corner {
+        Corner {
+            mu: 35.0,
+            ks: 16000.0,
+            bs: 1500.0,
+            kt: 160000.0,
+            bt: 0.0,
+        }
+    }
+
+    /// Each rule at its boundary: masses and stiffnesses must be > 0, dampings >= 0,
+    /// and every value finite; the refusal names the parameter.
+    #[test]
+    fn validation_refuses_at_each_boundary_and_names_the_parameter() {
+        assert!(corner().validate(NAMES).is_ok());
+        let zero_damping = Corner {
+            bs: 0.0,
+            bt: 0.0,
+            ..corner()
+        };
+        assert!(zero_damping.validate(NAMES).is_ok());
+        type Edit = fn(&mut Corner, f64);
+        let cases: [(&str, Edit, f64); 7] = [
+            ("Mu_x", |c, v| c.mu = v, 0.0),
+            ("Ks_x", |c, v| c.ks = v, 0.0),
+            ("Kt_x", |c, v| c.kt = v, 0.0),
+            ("Bs_x", |c, v| c.bs = v, -1e-9),
+            ("Bt_x", |c, v| c.bt = v, -1e-9),
+            ("Ks_x", |c, v| c.ks = v, f64::NAN),
+            ("Bt_x", |c, v| c.bt = v, f64::INFINITY),
+        ];
+        for (name, edit, value) in cases {
+            let mut c = corner();
+            edit(&mut c, value);
+            let error = c.validate(NAMES).expect_err("must be refused");
+            assert_eq!(error.variable, Some(name), "{name} = {value}");
+        }
+    }
+}
