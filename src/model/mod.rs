@@ -3,6 +3,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod corner;
 pub mod full_car;
 pub mod half_car;
 pub mod lti;
@@ -176,6 +177,7 @@ pub static MODELS: &[&ModelEntry] = &[
     &road::ENTRY,
     &half_car::ENTRY,
     &full_car::ENTRY,
+    &corner::ENTRY,
 ];
 
 /// The model with this model identifier.

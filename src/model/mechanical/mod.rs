@@ -176,6 +176,18 @@ impl Mechanism {
         }
     }
 
+    /// A damper between the coordinate g and a point whose velocity is input `input`
+    /// (a suspension damper under a body given from outside): force c (v - g q').
+    pub fn damper_to_velocity_input(&mut self, g: &Coordinate, input: usize, c: f64) {
+        let g = g.dense(self.dofs());
+        Self::add_outer(&mut self.damping, &g, c);
+        for (i, gi) in g.iter().enumerate() {
+            if *gi != 0.0 {
+                self.input_stiffness[(i, input)] += c * gi;
+            }
+        }
+    }
+
     /// Input `input` is a force acting along the coordinate g: for an actuator pushing
     /// point a up and point b down, g = a - b.
     pub fn force(&mut self, g: &Coordinate, input: usize) {
