@@ -24,6 +24,7 @@ SCENARIOS = {
     "HalfCar": {"Iyy": 1650.0, "Bt_f": 120.0, "Bs_r": 2500.0, "x_seat": 0.4},
     "FullCar": {"Ixx": 480.0, "Bt_r": 90.0, "Karb_f": 18000.0, "y_seat": -0.35},
     "Corner": {"Mu": 40.0, "Bt": 80.0, "Bs": 1700.0},
+    "Body": {"Ms": 1300.0, "Ixx": 500.0, "y_seat": -0.3},
 }
 
 

@@ -60,7 +60,7 @@ pub struct PlantAnalysis {
     /// (name "output/input", output row, input column, transfer function).
     pub transfer_functions: Vec<(String, usize, usize, TransferFunction)>,
     /// Every output at rest under gravity (m/s2 = GRAVITY on the vertical degrees of
-    /// freedom), measured from the unloaded springs.
+    /// freedom), measured from the unloaded springs; empty for a free body.
     pub static_outputs: Vec<(&'static str, f64)>,
 }
 
@@ -194,12 +194,18 @@ pub fn analyze(entry: &ModelEntry, values: &[f64]) -> Result<PlantAnalysis, Anal
             gravity[2 * dof + 1] = -GRAVITY;
         }
     }
-    let rest = a
-        .clone()
-        .lu()
-        .solve(&(-gravity))
-        .ok_or_else(|| error("A is singular: the plant has no static equilibrium"))?;
-    let static_y = c * rest;
+    // A free body (no springs to the ground) has no rest state: then there is none.
+    let static_outputs = match a.clone().lu().solve(&(-gravity)) {
+        Some(rest) if rest.iter().all(|v| v.is_finite()) => {
+            let static_y = c * rest;
+            outputs
+                .iter()
+                .enumerate()
+                .map(|(k, (_, n))| (*n, static_y[k]))
+                .collect()
+        }
+        _ => Vec::new(),
+    };
     let parameters = entry
         .spec
         .variables
@@ -218,11 +224,7 @@ pub fn analyze(entry: &ModelEntry, values: &[f64]) -> Result<PlantAnalysis, Anal
         states: realisation.state_names.clone(),
         inputs: inputs.iter().map(|(_, n)| *n).collect(),
         outputs: outputs.iter().map(|(_, n)| *n).collect(),
-        static_outputs: outputs
-            .iter()
-            .enumerate()
-            .map(|(k, (_, n))| (*n, static_y[k]))
-            .collect(),
+        static_outputs,
         eigenvalues,
         modes,
         stability,

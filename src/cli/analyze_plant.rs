@@ -189,6 +189,8 @@ fn report(a: &PlantAnalysis) -> String {
             share,
             if m.oscillatory {
                 ""
+            } else if m.natural_frequency_hz == 0.0 {
+                "  (rigid-body motion: nothing restores it)"
             } else {
                 "  (overdamped: real eigenvalues)"
             }

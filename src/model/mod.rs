@@ -3,6 +3,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod body;
 pub mod corner;
 pub mod full_car;
 pub mod half_car;
@@ -178,6 +179,7 @@ pub static MODELS: &[&ModelEntry] = &[
     &half_car::ENTRY,
     &full_car::ENTRY,
     &corner::ENTRY,
+    &body::ENTRY,
 ];
 
 /// The model with this model identifier.

@@ -1,0 +1,181 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{32fc02d0-e7d1-5a02-9640-3c79b944be45}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="a trace of every FMI call (debug logging)"/>
+    <Category name="logAll" description="every category at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="450.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="3" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="4" description="distance from the centre of gravity back to the rear axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="tw_f" valueReference="5" description="front track width (left mount at y = +tw_f/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tw_r" valueReference="6" description="rear track width (left mount at y = +tw_r/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_seat" valueReference="7" description="seat position ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_seat" valueReference="8" description="seat position left of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.37"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_fl" valueReference="9" description="force of the front left suspension on the body at its mount, + up" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_fr" valueReference="10" description="force of the front right suspension on the body at its mount, + up" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_rl" valueReference="11" description="force of the rear left suspension on the body at its mount, + up" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_rr" valueReference="12" description="force of the rear right suspension on the body at its mount, + up" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_mount_fl" valueReference="13" description="displacement of the body at the front left mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_mount_fl" valueReference="14" description="velocity of the body at the front left mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_mount_fr" valueReference="15" description="displacement of the body at the front right mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_mount_fr" valueReference="16" description="velocity of the body at the front right mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_mount_rl" valueReference="17" description="displacement of the body at the rear left mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_mount_rl" valueReference="18" description="velocity of the body at the rear left mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_mount_rr" valueReference="19" description="displacement of the body at the rear right mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_mount_rr" valueReference="20" description="velocity of the body at the rear right mount" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="zs" valueReference="21" description="body heave at the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch" valueReference="22" description="body pitch angle, positive nose down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll" valueReference="23" description="body roll angle, positive right side down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs" valueReference="24" description="body heave velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate" valueReference="25" description="body pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate" valueReference="26" description="body roll rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s" valueReference="27" description="body heave acceleration at the centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_acc" valueReference="28" description="body pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_acc" valueReference="29" description="body roll acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_seat" valueReference="30" description="vertical acceleration at the seat (x_seat, y_seat)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies="10 11 12 13"/>
+      <Unknown index="29" dependencies="10 11 12 13"/>
+      <Unknown index="30" dependencies="10 11 12 13"/>
+      <Unknown index="31" dependencies="10 11 12 13"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
