@@ -16,12 +16,15 @@ from conftest import FMU_DIR, HEADERS, LIBRARY, ROOT
 SOURCE = ROOT / "tests" / "c" / "robustness.c"
 
 
-# Per model: a fixed mass, a stiffness that must be > 0, a damping, the road input, a
-# second input, the first output, the number of (contiguous) outputs.
+# Per model: a fixed mass, a stiffness that must be > 0, a damping (refused at -1), the
+# road input (or the first input), a second input, the first and the last of the
+# contiguous outputs, two parameters refused at 0 and one refused at -2.
 LAYOUT = {
-    "QuarterCar": ("Ms", "Kt", "Bs", "zr", "Fa", "zs", "tire_force"),
-    "HalfCar": ("Ms", "Kt_f", "Bs_f", "zr_f", "Fa_r", "zs", "acc_seat"),
-    "FullCar": ("Ms", "Kt_r", "Bs_r", "zr_fl", "Fa_rr", "zs", "acc_seat"),
+    "QuarterCar": ("Ms", "Kt", "Bs", "zr", "Fa", "zs", "tire_force", "Mu", "Ks", "Bt"),
+    "HalfCar": ("Ms", "Kt_f", "Bs_f", "zr_f", "Fa_r", "zs", "acc_seat", "Iyy", "a", "Bt_r"),
+    "FullCar": ("Ms", "Kt_r", "Bs_r", "zr_fl", "Fa_rr", "zs", "acc_seat", "Ixx", "Iyy", "Karb_f"),
+    "Corner": ("Mu", "Kt", "Bs", "zr", "Fa", "F_mount", "tire_force", "Ks", "Kt", "Bt"),
+    "Body": ("Ms", "Ixx", "a", "F_fl", "F_rr", "z_mount_fl", "acc_seat", "Iyy", "tw_f", "tw_r"),
 }
 
 
@@ -40,8 +43,8 @@ def robustness(request, executable):
     model = request.param
     description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
     vr = {v.name: v.valueReference for v in description.modelVariables}
-    ms, kt, bs, zr, second, first, last = (vr[n] for n in LAYOUT[model])
-    layout = f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)}"
+    ms, kt, bs, zr, second, first, last, zero_a, zero_b, negative = (vr[n] for n in LAYOUT[model])
+    layout = f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)},{zero_a},{zero_b},{negative}"
     env = dict(os.environ, ROBUSTNESS_LAYOUT=layout)
 
     def run(*mode, valgrind=False):

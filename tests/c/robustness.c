@@ -9,8 +9,9 @@
  * Each mode prints one summary line and exits non-zero on any failed check. Meant to
  * run under valgrind memcheck as well as on its own. The model is QuarterCar unless
  * ROBUSTNESS_LAYOUT gives another's value references, comma-separated: a fixed mass
- * parameter, a stiffness that must be > 0, a damping, the road input, a second input,
- * the first of the contiguous outputs, their number, and the number of variables.
+ * parameter, a stiffness that must be > 0, a damping (refused at -1), the road input, a
+ * second input, the first of the contiguous outputs, their number, the number of
+ * variables, two parameters refused at 0 and one refused at -2.
  */
 #include <dlfcn.h>
 #include <limits.h>
@@ -73,16 +74,18 @@ enum { MAX_OUT = 64 };
 static fmi2ValueReference VR_MS = 0, VR_KT = 4, VR_BS = 3, VR_ZR = 10, VR_FA = 11, VR_ZS = 12;
 static size_t N_OUT = 10;
 static fmi2ValueReference N_VARS = 26;
+/* Three more parameters refused at 0, 0 and -2 when initialization ends. */
+static fmi2ValueReference VR_ZERO_A = 1, VR_ZERO_B = 2, VR_NEGATIVE = 5;
 
 static int read_layout(const char *text) {
-    unsigned long v[8];
-    if (sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
-               &v[6], &v[7]) != 8 || v[6] == 0 || v[6] > MAX_OUT) {
-        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 8 comma-separated numbers, outputs 1..%d\n", MAX_OUT);
+    unsigned long v[11];
+    if (sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2], &v[3], &v[4],
+               &v[5], &v[6], &v[7], &v[8], &v[9], &v[10]) != 11 || v[6] == 0 || v[6] > MAX_OUT) {
+        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 11 comma-separated numbers, outputs 1..%d\n", MAX_OUT);
         return 0;
     }
     VR_MS = v[0]; VR_KT = v[1]; VR_BS = v[2]; VR_ZR = v[3]; VR_FA = v[4]; VR_ZS = v[5];
-    N_OUT = v[6]; N_VARS = v[7];
+    N_OUT = v[6]; N_VARS = v[7]; VR_ZERO_A = v[8]; VR_ZERO_B = v[9]; VR_NEGATIVE = v[10];
     return 1;
 }
 
@@ -292,7 +295,8 @@ static void hostile(void) {
     /* Non-physical parameters are refused when initialization ends. */
     {
         struct { fmi2ValueReference vr; double value; } bad_params[] = {
-            {VR_MS, 0.0}, {VR_MS, -250.0}, {1, 0.0}, {2, 0.0}, {VR_BS, -1.0}, {VR_KT, 0.0}, {5, -2.0}};
+            {VR_MS, 0.0}, {VR_MS, -250.0}, {VR_ZERO_A, 0.0}, {VR_ZERO_B, 0.0}, {VR_BS, -1.0},
+            {VR_KT, 0.0}, {VR_NEGATIVE, -2.0}};
         for (size_t i = 0; i < sizeof bad_params / sizeof bad_params[0]; i++) {
             fmi2Component p = make("params");
             SetupExperiment(p, fmi2False, 0, 0, fmi2False, 0);
