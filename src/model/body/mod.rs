@@ -6,8 +6,8 @@
 
 use super::lti::{LinearPlant, MechanicalOutputs, Ports, Realisation, Term};
 use super::mechanical::modes::Motion;
-use super::mechanical::{body_point, Coordinate, Mechanism};
-use super::vehicle::require;
+use super::mechanical::{Coordinate, Mechanism};
+use super::vehicle::{BodyOutputs, BodyParameters, RigidBody, RollParameters, HEAVE, PITCH, ROLL};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
@@ -78,9 +78,26 @@ pub static ENTRY: ModelEntry = ModelEntry::linear::<Body>(&SPEC);
 /// The body as a linear plant.
 pub struct Body;
 
-const HEAVE: usize = 0;
-const PITCH: usize = 1;
-const ROLL: usize = 2;
+const BODY: BodyParameters = BodyParameters {
+    ms: vr::Ms,
+    iyy: vr::Iyy,
+    a: vr::a,
+    b: vr::b,
+    x_seat: vr::x_seat,
+    roll: Some(RollParameters {
+        ixx: vr::Ixx,
+        tw_f: vr::tw_f,
+        tw_r: vr::tw_r,
+        y_seat: vr::y_seat,
+    }),
+};
+
+const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
+    heave: [vr::zs, vr::vs, vr::acc_s],
+    pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
+    roll: Some([vr::roll, vr::roll_rate, vr::roll_acc]),
+    acc_seat: vr::acc_seat,
+};
 
 impl LinearPlant for Body {
     fn spec() -> &'static ModelSpec {
@@ -88,97 +105,40 @@ impl LinearPlant for Body {
     }
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
-        let v = |vr: usize| values[vr];
-        let (ms, ixx, iyy) = (v(vr::Ms), v(vr::Ixx), v(vr::Iyy));
-        let (a, b, tw_f, tw_r) = (v(vr::a), v(vr::b), v(vr::tw_f), v(vr::tw_r));
-        require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
-        require("Ixx", ixx, ixx > 0.0, "the roll inertia must be > 0 kg.m2")?;
-        require("Iyy", iyy, iyy > 0.0, "the pitch inertia must be > 0 kg.m2")?;
-        require(
-            "a",
-            a,
-            a > 0.0,
-            "the front axle must be ahead of the centre of gravity (a > 0 m)",
-        )?;
-        require(
-            "b",
-            b,
-            b > 0.0,
-            "the rear axle must be behind the centre of gravity (b > 0 m)",
-        )?;
-        require(
-            "tw_f",
-            tw_f,
-            tw_f > 0.0,
-            "the front track width must be > 0 m",
-        )?;
-        require(
-            "tw_r",
-            tw_r,
-            tw_r > 0.0,
-            "the rear track width must be > 0 m",
-        )?;
-        let (x_seat, y_seat) = (v(vr::x_seat), v(vr::y_seat));
-        require("x_seat", x_seat, true, "")?;
-        require("y_seat", y_seat, true, "")?;
+        let body = RigidBody::read(values, &BODY)?;
         let ports = Ports::of(&SPEC);
-        let mut mechanism = Mechanism::new(
-            &[
-                ("zs", "vs", ms),
-                ("pitch", "pitch_rate", iyy),
-                ("roll", "roll_rate", ixx),
-            ],
-            ports.inputs.len(),
-        )
-        .with_rotations(&[PITCH, ROLL]);
-        let at = |x: f64, y: f64| body_point(HEAVE, Some(PITCH), Some(ROLL), x, y);
-        let mounts = [
-            at(a, tw_f / 2.0),
-            at(a, -tw_f / 2.0),
-            at(-b, tw_r / 2.0),
-            at(-b, -tw_r / 2.0),
-        ];
+        let mut mechanism =
+            Mechanism::new(&body.dofs(), ports.inputs.len()).with_rotations(body.rotations());
+        let mounts = body.corner_mounts();
         mechanism.force(&mounts[0], ports.input(vr::F_fl)?);
         mechanism.force(&mounts[1], ports.input(vr::F_fr)?);
         mechanism.force(&mounts[2], ports.input(vr::F_rl)?);
         mechanism.force(&mounts[3], ports.input(vr::F_rr)?);
         let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        let (heave, pitch, roll) = (
-            Coordinate::dof(HEAVE),
-            Coordinate::dof(PITCH),
-            Coordinate::dof(ROLL),
-        );
         use Term::*;
-        out.define(vr::z_mount_fl, &[Position(&mounts[0], 1.0)])?;
-        out.define(vr::v_mount_fl, &[Velocity(&mounts[0], 1.0)])?;
-        out.define(vr::z_mount_fr, &[Position(&mounts[1], 1.0)])?;
-        out.define(vr::v_mount_fr, &[Velocity(&mounts[1], 1.0)])?;
-        out.define(vr::z_mount_rl, &[Position(&mounts[2], 1.0)])?;
-        out.define(vr::v_mount_rl, &[Velocity(&mounts[2], 1.0)])?;
-        out.define(vr::z_mount_rr, &[Position(&mounts[3], 1.0)])?;
-        out.define(vr::v_mount_rr, &[Velocity(&mounts[3], 1.0)])?;
-        out.define(vr::zs, &[Position(&heave, 1.0)])?;
-        out.define(vr::pitch, &[Position(&pitch, 1.0)])?;
-        out.define(vr::roll, &[Position(&roll, 1.0)])?;
-        out.define(vr::vs, &[Velocity(&heave, 1.0)])?;
-        out.define(vr::pitch_rate, &[Velocity(&pitch, 1.0)])?;
-        out.define(vr::roll_rate, &[Velocity(&roll, 1.0)])?;
-        out.define(vr::acc_s, &[Acceleration(&heave, 1.0)])?;
-        out.define(vr::pitch_acc, &[Acceleration(&pitch, 1.0)])?;
-        out.define(vr::roll_acc, &[Acceleration(&roll, 1.0)])?;
-        out.define(vr::acc_seat, &[Acceleration(&at(x_seat, y_seat), 1.0)])?;
+        let mount_outputs = [
+            (vr::z_mount_fl, vr::v_mount_fl),
+            (vr::z_mount_fr, vr::v_mount_fr),
+            (vr::z_mount_rl, vr::v_mount_rl),
+            (vr::z_mount_rr, vr::v_mount_rr),
+        ];
+        for (mount, (z, v)) in mounts.iter().zip(mount_outputs) {
+            out.define(z, &[Position(mount, 1.0)])?;
+            out.define(v, &[Velocity(mount, 1.0)])?;
+        }
+        body.define_outputs(&mut out, &BODY_OUTPUTS)?;
         let motions = vec![
             Motion {
                 name: "heave",
-                coordinate: heave,
+                coordinate: Coordinate::dof(HEAVE),
             },
             Motion {
                 name: "pitch",
-                coordinate: pitch,
+                coordinate: Coordinate::dof(PITCH),
             },
             Motion {
                 name: "roll",
-                coordinate: roll,
+                coordinate: Coordinate::dof(ROLL),
             },
         ];
         out.finish(&[], &[], values, motions)

@@ -4,10 +4,13 @@
 //! roll positive right side down; a body point at (x, y) moves by z - x pitch + y roll.
 //! Corners fl, fr, rl, rr: front at x = a, rear at x = -b, left at y = +tw/2.
 
-use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation};
 use super::mechanical::modes::Motion;
-use super::mechanical::{body_point, Coordinate, Mechanism};
-use super::vehicle::{require, Corner, CornerOutputs, Placement};
+use super::mechanical::{Coordinate, Mechanism};
+use super::vehicle::{
+    require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Placement, RigidBody,
+    RollParameters, HEAVE, PITCH, ROLL,
+};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
@@ -133,9 +136,27 @@ pub static ENTRY: ModelEntry = ModelEntry::linear::<FullCar>(&SPEC);
 /// The full car as a linear plant.
 pub struct FullCar;
 
-const HEAVE: usize = 0;
-const PITCH: usize = 1;
-const ROLL: usize = 2;
+const BODY: BodyParameters = BodyParameters {
+    ms: vr::Ms,
+    iyy: vr::Iyy,
+    a: vr::a,
+    b: vr::b,
+    x_seat: vr::x_seat,
+    roll: Some(RollParameters {
+        ixx: vr::Ixx,
+        tw_f: vr::tw_f,
+        tw_r: vr::tw_r,
+        y_seat: vr::y_seat,
+    }),
+};
+
+const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
+    heave: [vr::zs, vr::vs, vr::acc_s],
+    pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
+    roll: Some([vr::roll, vr::roll_rate, vr::roll_acc]),
+    acc_seat: vr::acc_seat,
+};
+
 /// The wheels' degrees of freedom, in the order fl, fr, rl, rr.
 const WHEELS: [usize; 4] = [3, 4, 5, 6];
 
@@ -152,37 +173,8 @@ impl LinearPlant for FullCar {
     }
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
-        let v = |vr: usize| values[vr];
-        let (ms, ixx, iyy) = (v(vr::Ms), v(vr::Ixx), v(vr::Iyy));
-        let (a, b, tw_f, tw_r) = (v(vr::a), v(vr::b), v(vr::tw_f), v(vr::tw_r));
-        require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
-        require("Ixx", ixx, ixx > 0.0, "the roll inertia must be > 0 kg.m2")?;
-        require("Iyy", iyy, iyy > 0.0, "the pitch inertia must be > 0 kg.m2")?;
-        require(
-            "a",
-            a,
-            a > 0.0,
-            "the front axle must be ahead of the centre of gravity (a > 0 m)",
-        )?;
-        require(
-            "b",
-            b,
-            b > 0.0,
-            "the rear axle must be behind the centre of gravity (b > 0 m)",
-        )?;
-        require(
-            "tw_f",
-            tw_f,
-            tw_f > 0.0,
-            "the front track width must be > 0 m",
-        )?;
-        require(
-            "tw_r",
-            tw_r,
-            tw_r > 0.0,
-            "the rear track width must be > 0 m",
-        )?;
-        let (karb_f, karb_r) = (v(vr::Karb_f), v(vr::Karb_r));
+        let body = RigidBody::read(values, &BODY)?;
+        let (karb_f, karb_r) = (values[vr::Karb_f], values[vr::Karb_r]);
         require(
             "Karb_f",
             karb_f,
@@ -195,41 +187,26 @@ impl LinearPlant for FullCar {
             karb_r >= 0.0,
             "the anti-roll bar stiffness must be >= 0 N.m/rad",
         )?;
-        let (x_seat, y_seat) = (v(vr::x_seat), v(vr::y_seat));
-        require("x_seat", x_seat, true, "")?;
-        require("y_seat", y_seat, true, "")?;
         let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
         front.validate(names(FRONT))?;
         rear.validate(names(REAR))?;
         let corners = [front, front, rear, rear];
-        // Where each corner sits: (x, y) of its mount on the body.
-        let positions = [
-            (a, tw_f / 2.0),
-            (a, -tw_f / 2.0),
-            (-b, tw_r / 2.0),
-            (-b, -tw_r / 2.0),
-        ];
 
         let ports = Ports::of(&SPEC);
-        let mut mechanism = Mechanism::new(
-            &[
-                ("zs", "vs", ms),
-                ("pitch", "pitch_rate", iyy),
-                ("roll", "roll_rate", ixx),
-                ("zu_fl", "vu_fl", front.mu),
-                ("zu_fr", "vu_fr", front.mu),
-                ("zu_rl", "vu_rl", rear.mu),
-                ("zu_rr", "vu_rr", rear.mu),
-            ],
-            ports.inputs.len(),
-        )
-        .with_rotations(&[PITCH, ROLL]);
-        let at = |x: f64, y: f64| body_point(HEAVE, Some(PITCH), Some(ROLL), x, y);
-        let mount = |i: usize| at(positions[i].0, positions[i].1);
+        let mut dofs = body.dofs();
+        dofs.extend([
+            ("zu_fl", "vu_fl", front.mu),
+            ("zu_fr", "vu_fr", front.mu),
+            ("zu_rl", "vu_rl", rear.mu),
+            ("zu_rr", "vu_rr", rear.mu),
+        ]);
+        let mut mechanism =
+            Mechanism::new(&dofs, ports.inputs.len()).with_rotations(body.rotations());
+        let [mount_fl, mount_fr, mount_rl, mount_rr] = body.corner_mounts();
         let placements = [
             Placement {
                 wheel: WHEELS[0],
-                mount: mount(0),
+                mount: mount_fl,
                 road: vr::zr_fl,
                 force: vr::Fa_fl,
                 outputs: CornerOutputs {
@@ -244,7 +221,7 @@ impl LinearPlant for FullCar {
             },
             Placement {
                 wheel: WHEELS[1],
-                mount: mount(1),
+                mount: mount_fr,
                 road: vr::zr_fr,
                 force: vr::Fa_fr,
                 outputs: CornerOutputs {
@@ -259,7 +236,7 @@ impl LinearPlant for FullCar {
             },
             Placement {
                 wheel: WHEELS[2],
-                mount: mount(2),
+                mount: mount_rl,
                 road: vr::zr_rl,
                 force: vr::Fa_rl,
                 outputs: CornerOutputs {
@@ -274,7 +251,7 @@ impl LinearPlant for FullCar {
             },
             Placement {
                 wheel: WHEELS[3],
-                mount: mount(3),
+                mount: mount_rr,
                 road: vr::zr_rr,
                 force: vr::Fa_rr,
                 outputs: CornerOutputs {
@@ -293,6 +270,7 @@ impl LinearPlant for FullCar {
         }
         // The anti-roll bars: a torsion spring on body roll minus axle roll.
         let roll = Coordinate::dof(ROLL);
+        let (tw_f, tw_r) = body.tracks();
         for (karb, tw, left, right) in [
             (karb_f, tw_f, WHEELS[0], WHEELS[1]),
             (karb_r, tw_r, WHEELS[2], WHEELS[3]),
@@ -304,18 +282,7 @@ impl LinearPlant for FullCar {
         }
 
         let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        let (heave, pitch) = (Coordinate::dof(HEAVE), Coordinate::dof(PITCH));
-        use Term::*;
-        out.define(vr::zs, &[Position(&heave, 1.0)])?;
-        out.define(vr::pitch, &[Position(&pitch, 1.0)])?;
-        out.define(vr::roll, &[Position(&roll, 1.0)])?;
-        out.define(vr::vs, &[Velocity(&heave, 1.0)])?;
-        out.define(vr::pitch_rate, &[Velocity(&pitch, 1.0)])?;
-        out.define(vr::roll_rate, &[Velocity(&roll, 1.0)])?;
-        out.define(vr::acc_s, &[Acceleration(&heave, 1.0)])?;
-        out.define(vr::pitch_acc, &[Acceleration(&pitch, 1.0)])?;
-        out.define(vr::roll_acc, &[Acceleration(&roll, 1.0)])?;
-        out.define(vr::acc_seat, &[Acceleration(&at(x_seat, y_seat), 1.0)])?;
+        body.define_outputs(&mut out, &BODY_OUTPUTS)?;
         for (corner, placement) in corners.iter().zip(&placements) {
             corner.define_outputs(&mut out, placement)?;
         }
@@ -325,11 +292,11 @@ impl LinearPlant for FullCar {
         let motions = vec![
             Motion {
                 name: "heave",
-                coordinate: heave,
+                coordinate: Coordinate::dof(HEAVE),
             },
             Motion {
                 name: "pitch",
-                coordinate: pitch,
+                coordinate: Coordinate::dof(PITCH),
             },
             Motion {
                 name: "roll",

@@ -4,10 +4,12 @@
 //! z up, pitch positive nose down; the front axle at x = a, the rear at x = -b, so the
 //! body at the front axle is zs - a pitch and at the rear zs + b pitch.
 
-use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation};
 use super::mechanical::modes::Motion;
-use super::mechanical::{body_point, Coordinate, Mechanism};
-use super::vehicle::{require, Corner, CornerOutputs, Placement};
+use super::mechanical::{Coordinate, Mechanism};
+use super::vehicle::{
+    BodyOutputs, BodyParameters, Corner, CornerOutputs, Placement, RigidBody, HEAVE, PITCH,
+};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
@@ -99,10 +101,24 @@ pub static ENTRY: ModelEntry = ModelEntry::linear::<HalfCar>(&SPEC);
 /// The half car as a linear plant.
 pub struct HalfCar;
 
-const HEAVE: usize = 0;
-const PITCH: usize = 1;
 const WHEEL_F: usize = 2;
 const WHEEL_R: usize = 3;
+
+const BODY: BodyParameters = BodyParameters {
+    ms: vr::Ms,
+    iyy: vr::Iyy,
+    a: vr::a,
+    b: vr::b,
+    x_seat: vr::x_seat,
+    roll: None,
+};
+
+const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
+    heave: [vr::zs, vr::vs, vr::acc_s],
+    pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
+    roll: None,
+    acc_seat: vr::acc_seat,
+};
 
 const FRONT: [usize; 5] = [vr::Mu_f, vr::Ks_f, vr::Bs_f, vr::Kt_f, vr::Bt_f];
 const REAR: [usize; 5] = [vr::Mu_r, vr::Ks_r, vr::Bs_r, vr::Kt_r, vr::Bt_r];
@@ -117,47 +133,20 @@ impl LinearPlant for HalfCar {
     }
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
-        let (ms, iyy, a, b) = (
-            values[vr::Ms],
-            values[vr::Iyy],
-            values[vr::a],
-            values[vr::b],
-        );
-        require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
-        require("Iyy", iyy, iyy > 0.0, "the pitch inertia must be > 0 kg.m2")?;
-        require(
-            "a",
-            a,
-            a > 0.0,
-            "the front axle must be ahead of the centre of gravity (a > 0 m)",
-        )?;
-        require(
-            "b",
-            b,
-            b > 0.0,
-            "the rear axle must be behind the centre of gravity (b > 0 m)",
-        )?;
-        let x_seat = values[vr::x_seat];
-        require("x_seat", x_seat, true, "")?;
+        let body = RigidBody::read(values, &BODY)?;
         let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
         front.validate(names(FRONT))?;
         rear.validate(names(REAR))?;
 
         let ports = Ports::of(&SPEC);
-        let mut mechanism = Mechanism::new(
-            &[
-                ("zs", "vs", ms),
-                ("pitch", "pitch_rate", iyy),
-                ("zu_f", "vu_f", front.mu),
-                ("zu_r", "vu_r", rear.mu),
-            ],
-            ports.inputs.len(),
-        )
-        .with_rotations(&[PITCH]);
-        let at = |x: f64| body_point(HEAVE, Some(PITCH), None, x, 0.0);
+        let mut dofs = body.dofs();
+        dofs.extend([("zu_f", "vu_f", front.mu), ("zu_r", "vu_r", rear.mu)]);
+        let mut mechanism =
+            Mechanism::new(&dofs, ports.inputs.len()).with_rotations(body.rotations());
+        let [front_mount, rear_mount] = body.axle_mounts();
         let front_place = Placement {
             wheel: WHEEL_F,
-            mount: at(a),
+            mount: front_mount,
             road: vr::zr_f,
             force: vr::Fa_f,
             outputs: CornerOutputs {
@@ -172,7 +161,7 @@ impl LinearPlant for HalfCar {
         };
         let rear_place = Placement {
             wheel: WHEEL_R,
-            mount: at(-b),
+            mount: rear_mount,
             road: vr::zr_r,
             force: vr::Fa_r,
             outputs: CornerOutputs {
@@ -188,25 +177,17 @@ impl LinearPlant for HalfCar {
         front.attach(&mut mechanism, &ports, &front_place)?;
         rear.attach(&mut mechanism, &ports, &rear_place)?;
         let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        let (heave, pitch) = (Coordinate::dof(HEAVE), Coordinate::dof(PITCH));
-        use Term::*;
-        out.define(vr::zs, &[Position(&heave, 1.0)])?;
-        out.define(vr::pitch, &[Position(&pitch, 1.0)])?;
-        out.define(vr::vs, &[Velocity(&heave, 1.0)])?;
-        out.define(vr::pitch_rate, &[Velocity(&pitch, 1.0)])?;
-        out.define(vr::acc_s, &[Acceleration(&heave, 1.0)])?;
-        out.define(vr::pitch_acc, &[Acceleration(&pitch, 1.0)])?;
-        out.define(vr::acc_seat, &[Acceleration(&at(x_seat), 1.0)])?;
+        body.define_outputs(&mut out, &BODY_OUTPUTS)?;
         front.define_outputs(&mut out, &front_place)?;
         rear.define_outputs(&mut out, &rear_place)?;
         let motions = vec![
             Motion {
                 name: "heave",
-                coordinate: heave,
+                coordinate: Coordinate::dof(HEAVE),
             },
             Motion {
                 name: "pitch",
-                coordinate: pitch,
+                coordinate: Coordinate::dof(PITCH),
             },
             Motion {
                 name: "wheel_hop_f",

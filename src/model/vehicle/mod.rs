@@ -1,12 +1,13 @@
 //! What the vehicle models share, so that the quarter car, the half car and the full
 //! car are one set of equations: the suspension corner (unsprung mass Mu on tire
 //! spring Kt and damper Bt, under the body through spring Ks, damper Bs and actuator
-//! force Fa), its outputs, and the checks of physical parameters.
+//! force Fa) and its outputs, the rigid body (Ms, Iyy, Ixx, a, b, track widths, seat)
+//! and its outputs, and the checks of physical parameters.
 
 #![forbid(unsafe_code)]
 
 use super::lti::{MechanicalOutputs, Ports, Term};
-use super::mechanical::{Coordinate, Mechanism};
+use super::mechanical::{body_point, Coordinate, Mechanism};
 use super::ModelError;
 
 /// Check that a parameter is finite and satisfies `ok`, naming it and the rule.
@@ -173,6 +174,181 @@ impl Corner {
                 Velocity(&wheel, -self.bt),
             ],
         )
+    }
+}
+
+/// The body's degrees of freedom, first in every vehicle model: heave, pitch, and for
+/// a model with roll, roll; the wheels follow.
+pub const HEAVE: usize = 0;
+pub const PITCH: usize = 1;
+pub const ROLL: usize = 2;
+
+/// Where a model keeps its body's parameters (value references); `roll` for the
+/// models with roll and four corners.
+pub struct BodyParameters {
+    pub ms: usize,
+    pub iyy: usize,
+    pub a: usize,
+    pub b: usize,
+    pub x_seat: usize,
+    pub roll: Option<RollParameters>,
+}
+
+/// The roll-plane parameters: roll inertia, track widths, the seat's side offset.
+pub struct RollParameters {
+    pub ixx: usize,
+    pub tw_f: usize,
+    pub tw_r: usize,
+    pub y_seat: usize,
+}
+
+/// Value references of the body's outputs: (displacement, velocity, acceleration) per
+/// motion, and the seat's vertical acceleration.
+pub struct BodyOutputs {
+    pub heave: [usize; 3],
+    pub pitch: [usize; 3],
+    pub roll: Option<[usize; 3]>,
+    pub acc_seat: usize,
+}
+
+/// A vehicle's rigid body, checked: sprung mass Ms, pitch inertia Iyy, axles at x = a
+/// and x = -b, and for a model with roll the roll inertia Ixx and the track widths
+/// (left wheels at y = +tw/2).
+#[derive(Debug, Clone, Copy)]
+pub struct RigidBody {
+    pub ms: f64,
+    pub iyy: f64,
+    pub a: f64,
+    pub b: f64,
+    /// (Ixx, tw_f, tw_r) for a model with roll.
+    pub roll: Option<(f64, f64, f64)>,
+    /// (x, y) of the seat.
+    pub seat: (f64, f64),
+}
+
+impl RigidBody {
+    /// The body whose parameters are at these value references, refused naming the
+    /// parameter when one has no physical meaning.
+    pub fn read(values: &[f64], at: &BodyParameters) -> Result<Self, ModelError> {
+        let v = |vr: usize| values[vr];
+        let (ms, iyy, a, b) = (v(at.ms), v(at.iyy), v(at.a), v(at.b));
+        require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
+        let roll = match &at.roll {
+            Some(r) => {
+                let ixx = v(r.ixx);
+                require("Ixx", ixx, ixx > 0.0, "the roll inertia must be > 0 kg.m2")?;
+                Some((ixx, v(r.tw_f), v(r.tw_r)))
+            }
+            None => None,
+        };
+        require("Iyy", iyy, iyy > 0.0, "the pitch inertia must be > 0 kg.m2")?;
+        require(
+            "a",
+            a,
+            a > 0.0,
+            "the front axle must be ahead of the centre of gravity (a > 0 m)",
+        )?;
+        require(
+            "b",
+            b,
+            b > 0.0,
+            "the rear axle must be behind the centre of gravity (b > 0 m)",
+        )?;
+        if let Some((_, tw_f, tw_r)) = roll {
+            require(
+                "tw_f",
+                tw_f,
+                tw_f > 0.0,
+                "the front track width must be > 0 m",
+            )?;
+            require(
+                "tw_r",
+                tw_r,
+                tw_r > 0.0,
+                "the rear track width must be > 0 m",
+            )?;
+        }
+        let x_seat = v(at.x_seat);
+        require("x_seat", x_seat, true, "")?;
+        let y_seat = match &at.roll {
+            Some(r) => v(r.y_seat),
+            None => 0.0,
+        };
+        require("y_seat", y_seat, true, "")?;
+        Ok(RigidBody {
+            ms,
+            iyy,
+            a,
+            b,
+            roll,
+            seat: (x_seat, y_seat),
+        })
+    }
+
+    /// The body's degrees of freedom for [`Mechanism::new`]: heave, pitch (and roll).
+    pub fn dofs(&self) -> Vec<(&'static str, &'static str, f64)> {
+        let mut dofs = vec![("zs", "vs", self.ms), ("pitch", "pitch_rate", self.iyy)];
+        if let Some((ixx, _, _)) = self.roll {
+            dofs.push(("roll", "roll_rate", ixx));
+        }
+        dofs
+    }
+
+    /// The rotations among [`RigidBody::dofs`].
+    pub fn rotations(&self) -> &'static [usize] {
+        if self.roll.is_some() {
+            &[PITCH, ROLL]
+        } else {
+            &[PITCH]
+        }
+    }
+
+    /// The body point at (x, y): z - x pitch (+ y roll).
+    pub fn point(&self, x: f64, y: f64) -> Coordinate {
+        let roll = self.roll.map(|_| ROLL);
+        body_point(HEAVE, Some(PITCH), roll, x, y)
+    }
+
+    /// The body at the front and the rear axle (the half car's mounts).
+    pub fn axle_mounts(&self) -> [Coordinate; 2] {
+        [self.point(self.a, 0.0), self.point(-self.b, 0.0)]
+    }
+
+    /// The front and rear track widths (0 without roll).
+    pub fn tracks(&self) -> (f64, f64) {
+        self.roll.map_or((0.0, 0.0), |(_, f, r)| (f, r))
+    }
+
+    /// The body at the four corners fl, fr, rl, rr (left at y = +tw/2).
+    pub fn corner_mounts(&self) -> [Coordinate; 4] {
+        let (tw_f, tw_r) = self.tracks();
+        [
+            self.point(self.a, tw_f / 2.0),
+            self.point(self.a, -tw_f / 2.0),
+            self.point(-self.b, tw_r / 2.0),
+            self.point(-self.b, -tw_r / 2.0),
+        ]
+    }
+
+    /// Define the body's motion outputs and the seat acceleration.
+    pub fn define_outputs(
+        &self,
+        out: &mut MechanicalOutputs,
+        vrs: &BodyOutputs,
+    ) -> Result<(), ModelError> {
+        use Term::*;
+        let mut motions = vec![(HEAVE, vrs.heave), (PITCH, vrs.pitch)];
+        if let Some(roll) = vrs.roll {
+            motions.push((ROLL, roll));
+        }
+        for (dof, [position, velocity, acceleration]) in motions {
+            let g = Coordinate::dof(dof);
+            out.define(position, &[Position(&g, 1.0)])?;
+            out.define(velocity, &[Velocity(&g, 1.0)])?;
+            out.define(acceleration, &[Acceleration(&g, 1.0)])?;
+        }
+        let seat = self.point(self.seat.0, self.seat.1);
+        out.define(vrs.acc_seat, &[Acceleration(&seat, 1.0)])
     }
 }
 
