@@ -52,10 +52,35 @@ def initialize(slave, params=None, stop=None):
     fmu = slave.fmu
     fmu.setupExperiment(startTime=0.0, stopTime=stop)
     fmu.enterInitializationMode()
-    for name, value in (params or {}).items():
-        fmu.setReal(slave.refs([name]), [value])
+    set_parameters(slave, params or {})
     fmu.exitInitializationMode()
     return fmu
+
+
+def set_parameters(slave, params):
+    """Set each parameter with the setter of its declared type."""
+    for name, value in params.items():
+        kind = slave.description.modelVariables[slave.vr[name]].type
+        setter = {"Integer": slave.fmu.setInteger, "Boolean": slave.fmu.setBoolean}.get(kind, slave.fmu.setReal)
+        setter(slave.refs([name]), [value])
+
+
+def refusal(fmu_path, params):
+    """The error message logged when initialization ends with these parameters (and
+    fails: the FMU must refuse them)."""
+    slave = Slave(fmu_path)
+    try:
+        fmu = slave.fmu
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        set_parameters(slave, params)
+        try:
+            fmu.exitInitializationMode()
+        except Exception:
+            return [m for status, _, m in slave.messages if status == 3][-1]
+        raise AssertionError(f"{fmu_path} accepted {params}")
+    finally:
+        slave.close()
 
 
 def run(fmu_path, params, grid, zr, zr_slope=None, fa=None, outputs=("zs", "zu", "vs", "vu", "acc_s")):

@@ -25,6 +25,7 @@ SCENARIOS = {
     "FullCar": {"Ixx": 480.0, "Bt_r": 90.0, "Karb_f": 18000.0, "y_seat": -0.35},
     "Corner": {"Mu": 40.0, "Bt": 80.0, "Bs": 1700.0},
     "Body": {"Ms": 1300.0, "Ixx": 500.0, "y_seat": -0.3},
+    "VehicleRoad": {"profile": 5, "iso_class": 5, "iso_seed": 3, "right_track": 2, "speed": 15.0, "wheelbase": 2.7},
 }
 
 

@@ -132,22 +132,8 @@ def test_iso_road_is_deterministic_for_a_seed():
     ("profile", 7, "profile = 7 is not one of"),
 ])
 def test_bad_road_parameters_are_refused_by_name(name, value, message):
-    slave = drive.Slave(ROAD_FMU)
-    try:
-        fmu = slave.fmu
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
-        if name == "iso_class":
-            fmu.setInteger(slave.refs(["profile"]), [5])
-        if isinstance(value, int):
-            fmu.setInteger(slave.refs([name]), [value])
-        else:
-            fmu.setReal(slave.refs([name]), [value])
-        with pytest.raises(Exception):
-            fmu.exitInitializationMode()
-        assert message in [m for st, _, m in slave.messages if st == 3][-1]
-    finally:
-        slave.close()
+    params = {"profile": 5, name: value} if name == "iso_class" else {name: value}
+    assert message in drive.refusal(ROAD_FMU, params)
 
 
 def cosim(tmp_path, *args):

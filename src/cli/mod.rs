@@ -47,7 +47,7 @@ commands:
 /// What each subcommand's `--help` prints.
 const HELP_PACK: &str = "usage: suspension pack [--lib FILE] [--out DIR]
 
-Write <DIR>/<Model>.fmu for every model (QuarterCar, Road, HalfCar, FullCar) from the
+Write <DIR>/<Model>.fmu for every model (`suspension variables` lists them) from the
 built library.
   --lib FILE   the shared library to pack (default: libsuspension_fmu next to this binary;
                refused when older than the sources)
@@ -60,8 +60,8 @@ Write <DIR>/<Model>.xml, the modelDescription.xml of every model.
 
 const HELP_VARIABLES: &str = "usage: suspension variables [MODEL]
 
-Print the variable table of MODEL (QuarterCar, Road, HalfCar, FullCar; default: all)
-as the Markdown table the README shows.";
+Print the variable table of MODEL (a model identifier, e.g. QuarterCar or VehicleRoad;
+default: every model) as the Markdown table the README shows.";
 
 const HELP_ANALYZE: &str =
     "usage: suspension analyze [--model MODEL] [--param NAME=VALUE]... [--json]

@@ -11,9 +11,11 @@ pub mod lti;
 pub mod mechanical;
 pub mod quarter_car;
 pub mod road;
+pub mod roads;
 pub mod units;
 pub mod variable;
 pub mod vehicle;
+pub mod vehicle_road;
 
 pub use variable::{
     access_table, Access, Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType,
@@ -180,6 +182,7 @@ pub static MODELS: &[&ModelEntry] = &[
     &full_car::ENTRY,
     &corner::ENTRY,
     &body::ENTRY,
+    &vehicle_road::ENTRY,
 ];
 
 /// The model with this model identifier.

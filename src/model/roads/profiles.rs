@@ -70,6 +70,8 @@ pub enum Profile {
     Random {
         waves: Vec<Wave>,
     },
+    /// A flat road (a one-sided obstacle's other track).
+    Flat,
 }
 
 /// splitmix64: a small, fully specified generator, the same on every platform.
@@ -114,6 +116,11 @@ pub fn iso_waves(class: i32, speed: f64, seed: i64) -> Vec<Wave> {
 impl Profile {
     pub fn sample(&self, t: f64) -> Sample {
         match self {
+            Profile::Flat => Sample {
+                zr: 0.0,
+                zr_dot: 0.0,
+                zr_ddot: 0.0,
+            },
             Profile::Pulse {
                 amplitude,
                 period,
