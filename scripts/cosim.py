@@ -43,6 +43,28 @@ def parameters_of(model):
     return {v.name: v.type for v in description.modelVariables if v.causality == "parameter"}
 
 
+def parse_value(label, kind, text):
+    """The value of a parameter of FMI type `kind` written as `text`; `label` names it
+    in the error."""
+    if kind == "Boolean":
+        value = {"1": True, "true": True, "0": False, "false": False}.get(text.lower())
+        if value is None:
+            raise UsageError(f"{label}: \"{text}\" is not true, false, 1 or 0")
+        return value
+    if kind == "Integer":
+        try:
+            return int(text)
+        except ValueError:
+            raise UsageError(f"{label}: \"{text}\" is not an integer") from None
+    try:
+        value = float(text)
+    except ValueError:
+        raise UsageError(f"{label}: \"{text}\" is not a number") from None
+    if not math.isfinite(value):
+        raise UsageError(f"{label}: {text} is not finite")
+    return value
+
+
 def parse_params(pairs, option, model):
     """NAME=VALUE pairs, checked against the model's parameters and their types."""
     known = parameters_of(model)
@@ -56,24 +78,7 @@ def parse_params(pairs, option, model):
                              f"(see --help for the names)")
         if name in params:
             raise UsageError(f"{option} {name} is given twice")
-        kind = known[name]
-        if kind == "Boolean":
-            value = {"1": True, "true": True, "0": False, "false": False}.get(text.lower())
-            if value is None:
-                raise UsageError(f"{option} {name}: \"{text}\" is not true, false, 1 or 0")
-        elif kind == "Integer":
-            try:
-                value = int(text)
-            except ValueError:
-                raise UsageError(f"{option} {name}: \"{text}\" is not an integer") from None
-        else:
-            try:
-                value = float(text)
-            except ValueError:
-                raise UsageError(f"{option} {name}: \"{text}\" is not a number") from None
-            if not math.isfinite(value):
-                raise UsageError(f"{option} {name}: {text} is not finite")
-        params[name] = value
+        params[name] = parse_value(f"{option} {name}", known[name], text)
     return params
 
 
@@ -257,21 +262,35 @@ def run_libcosim(road_params, car_params, stop, step, first_row, every=1):
     types = {road: parameters_of("Road"), car: parameters_of("QuarterCar")}
     for index, params in ((road, road_params), (car, car_params)):
         for name, value in params.items():
-            reference = refs[index][name][0]
-            kind = types[index][name]
-            if kind == "Integer":
-                ok = execution.integer_initial_value(index, reference, int(value))
-            elif kind == "Boolean":
-                ok = execution.boolean_initial_value(index, reference, bool(value))
-            else:
-                ok = execution.real_initial_value(index, reference, float(value))
-            if not ok:
-                raise UsageError(f"libcosim refused the initial value {name} = {value}")
+            libcosim_initial_value(execution, index, refs[index][name][0], types[index][name], value, name)
     if execution.connect_real_variables(road, refs[road]["zr"][0], car, refs[car]["zr"][0]) < 0:
         raise UsageError("libcosim refused the connection road.zr -> car.zr")
     observer = CosimObserver.create_last_value()
     assert execution.add_observer(observer)
     out_refs = [refs[car][v][0] for v in CAR_OUTPUTS]
+
+    def read():
+        zr = observer.last_real_values(road, [refs[road]["zr"][0]])[0]
+        return [zr] + observer.last_real_values(car, out_refs)
+
+    return libcosim_rows(execution, stop, step, every, first_row, read)
+
+
+def libcosim_initial_value(execution, index, reference, kind, value, label):
+    """Set a start value of FMI type `kind` in a libcosim execution."""
+    if kind == "Integer":
+        ok = execution.integer_initial_value(index, reference, int(value))
+    elif kind == "Boolean":
+        ok = execution.boolean_initial_value(index, reference, bool(value))
+    else:
+        ok = execution.real_initial_value(index, reference, float(value))
+    if not ok:
+        raise UsageError(f"libcosim refused the initial value {label} = {value}")
+
+
+def libcosim_rows(execution, stop, step, every, first_row, read):
+    """Step a libcosim execution to `stop`; a row [time] + read() each `every` steps
+    after `first_row` (libcosim's observers report only after a step)."""
     rows = [first_row]
     progress = Progress(stop)
     try:
@@ -279,8 +298,7 @@ def run_libcosim(road_params, car_params, stop, step, first_row, every=1):
             if not execution.step():
                 raise UsageError(f"libcosim step {k} failed")
             if (k + 1) % every == 0:
-                zr = observer.last_real_values(road, [refs[road]["zr"][0]])[0]
-                rows.append([(k + 1) * step, zr] + observer.last_real_values(car, out_refs))
+                rows.append([(k + 1) * step] + read())
                 progress.update((k + 1) * step)
     finally:
         progress.done()
@@ -308,7 +326,15 @@ def parser():
                    help="a Road parameter (repeatable; default: the Road defaults)")
     p.add_argument("--car-param", action="append", metavar="NAME=VALUE",
                    help="a QuarterCar parameter (repeatable; default: the QuarterCar defaults)")
-    p.add_argument("--stop", type=float, default=4.0, help="stop time in s (default: 4)")
+    add_run_arguments(p, 4.0, "pass zr_dot as QuarterCar's input derivative (first-order hold)",
+                      DEFAULT_OUT)
+    return p
+
+
+def add_run_arguments(p, stop, derivatives, default_out):
+    """The options every run script shares: --stop, --step, --output-interval,
+    --importer, --derivatives (described by `derivatives`) and --out."""
+    p.add_argument("--stop", type=float, default=stop, help=f"stop time in s (default: {stop:g})")
     p.add_argument("--step", type=float, default=1e-3,
                    help="communication step in s; the stop time must be a whole number of steps "
                         "(default: 0.001)")
@@ -316,15 +342,15 @@ def parser():
                    help="time between CSV rows, a whole number of steps (default: every step)")
     p.add_argument("--importer", choices=["fmpy", "libcosim"], default="fmpy",
                    help="the master (default: fmpy)")
-    p.add_argument("--derivatives", action="store_true",
-                   help="fmpy only: pass zr_dot as QuarterCar's input derivative (first-order hold)")
-    p.add_argument("--out", default=str(DEFAULT_OUT),
-                   help=f"the CSV to write (default: {DEFAULT_OUT.relative_to(ROOT)})")
-    return p
+    p.add_argument("--derivatives", action="store_true", help=f"fmpy only: {derivatives}")
+    p.add_argument("--out", default=str(default_out),
+                   help=f"the CSV to write (default: {default_out.relative_to(ROOT)})")
 
 
-def check_arguments(args):
-    """Everything that can be checked without the FMUs' help; returns (steps per row)."""
+def check_run(args, default_out):
+    """The checks every run script shares: the step against the stop time and the
+    output interval, --derivatives only with fmpy, the output file's folder (created
+    when it is the default). Returns the steps per row."""
     if not (math.isfinite(args.stop) and math.isfinite(args.step) and args.stop > 0 and args.step > 0):
         raise UsageError("--stop and --step must be positive finite numbers")
     if multiple(args.stop, args.step) is None:
@@ -337,18 +363,23 @@ def check_arguments(args):
                              f"steps of {args.step:g} s")
     if args.derivatives and args.importer != "fmpy":
         raise UsageError("--derivatives needs --importer fmpy (libcosim passes values only)")
-    for name in ("Road.fmu", "QuarterCar.fmu"):
-        if not (FMU_DIR / name).is_file():
-            raise UsageError(f"{FMU_DIR / name} is missing: run scripts/build-fmu")
     out = pathlib.Path(args.out)
     if out.is_dir():
         raise UsageError(f"--out {out} is a folder, not a file")
     folder = out.parent
-    if out == DEFAULT_OUT:
+    if out == default_out:
         folder.mkdir(parents=True, exist_ok=True)
     if not folder.is_dir() or not os.access(folder, os.W_OK):
         raise UsageError(f"--out {out}: the folder {folder} does not exist or is not writable")
     return every
+
+
+def check_arguments(args):
+    """Everything that can be checked without the FMUs' help; returns (steps per row)."""
+    for name in ("Road.fmu", "QuarterCar.fmu"):
+        if not (FMU_DIR / name).is_file():
+            raise UsageError(f"{FMU_DIR / name} is missing: run scripts/build-fmu")
+    return check_run(args, DEFAULT_OUT)
 
 
 def main():

@@ -15,3 +15,4 @@ pub mod model;
 pub mod numerics;
 pub mod pack;
 pub mod solver;
+pub mod system;

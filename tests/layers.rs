@@ -48,7 +48,14 @@ fn dependencies_point_one_way() {
             "solver",
             &["model", "fmi2", "description", "analysis", "cli", "pack"],
         ),
-        ("model", &["fmi2", "description", "analysis", "cli", "pack"]),
+        (
+            "model",
+            &["fmi2", "description", "analysis", "cli", "pack", "system"],
+        ),
+        (
+            "system",
+            &["fmi2", "description", "analysis", "cli", "pack"],
+        ),
         (
             "interface",
             &["model", "fmi2", "description", "analysis", "cli", "pack"],
@@ -78,6 +85,7 @@ fn unsafe_code_is_forbidden_outside_fmi2() {
         "numerics",
         "pack",
         "solver",
+        "system",
     ] {
         let module = Path::new(ROOT).join("src").join(folder).join("mod.rs");
         let text = std::fs::read_to_string(&module).expect("mod.rs");

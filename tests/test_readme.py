@@ -43,3 +43,15 @@ def test_fmpy_plot_result_works_in_the_pinned_environment(monkeypatch):
     result = fmpy.simulate_fmu(str(ROOT / "target" / "fmu" / "QuarterCar.fmu"), stop_time=0.5)
     fmpy.util.plot_result(result, names=["zs"])
     assert len(shown) == 1 and "zs" in str(shown[0].to_dict())
+
+
+def test_readme_ssp_example_runs(tmp_path, monkeypatch, capsys):
+    readme = (ROOT / "README.md").read_text()
+    block = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "simulate_ssp" in b]
+    assert block, "README has no SSP example"
+    script = tmp_path / "ssp.py"
+    script.write_text(block[0])
+    monkeypatch.chdir(ROOT)
+    runpy.run_path(str(script))
+    roll_max = float(capsys.readouterr().out.split()[-1])
+    assert 1e-3 < roll_max < 1e-2  # a one-sided 5 cm bump rolls the body by a few mrad

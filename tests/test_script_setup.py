@@ -60,8 +60,15 @@ def test_a_failed_install_says_so_and_leaves_no_half_environment(tmp_path):
 import pytest  # noqa: E402
 
 
-@pytest.mark.parametrize("script", ["build-fmu", "test", "mutants", "cosim", "plot-bode",
-                                    "seed2-experiments", "copy-fmi-headers"])
+SCRIPTS = sorted(p.name for p in (ROOT / "scripts").iterdir()
+                 if p.is_file() and p.suffix == "" and os.access(p, os.X_OK))
+
+
+def test_the_script_list_is_complete():
+    assert {"build-fmu", "test", "cosim", "vehicle-cosim", "vehicle-convergence"} <= set(SCRIPTS)
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
 def test_every_script_explains_itself_without_working(script, tmp_path):
     command = [str(ROOT / "scripts" / script), "--help"]
     if script == "copy-fmi-headers":

@@ -34,7 +34,9 @@ impl fmt::Display for CliError {
 pub const USAGE: &str = "usage: suspension <command> [options]   (suspension <command> --help for one)
 
 commands:
-  pack [--lib FILE] [--out DIR]   write target/fmu/<Model>.fmu for every model
+  pack [--lib FILE] [--out DIR] [--ssp-out DIR]
+                                  write target/fmu/<Model>.fmu for every model and
+                                  target/ssp/<System>.ssp for every system (Vehicle, FullCarOnRoad)
   analyze [--model MODEL] [--param NAME=VALUE]... [--json] [--bode FILE.csv [--fmin HZ] [--fmax HZ] [--points N]]
                                   seed 1's analyses of a linear model: QuarterCar (the default;
                                   NAME: Ms Mu Ks Bs Kt Bt), HalfCar or FullCar (NAME: any of its
@@ -45,13 +47,17 @@ commands:
   --version                       print the version";
 
 /// What each subcommand's `--help` prints.
-const HELP_PACK: &str = "usage: suspension pack [--lib FILE] [--out DIR]
+const HELP_PACK: &str = "usage: suspension pack [--lib FILE] [--out DIR] [--ssp-out DIR]
 
 Write <DIR>/<Model>.fmu for every model (`suspension variables` lists them) from the
-built library.
+built library, then the SSP 1.0 systems with their FMUs inside: <SSP-DIR>/Vehicle.ssp
+(VehicleRoad, four Corners and the Body connected as FullCar) and
+<SSP-DIR>/FullCarOnRoad.ssp (VehicleRoad driving FullCar).
   --lib FILE   the shared library to pack (default: libsuspension_fmu next to this binary;
                refused when older than the sources)
-  --out DIR    where to write the FMUs (default: target/fmu)";
+  --out DIR    where to write the FMUs (default: target/fmu)
+  --ssp-out DIR
+               where to write the systems (default: target/ssp)";
 
 const HELP_DESCRIBE: &str = "usage: suspension describe [--out DIR]
 

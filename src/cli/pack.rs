@@ -4,7 +4,9 @@
 use super::{options, CliError};
 use crate::description::{html::markdown_table, model_description};
 use crate::model::{self, MODELS};
+use crate::pack::ssp::write_ssp;
 use crate::pack::{check_library, write_fmu, LIBRARY_SUFFIX};
+use crate::system::systems;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -31,14 +33,14 @@ fn source_root(profile: &Path) -> PathBuf {
 pub fn pack(args: &[String]) -> Result<String, CliError> {
     let profile = profile_dir()?;
     let mut library = profile.join(format!("libsuspension_fmu{LIBRARY_SUFFIX}"));
-    let mut out_dir = profile
-        .parent()
-        .map(|target| target.join("fmu"))
-        .unwrap_or_else(|| profile.join("fmu"));
-    for (name, value) in options(args, &["--lib", "--out"])? {
+    let target = profile.parent().unwrap_or(&profile).to_path_buf();
+    let mut out_dir = target.join("fmu");
+    let mut ssp_dir = target.join("ssp");
+    for (name, value) in options(args, &["--lib", "--out", "--ssp-out"])? {
         match name {
             "--lib" => library = PathBuf::from(value),
-            _ => out_dir = PathBuf::from(value),
+            "--out" => out_dir = PathBuf::from(value),
+            _ => ssp_dir = PathBuf::from(value),
         }
     }
     let root = source_root(&profile);
@@ -52,6 +54,11 @@ pub fn pack(args: &[String]) -> Result<String, CliError> {
     for entry in MODELS {
         let (path, size) = write_fmu(entry.spec, &library, &out_dir)
             .map_err(|e| CliError::usage(e.to_string()))?;
+        report.push_str(&format!("wrote {} ({size} bytes)\n", path.display()));
+    }
+    for system in systems() {
+        let (path, size) =
+            write_ssp(&system, &out_dir, &ssp_dir).map_err(|e| CliError::usage(e.to_string()))?;
         report.push_str(&format!("wrote {} ({size} bytes)\n", path.display()));
     }
     Ok(report)

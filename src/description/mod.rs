@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 pub mod html;
+pub mod ssd;
 mod xml;
 
 use crate::interface::logging::{Category, LOG_ALL};
@@ -24,7 +25,7 @@ pub struct DescriptionError(String);
 
 impl fmt::Display for DescriptionError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cannot write modelDescription.xml: {}", self.0)
+        write!(f, "cannot write the XML description: {}", self.0)
     }
 }
 
@@ -147,6 +148,11 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
         },
         model_structure: model_structure(spec),
     };
+    xml_document(&document)
+}
+
+/// An XML document with its declaration, indented by two spaces.
+fn xml_document(document: &impl Serialize) -> Result<String, DescriptionError> {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let mut serializer = quick_xml::se::Serializer::new(&mut out);
     serializer.indent(' ', 2);

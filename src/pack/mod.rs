@@ -1,8 +1,11 @@
 //! The `.fmu` archive: modelDescription.xml, the shared library under
 //! `binaries/<platform>/<modelIdentifier>.so` and `documentation/index.html`, zipped
-//! with deflate and a fixed timestamp so that equal inputs give equal archives.
+//! with deflate and a fixed timestamp so that equal inputs give equal archives; and the
+//! `.ssp` archive of a system (`ssp`).
 
 #![forbid(unsafe_code)]
+
+pub mod ssp;
 
 use crate::description::{html::documentation_page, model_description};
 use crate::model::ModelSpec;
@@ -96,40 +99,60 @@ pub fn write_fmu(
     let binary = fs::read(library).map_err(|e| io_error("cannot read", library, e))?;
     let xml = model_description(spec).map_err(|e| PackError(e.to_string()))?;
     let documentation = documentation_page(spec);
-    fs::create_dir_all(out_dir).map_err(|e| io_error("cannot create", out_dir, e))?;
     let path = out_dir.join(format!("{}.fmu", spec.model_identifier));
-    let file = File::create(&path).map_err(|e| io_error("cannot create", &path, e))?;
-    let mut zip = ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default());
-    let entries: [(String, &[u8], u32); 3] = [
-        ("modelDescription.xml".to_string(), xml.as_bytes(), 0o644),
-        (
-            format!(
-                "binaries/{PLATFORM}/{}{LIBRARY_SUFFIX}",
-                spec.model_identifier
-            ),
-            &binary,
-            0o755,
-        ),
-        (
-            "documentation/index.html".to_string(),
-            documentation.as_bytes(),
-            0o644,
-        ),
+    let library_entry = format!(
+        "binaries/{PLATFORM}/{}{LIBRARY_SUFFIX}",
+        spec.model_identifier
+    );
+    let entries = [
+        Entry::deflated("modelDescription.xml", xml.as_bytes(), 0o644),
+        Entry::deflated(&library_entry, &binary, 0o755),
+        Entry::deflated("documentation/index.html", documentation.as_bytes(), 0o644),
     ];
+    let size = write_zip(&path, &entries)?;
+    Ok((path, size))
+}
+
+/// One file of an archive: its name, bytes, permissions and compression.
+pub struct Entry<'a> {
+    pub name: &'a str,
+    pub bytes: &'a [u8],
+    pub mode: u32,
+    pub method: CompressionMethod,
+}
+
+impl<'a> Entry<'a> {
+    pub fn deflated(name: &'a str, bytes: &'a [u8], mode: u32) -> Self {
+        Entry {
+            name,
+            bytes,
+            mode,
+            method: CompressionMethod::Deflated,
+        }
+    }
+}
+
+/// Write a zip archive with a fixed timestamp (equal inputs, equal archives), creating
+/// its folder; returns its size.
+pub fn write_zip(path: &Path, entries: &[Entry]) -> Result<u64, PackError> {
+    if let Some(folder) = path.parent() {
+        fs::create_dir_all(folder).map_err(|e| io_error("cannot create", folder, e))?;
+    }
+    let file = File::create(path).map_err(|e| io_error("cannot create", path, e))?;
+    let mut zip = ZipWriter::new(file);
     let zip_error =
         |e: zip::result::ZipError| PackError(format!("cannot write {}: {e}", path.display()));
-    for (name, bytes, mode) in entries {
-        zip.start_file(name, options.unix_permissions(mode))
-            .map_err(zip_error)?;
-        zip.write_all(bytes)
-            .map_err(|e| io_error("cannot write", &path, e))?;
+    for entry in entries {
+        let options = SimpleFileOptions::default()
+            .last_modified_time(DateTime::default())
+            .compression_method(entry.method)
+            .unix_permissions(entry.mode);
+        zip.start_file(entry.name, options).map_err(zip_error)?;
+        zip.write_all(entry.bytes)
+            .map_err(|e| io_error("cannot write", path, e))?;
     }
     zip.finish().map_err(zip_error)?;
-    let size = fs::metadata(&path)
-        .map_err(|e| io_error("cannot read", &path, e))?
-        .len();
-    Ok((path, size))
+    Ok(fs::metadata(path)
+        .map_err(|e| io_error("cannot read", path, e))?
+        .len())
 }
