@@ -4,6 +4,7 @@ bindings are FullCar's values; fmpy's own SSP master and libcosim run the file
 unchanged and agree; scripts/vehicle-cosim's master converges to the whole FullCar
 (Karb = 0) at order 1 with zero-order hold and order 2 with derivatives."""
 
+import csv
 import pathlib
 import subprocess
 import sys
@@ -177,4 +178,38 @@ def test_vehicle_cosim_writes_the_same_columns_with_both_importers(tmp_path):
     # Different masters (libcosim feeds F_mount one step late), the same car.
     peak = np.max(np.abs(fmpy_rows["Bodyroll"]))
     assert np.max(np.abs(fmpy_rows["Bodyroll"] - libcosim_rows["Bodyroll"])) < 0.1 * peak
+    assert tmp_dirs() <= before
+
+
+VEHICLE_CONVERGENCE = ROOT / "scripts" / "vehicle-convergence"
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--steps", "1e-2"], "give at least two steps, largest first"),
+    (["--steps", "1e-3,1e-2"], "give at least two steps, largest first"),
+    (["--steps", "1e-2,3e-3"], "0.003 does not divide the 10 ms output interval"),
+    (["--steps", "a,b"], "expected numbers separated by commas"),
+    (["--reference-step", "-1"], "--reference-step must be a positive finite number"),
+    (["--stop", "0.015"], "--stop 0.015 is not a whole number of 10 ms"),
+])
+def test_vehicle_convergence_refuses_bad_arguments_in_one_line(tmp_path, args, message):
+    run = subprocess.run([str(VEHICLE_CONVERGENCE), *args, "--out", str(tmp_path / "out")],
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2 and run.stderr.startswith("vehicle-convergence: "), run.stderr
+    assert message in run.stderr and len(run.stderr.strip().splitlines()) == 1, run.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_vehicle_convergence_writes_its_table_csv_and_plot(tmp_path):
+    before = tmp_dirs()
+    run = subprocess.run([str(VEHICLE_CONVERGENCE), "--steps", "1e-2,5e-3", "--reference-step", "1e-3",
+                          "--stop", "1", "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert "| step [s] | error, zero-order hold | order | error, with derivatives | order |" in run.stdout
+    with open(tmp_path / "convergence.csv") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == ["road", "coupling", "0.01", "0.005"] and len(rows) == 5
+    for road, coupling, coarse, fine in rows[1:]:
+        assert 0 < float(fine) < float(coarse), (road, coupling)
+    assert (tmp_path / "convergence.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert tmp_dirs() <= before
