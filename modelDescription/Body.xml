@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{32fc02d0-e7d1-5a02-9640-3c79b944be45}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{f2122ecf-b0c4-5953-a41c-13799ba661f9}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -135,6 +136,42 @@
     <ScalarVariable name="acc_seat" valueReference="30" description="vertical acceleration at the seat (x_seat, y_seat)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="x_zs" valueReference="31" description="state: the body heave zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vs" valueReference="32" description="state: the body heave velocity vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pitch" valueReference="33" description="state: the body pitch angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pitch_rate" valueReference="34" description="state: the pitch rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_roll" valueReference="35" description="state: the body roll angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_roll_rate" valueReference="36" description="state: the roll rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zs)" valueReference="37" description="time derivative of x_zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="32"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vs)" valueReference="38" description="time derivative of x_vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="33"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_pitch)" valueReference="39" description="time derivative of x_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="34"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_pitch_rate)" valueReference="40" description="time derivative of x_pitch_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="35"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_roll)" valueReference="41" description="time derivative of x_roll" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="36"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_roll_rate)" valueReference="42" description="time derivative of x_roll_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="37"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -157,6 +194,14 @@
       <Unknown index="30" dependencies="10 11 12 13"/>
       <Unknown index="31" dependencies="10 11 12 13"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="14"/>
       <Unknown index="15"/>
@@ -176,6 +221,18 @@
       <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{b276663f-db31-5963-a733-71f763a4c113}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{a05ced73-a693-595f-a79f-c4bc0df6ccb4}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -87,6 +88,18 @@
     <ScalarVariable name="start_in_equilibrium" valueReference="17" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of at zero" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="x_zu" valueReference="18" description="state: unsprung-mass displacement zu" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu" valueReference="19" description="state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu)" valueReference="20" description="time derivative of x_zu" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="19"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu)" valueReference="21" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="20"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -99,6 +112,10 @@
       <Unknown index="16" dependencies="6 7 8"/>
       <Unknown index="17" dependencies="8"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>
       <Unknown index="11"/>
@@ -108,6 +125,10 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{de492f11-cb6a-5f8e-a7e7-fa5d70be970a}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{2703d0bd-6cc8-57f9-830b-06cfa2405628}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -300,6 +301,90 @@
     <ScalarVariable name="start_in_equilibrium" valueReference="81" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="x_zs" valueReference="82" description="state: the body heave zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vs" valueReference="83" description="state: the body heave velocity vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pitch" valueReference="84" description="state: the body pitch angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pitch_rate" valueReference="85" description="state: the pitch rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_roll" valueReference="86" description="state: the body roll angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_roll_rate" valueReference="87" description="state: the roll rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu_fl" valueReference="88" description="state: front left wheel displacement zu_fl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu_fl" valueReference="89" description="state: vu_fl less the share beta u of the inputs its dampers feed through (vu_fl itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu_fr" valueReference="90" description="state: front right wheel displacement zu_fr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu_fr" valueReference="91" description="state: vu_fr less the share beta u of the inputs its dampers feed through (vu_fr itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu_rl" valueReference="92" description="state: rear left wheel displacement zu_rl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu_rl" valueReference="93" description="state: vu_rl less the share beta u of the inputs its dampers feed through (vu_rl itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu_rr" valueReference="94" description="state: rear right wheel displacement zu_rr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu_rr" valueReference="95" description="state: vu_rr less the share beta u of the inputs its dampers feed through (vu_rr itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zs)" valueReference="96" description="time derivative of x_zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="83"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vs)" valueReference="97" description="time derivative of x_vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="84"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_pitch)" valueReference="98" description="time derivative of x_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_pitch_rate)" valueReference="99" description="time derivative of x_pitch_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="86"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_roll)" valueReference="100" description="time derivative of x_roll" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="87"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_roll_rate)" valueReference="101" description="time derivative of x_roll_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="88"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu_fl)" valueReference="102" description="time derivative of x_zu_fl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="89"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu_fl)" valueReference="103" description="time derivative of x_vu_fl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu_fr)" valueReference="104" description="time derivative of x_zu_fr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu_fr)" valueReference="105" description="time derivative of x_vu_fr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="92"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu_rl)" valueReference="106" description="time derivative of x_zu_rl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="93"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu_rl)" valueReference="107" description="time derivative of x_vu_rl" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="94"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu_rr)" valueReference="108" description="time derivative of x_zu_rr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="95"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu_rr)" valueReference="109" description="time derivative of x_vu_rr" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="96"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -342,6 +427,22 @@
       <Unknown index="66" dependencies="25"/>
       <Unknown index="67" dependencies="22 23 24 25 26 27 28 29"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="30"/>
       <Unknown index="31"/>
@@ -395,6 +496,34 @@
       <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{791cf270-4041-5e57-a77d-11433f2f0fed}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{8a0ca0a6-25f7-56bc-a540-a17e1e464900}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -198,6 +199,54 @@
     <ScalarVariable name="start_in_equilibrium" valueReference="48" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="x_zs" valueReference="49" description="state: the body heave zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vs" valueReference="50" description="state: the body heave velocity vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pitch" valueReference="51" description="state: the body pitch angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_pitch_rate" valueReference="52" description="state: the pitch rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu_f" valueReference="53" description="state: front wheel displacement zu_f" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu_f" valueReference="54" description="state: vu_f less the share beta u of the inputs its dampers feed through (vu_f itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu_r" valueReference="55" description="state: rear wheel displacement zu_r" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu_r" valueReference="56" description="state: vu_r less the share beta u of the inputs its dampers feed through (vu_r itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zs)" valueReference="57" description="time derivative of x_zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vs)" valueReference="58" description="time derivative of x_vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_pitch)" valueReference="59" description="time derivative of x_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_pitch_rate)" valueReference="60" description="time derivative of x_pitch_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="53"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu_f)" valueReference="61" description="time derivative of x_zu_f" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="54"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu_f)" valueReference="62" description="time derivative of x_vu_f" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="55"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu_r)" valueReference="63" description="time derivative of x_zu_r" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="56"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu_r)" valueReference="64" description="time derivative of x_vu_r" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="57"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -223,6 +272,16 @@
       <Unknown index="39" dependencies="17"/>
       <Unknown index="40" dependencies="16 17 18 19"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="20"/>
       <Unknown index="21"/>
@@ -253,6 +312,22 @@
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{a5e2d9e4-fbe2-57ae-a0aa-3951ad7a55d4}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{fb19b152-a531-5db0-a034-b94125d76888}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -120,6 +121,30 @@
     <ScalarVariable name="start_in_equilibrium" valueReference="26" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="x_zs" valueReference="27" description="state: sprung-mass displacement zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vs" valueReference="28" description="state: the sprung-mass velocity vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zu" valueReference="29" description="state: unsprung-mass displacement zu" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_vu" valueReference="30" description="state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zs)" valueReference="31" description="time derivative of x_zs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="28"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vs)" valueReference="32" description="time derivative of x_vs" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="29"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_zu)" valueReference="33" description="time derivative of x_zu" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_vu)" valueReference="34" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="31"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -134,6 +159,12 @@
       <Unknown index="21" dependencies="11"/>
       <Unknown index="22" dependencies="11"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="13"/>
       <Unknown index="14"/>
@@ -149,6 +180,14 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

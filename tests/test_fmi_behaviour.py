@@ -222,12 +222,13 @@ def test_cancel_step_is_an_error(slave):
     assert "synchronous" in errors(slave)[-1]
 
 
-def test_model_exchange_functions_say_why(slave):
+def test_model_exchange_functions_on_a_co_simulation_instance_say_why(slave):
     initialized(slave)
     enter_event_mode = slave.fmu.dll.fmi2EnterEventMode
     enter_event_mode.argtypes = [ctypes.c_void_p]
     assert enter_event_mode(slave.fmu.component) == ERROR
-    assert "Model Exchange is not offered" in errors(slave)[-1]
+    assert "fmi2EnterEventMode is a Model Exchange function; this instance is for Co-Simulation" \
+        in errors(slave)[-1]
 
 
 def test_reset_gives_the_same_results_as_a_fresh_instance(slave):
@@ -261,7 +262,7 @@ def test_terminated_instance_refuses_steps(slave):
     assert status_of(slave.fmu.terminate) == ERROR
 
 
-def test_wrong_guid_and_model_exchange_are_refused(quarter_car_fmu, tmp_path):
+def test_wrong_guid_and_unknown_interface_are_refused(quarter_car_fmu, tmp_path):
     md = fmpy.read_model_description(quarter_car_fmu)
     fmpy.extract(quarter_car_fmu, str(tmp_path))
     messages = []
@@ -284,13 +285,16 @@ def test_wrong_guid_and_model_exchange_are_refused(quarter_car_fmu, tmp_path):
     instantiate.restype = ctypes.c_void_p
     instantiate.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p,
                             ctypes.c_void_p, ctypes.c_int, ctypes.c_int]
-    assert instantiate(b"me", 0, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0) is None
-    assert "Model Exchange is not offered" in messages[-1]
+    assert instantiate(b"other", 2, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0) is None
+    assert "fmuType 2 is neither fmi2ModelExchange nor fmi2CoSimulation" in messages[-1]
+    free = fmu.dll.fmi2FreeInstance
+    free.argtypes = [ctypes.c_void_p]
+    model_exchange = instantiate(b"me", 0, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0)
+    assert model_exchange is not None
+    free(model_exchange)
     # NULL resource location and NULL callbacks are tolerated.
     component = instantiate(b"cs", 1, md.guid.encode(), None, None, 0, 0)
     assert component is not None
-    free = fmu.dll.fmi2FreeInstance
-    free.argtypes = [ctypes.c_void_p]
     free(component)
     # A NULL instance name is refused.
     assert instantiate(None, 1, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0) is None

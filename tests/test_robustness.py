@@ -44,7 +44,9 @@ def robustness(request, executable):
     description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
     vr = {v.name: v.valueReference for v in description.modelVariables}
     ms, kt, bs, zr, second, first, last, zero_a, zero_b, negative = (vr[n] for n in LAYOUT[model])
-    layout = f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)},{zero_a},{zero_b},{negative}"
+    nx = sum(1 for v in description.modelVariables if v.derivative is not None)
+    layout = (f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)},{zero_a},{zero_b},"
+              f"{negative},{nx}")
     env = dict(os.environ, ROBUSTNESS_LAYOUT=layout)
 
     def run(*mode, valgrind=False):

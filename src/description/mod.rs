@@ -89,6 +89,18 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
         generation_tool: tool,
         variable_naming_convention: "flat",
         number_of_event_indicators: 0,
+        model_exchange: xml::ModelExchange {
+            model_identifier: spec.model_identifier,
+            needs_execution_tool: false,
+            completed_integrator_step_not_needed: true,
+            can_be_instantiated_only_once_per_process: CAPABILITIES
+                .can_be_instantiated_only_once_per_process,
+            can_not_use_memory_management_functions: CAPABILITIES
+                .can_not_use_memory_management_functions,
+            can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
+            can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
+            provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
+        },
         co_simulation: xml::CoSimulation {
             model_identifier: spec.model_identifier,
             needs_execution_tool: false,
@@ -172,6 +184,7 @@ fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
     let attributes = xml::TypeAttributes {
         unit: v.unit,
         start,
+        derivative: v.derivative_of.map(|state| state + 1),
     };
     xml::ScalarVariable {
         name: v.name,
@@ -208,13 +221,23 @@ fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
             }
         })
         .collect();
-    // Outputs and calculated parameters that initialization computes, in index order.
+    // The state derivatives (Model Exchange); each depends on all knowns.
+    let derivatives = spec
+        .continuous_states()
+        .iter()
+        .map(|&(_, derivative)| xml::Unknown {
+            index: derivative + 1,
+            dependencies: None,
+        })
+        .collect();
+    // Outputs, states, derivatives and calculated parameters that initialization
+    // computes, in index order.
     let initial_unknowns = spec
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| {
-            (v.causality == Causality::Output
+            (matches!(v.causality, Causality::Output | Causality::Local)
                 && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
                 || v.causality == Causality::CalculatedParameter
         })
@@ -225,6 +248,9 @@ fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
         .collect();
     xml::ModelStructure {
         outputs: xml::Unknowns { unknowns: outputs },
+        derivatives: xml::Unknowns {
+            unknowns: derivatives,
+        },
         initial_unknowns: xml::Unknowns {
             unknowns: initial_unknowns,
         },

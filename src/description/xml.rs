@@ -20,6 +20,8 @@ pub struct FmiModelDescription {
     pub variable_naming_convention: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
     pub number_of_event_indicators: u32,
+    #[serde(rename = "ModelExchange")]
+    pub model_exchange: ModelExchange,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -32,6 +34,26 @@ pub struct FmiModelDescription {
     pub model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+pub struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    pub completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    pub can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    pub provides_directional_derivative: bool,
 }
 
 #[derive(Serialize)]
@@ -148,12 +170,17 @@ pub struct TypeAttributes {
     pub unit: Option<&'static str>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
+    /// For a state derivative: the 1-based index of its state.
+    #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+    pub derivative: Option<usize>,
 }
 
 #[derive(Serialize)]
 pub struct ModelStructure {
     #[serde(rename = "Outputs")]
     pub outputs: Unknowns,
+    #[serde(rename = "Derivatives", skip_serializing_if = "Unknowns::is_empty")]
+    pub derivatives: Unknowns,
     #[serde(rename = "InitialUnknowns")]
     pub initial_unknowns: Unknowns,
 }
@@ -162,6 +189,12 @@ pub struct ModelStructure {
 pub struct Unknowns {
     #[serde(rename = "Unknown")]
     pub unknowns: Vec<Unknown>,
+}
+
+impl Unknowns {
+    pub fn is_empty(&self) -> bool {
+        self.unknowns.is_empty()
+    }
 }
 
 #[derive(Serialize)]

@@ -6,7 +6,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 use super::fmu_state::Snapshot;
-use super::instance::{Instance, Logger, INSTANCE_MAGIC};
+use super::instance::{Instance, Interface, Logger, INSTANCE_MAGIC};
 use super::state::StateMask;
 use super::types::*;
 use crate::description::cached_guid;
@@ -15,9 +15,6 @@ use crate::model::{VarType, MODELS};
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
-
-const MODEL_EXCHANGE_REASON: &str =
-    "Model Exchange is not offered by this FMU; use the Co-Simulation interface";
 
 /// The instance behind a handle, if the handle looks like one of ours.
 unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
@@ -176,15 +173,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
             log_instantiation_error(logger, "", "fmi2Instantiate: instanceName is NULL");
             return ptr::null_mut();
         };
-        if fmu_type != FMI2_CO_SIMULATION {
-            let message = if fmu_type == FMI2_MODEL_EXCHANGE {
-                format!("fmi2Instantiate: {MODEL_EXCHANGE_REASON}")
-            } else {
-                format!("fmi2Instantiate: fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation")
-            };
-            log_instantiation_error(logger, &name, &message);
-            return ptr::null_mut();
-        }
+        let interface = match fmu_type {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+            other => {
+                let message = format!(
+                    "fmi2Instantiate: fmuType {other} is neither fmi2ModelExchange nor fmi2CoSimulation"
+                );
+                log_instantiation_error(logger, &name, &message);
+                return ptr::null_mut();
+            }
+        };
         let Some(guid) = c_string(fmu_guid) else {
             log_instantiation_error(logger, &name, "fmi2Instantiate: fmuGUID is NULL");
             return ptr::null_mut();
@@ -211,6 +210,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let c_name = CString::new(name).unwrap_or_default();
         let inst = Box::new(Instance::new(
             entry,
+            interface,
             c_name,
             logger,
             logging_on != FMI2_FALSE,
@@ -676,64 +676,190 @@ not_offered!(
 );
 
 // ----------------------------------------------------------------------------
-// Model Exchange: exported so that every importer finds the symbols; not offered.
+// Model Exchange
 // ----------------------------------------------------------------------------
 
-not_offered!(
-    fmi2EnterEventMode,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    ()
-);
-not_offered!(
-    fmi2NewDiscreteStates,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (info: *mut EventInfo)
-);
-not_offered!(
-    fmi2EnterContinuousTimeMode,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    ()
-);
-not_offered!(
-    fmi2CompletedIntegratorStep,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (no_set_prior: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate: *mut Fmi2Boolean)
-);
-not_offered!(fmi2SetTime, StateMask::NEVER_OFFERED, MODEL_EXCHANGE_REASON, (time: Fmi2Real));
-not_offered!(
-    fmi2SetContinuousStates,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (x: *const Fmi2Real, nx: usize)
-);
-not_offered!(
-    fmi2GetDerivatives,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (derivatives: *mut Fmi2Real, nx: usize)
-);
-not_offered!(
-    fmi2GetEventIndicators,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (indicators: *mut Fmi2Real, ni: usize)
-);
-not_offered!(
-    fmi2GetContinuousStates,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (x: *mut Fmi2Real, nx: usize)
-);
-not_offered!(
-    fmi2GetNominalsOfContinuousStates,
-    StateMask::NEVER_OFFERED,
-    MODEL_EXCHANGE_REASON,
-    (x_nominal: *mut Fmi2Real, nx: usize)
-);
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2EnterEventMode",
+            StateMask::ENTER_EVENT_MODE,
+            |inst| inst.enter_event_mode(),
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: Fmi2Component,
+    info: *mut EventInfo,
+) -> Fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    unsafe {
+        with_instance(c, F, StateMask::NEW_DISCRETE_STATES, |inst| {
+            if info.is_null() || !info.is_aligned() {
+                return inst.fail(format!("{F}: fmi2EventInfo is NULL"));
+            }
+            // No discrete states, no time or state events: the event iteration ends
+            // at once and nothing changed.
+            *info = EventInfo {
+                new_discrete_states_needed: FMI2_FALSE,
+                terminate_simulation: FMI2_FALSE,
+                nominals_of_continuous_states_changed: FMI2_FALSE,
+                values_of_continuous_states_changed: FMI2_FALSE,
+                next_event_time_defined: FMI2_FALSE,
+                next_event_time: 0.0,
+            };
+            Status::Ok
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            "fmi2EnterContinuousTimeMode",
+            StateMask::ENTER_CONTINUOUS_TIME_MODE,
+            |inst| inst.enter_continuous_time_mode(),
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: Fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    unsafe {
+        with_instance(c, F, StateMask::COMPLETED_INTEGRATOR_STEP, |inst| {
+            let (Some(enter), Some(terminate)) = (
+                slice_mut(enter_event_mode, 1),
+                slice_mut(terminate_simulation, 1),
+            ) else {
+                return inst.fail(format!(
+                    "{F}: enterEventMode or terminateSimulation is NULL"
+                ));
+            };
+            enter[0] = FMI2_FALSE;
+            terminate[0] = FMI2_FALSE;
+            Status::Ok
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
+    unsafe {
+        with_instance(c, "fmi2SetTime", StateMask::SET_TIME, |inst| {
+            inst.set_time(time)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: Fmi2Component,
+    x: *const Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    unsafe {
+        with_instance(c, F, StateMask::SET_CONTINUOUS_STATES, |inst| {
+            match slice(x, nx) {
+                Some(x) => inst.set_continuous_states(x),
+                None => inst.fail(format!("{F}: x is NULL while nx = {nx}")),
+            }
+        })
+    }
+}
+
+/// The body of the four exports that fill a state-sized array.
+unsafe fn state_array(
+    c: Fmi2Component,
+    function: &'static str,
+    out: *mut Fmi2Real,
+    n: usize,
+    fill: impl FnOnce(&mut Instance, &mut [f64]) -> Status,
+) -> Fmi2Status {
+    unsafe {
+        with_instance(
+            c,
+            function,
+            StateMask::GET_MODEL_EXCHANGE_VALUES,
+            |inst| match slice_mut(out, n) {
+                Some(out) => fill(inst, out),
+                None => inst.fail(format!(
+                    "{function}: the array is NULL while its size is {n}"
+                )),
+            },
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: Fmi2Component,
+    derivatives: *mut Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetDerivatives";
+    unsafe {
+        state_array(c, F, derivatives, nx, |inst, out| {
+            inst.get_state_values(F, true, out)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: Fmi2Component,
+    indicators: *mut Fmi2Real,
+    ni: usize,
+) -> Fmi2Status {
+    unsafe {
+        state_array(c, "fmi2GetEventIndicators", indicators, ni, |inst, out| {
+            inst.get_event_indicators(out.len())
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: Fmi2Component,
+    x: *mut Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetContinuousStates";
+    unsafe {
+        state_array(c, F, x, nx, |inst, out| {
+            inst.get_state_values(F, false, out)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: Fmi2Component,
+    x_nominal: *mut Fmi2Real,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        state_array(
+            c,
+            "fmi2GetNominalsOfContinuousStates",
+            x_nominal,
+            nx,
+            |inst, out| inst.get_nominals(out),
+        )
+    }
+}
 
 // ----------------------------------------------------------------------------
 // Co-Simulation

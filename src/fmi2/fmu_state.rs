@@ -44,6 +44,8 @@ fn state_code(state: InstanceState) -> u8 {
         InstanceState::StepFailed => 3,
         InstanceState::Terminated => 4,
         InstanceState::Error | InstanceState::Fatal => 5,
+        InstanceState::EventMode => 6,
+        InstanceState::ContinuousTimeMode => 7,
     }
 }
 
@@ -55,6 +57,8 @@ fn state_from_code(code: u8) -> Option<InstanceState> {
         3 => InstanceState::StepFailed,
         4 => InstanceState::Terminated,
         5 => InstanceState::Error,
+        6 => InstanceState::EventMode,
+        7 => InstanceState::ContinuousTimeMode,
         _ => return None,
     })
 }

@@ -63,9 +63,20 @@ impl Logger {
     }
 }
 
+/// Which FMI 2.0 interface an instance was made for (fmi2Instantiate's fmuType).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
 pub struct Instance {
     pub magic: u64,
     entry: &'static ModelEntry,
+    interface: Interface,
+    /// Model Exchange: the (state, derivative) value references of the continuous
+    /// states, in table order.
+    continuous: Vec<(usize, usize)>,
     name: CString,
     logger: Logger,
     logging_on_at_instantiation: bool,
@@ -92,6 +103,7 @@ type Lookup = Result<(usize, &'static Variable), String>;
 impl Instance {
     pub fn new(
         entry: &'static ModelEntry,
+        interface: Interface,
         name: CString,
         logger: Logger,
         logging_on: bool,
@@ -99,6 +111,8 @@ impl Instance {
         Instance {
             magic: INSTANCE_MAGIC,
             entry,
+            interface,
+            continuous: entry.spec.continuous_states(),
             name,
             logger,
             logging_on_at_instantiation: logging_on,
@@ -164,10 +178,19 @@ impl Instance {
         if self.filter.enabled(Category::Calls) {
             self.trace(function);
         }
-        if allowed.allows(self.state) {
+        if allowed.allows(self.state) && !self.foreign(allowed) {
             Ok(())
         } else {
-            Err(self.refuse_state(function))
+            Err(self.refuse_state(function, allowed))
+        }
+    }
+
+    /// Whether a function with this mask belongs to the other interface only.
+    #[inline(always)]
+    fn foreign(&self, allowed: StateMask) -> bool {
+        match self.interface {
+            Interface::CoSimulation => allowed.model_exchange_only(),
+            Interface::ModelExchange => allowed.co_simulation_only(),
         }
     }
 
@@ -177,11 +200,23 @@ impl Instance {
     }
 
     #[cold]
-    fn refuse_state(&mut self, function: &str) -> Status {
-        self.fail(format!(
-            "{function} may not be called in state \"{}\"",
-            self.state.name()
-        ))
+    fn refuse_state(&mut self, function: &str, allowed: StateMask) -> Status {
+        let other_interface = match self.interface {
+            Interface::CoSimulation if allowed.model_exchange_only() => {
+                Some("a Model Exchange function; this instance is for Co-Simulation")
+            }
+            Interface::ModelExchange if allowed.co_simulation_only() => {
+                Some("a Co-Simulation function; this instance is for Model Exchange")
+            }
+            _ => None,
+        };
+        match other_interface {
+            Some(reason) => self.fail(format!("{function} is {reason}")),
+            None => self.fail(format!(
+                "{function} may not be called in state \"{}\"",
+                self.state.name()
+            )),
+        }
     }
 
     // ----- lifecycle -----
@@ -237,7 +272,10 @@ impl Instance {
             return status;
         }
         self.outputs_current = true;
-        self.state = InstanceState::StepComplete;
+        self.state = match self.interface {
+            Interface::CoSimulation => InstanceState::StepComplete,
+            Interface::ModelExchange => InstanceState::EventMode,
+        };
         Status::Ok
     }
 
@@ -250,6 +288,7 @@ impl Instance {
     pub fn reset(&mut self) {
         let mut fresh = Instance::new(
             self.entry,
+            self.interface,
             std::mem::take(&mut self.name),
             self.logger,
             self.logging_on_at_instantiation,
@@ -505,6 +544,96 @@ impl Instance {
         Status::Ok
     }
 
+    // ----- Model Exchange -----
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        self.state = InstanceState::EventMode;
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        self.state = InstanceState::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    pub fn set_time(&mut self, time: f64) -> Status {
+        if !time.is_finite() {
+            return self.fail(format!("fmi2SetTime: time {time} is not finite"));
+        }
+        self.time = time;
+        self.model.set_time(time);
+        self.outputs_current = false;
+        Status::Ok
+    }
+
+    /// Check the length of a state-sized array the importer passed.
+    fn check_state_count(&mut self, function: &str, n: usize) -> Result<(), Status> {
+        let expected = self.continuous.len();
+        if n == expected {
+            Ok(())
+        } else {
+            Err(self.fail(format!(
+                "{function}: nx = {n}, but {} has {expected} continuous states",
+                self.entry.spec.model_name
+            )))
+        }
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        const F: &str = "fmi2SetContinuousStates";
+        if let Err(status) = self.check_state_count(F, x.len()) {
+            return status;
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            let name = self.entry.spec.variables[self.continuous[i].0].name;
+            return self.fail(format!("{F}: \"{name}\" = {} is not finite", x[i]));
+        }
+        if let Err(error) = self.model.set_continuous_states(x) {
+            return self.fail_model(F, error);
+        }
+        self.outputs_current = false;
+        Status::Ok
+    }
+
+    /// The states (`derivatives` false) or their derivatives, from the current values.
+    pub fn get_state_values(
+        &mut self,
+        function: &str,
+        derivatives: bool,
+        out: &mut [f64],
+    ) -> Status {
+        if let Err(status) = self.check_state_count(function, out.len()) {
+            return status;
+        }
+        if let Err(status) = self.refresh_outputs(function) {
+            return status;
+        }
+        for (slot, &(state, derivative)) in out.iter_mut().zip(&self.continuous) {
+            *slot = self.values[if derivatives { derivative } else { state }];
+        }
+        Status::Ok
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
+        if let Err(status) = self.check_state_count("fmi2GetNominalsOfContinuousStates", out.len())
+        {
+            return status;
+        }
+        out.fill(1.0);
+        Status::Ok
+    }
+
+    pub fn get_event_indicators(&mut self, n: usize) -> Status {
+        if n == 0 {
+            Status::Ok
+        } else {
+            self.fail(format!(
+                "fmi2GetEventIndicators: ni = {n}, but {} has no event indicators",
+                self.entry.spec.model_name
+            ))
+        }
+    }
+
     // ----- stepping -----
 
     #[inline]
@@ -645,6 +774,25 @@ impl Instance {
         if snapshot.state == InstanceState::Fatal {
             return Err("the state is fatal; a fatal instance cannot continue".into());
         }
+        let model_exchange_only = matches!(
+            snapshot.state,
+            InstanceState::EventMode | InstanceState::ContinuousTimeMode
+        );
+        let co_simulation_only = matches!(
+            snapshot.state,
+            InstanceState::StepComplete | InstanceState::StepFailed
+        );
+        let fits = match self.interface {
+            Interface::ModelExchange => !co_simulation_only,
+            Interface::CoSimulation => !model_exchange_only,
+        };
+        if !fits {
+            return Err(format!(
+                "the state is \"{}\", which a {:?} instance cannot be in",
+                snapshot.state.name(),
+                self.interface
+            ));
+        }
         for ((variable, &value), &slope) in spec
             .variables
             .iter()
@@ -673,7 +821,11 @@ impl Instance {
             .map_err(|error| error.to_string())?;
         let needs_model = matches!(
             snapshot.state,
-            InstanceState::StepComplete | InstanceState::StepFailed | InstanceState::Terminated
+            InstanceState::StepComplete
+                | InstanceState::StepFailed
+                | InstanceState::Terminated
+                | InstanceState::EventMode
+                | InstanceState::ContinuousTimeMode
         );
         if needs_model && !model.initialized() {
             return Err(format!(
@@ -801,7 +953,13 @@ mod tests {
     use crate::model::quarter_car::{vr, ENTRY};
 
     fn instance() -> Instance {
-        Instance::new(&ENTRY, c"test".to_owned(), Logger::none(), false)
+        Instance::new(
+            &ENTRY,
+            Interface::CoSimulation,
+            c"test".to_owned(),
+            Logger::none(),
+            false,
+        )
     }
 
     fn initialized() -> Instance {

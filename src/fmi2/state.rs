@@ -1,8 +1,10 @@
-//! The FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4): the states an
-//! instance can be in and, per exported function, the mask of states it may be called in.
+//! The FMI 2.0 state machines of Co-Simulation (section 4.2.4) and Model Exchange
+//! (section 3.2.3): the states an instance can be in and, per exported function, the
+//! mask of states it may be called in. A Co-Simulation instance never enters the
+//! Model Exchange modes and the other way round, so one mask per function serves both.
 
-/// The states an instance of this synchronous FMU can be in. stepInProgress and
-/// stepCanceled never occur: fmi2DoStep always completes before it returns.
+/// The states an instance can be in. stepInProgress and stepCanceled never occur:
+/// fmi2DoStep always completes before it returns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InstanceState {
     Instantiated,
@@ -12,10 +14,14 @@ pub enum InstanceState {
     Terminated,
     Error,
     Fatal,
+    /// Model Exchange: event mode (after initialization and fmi2EnterEventMode).
+    EventMode,
+    /// Model Exchange: continuous-time mode, where the integrator sets states and time.
+    ContinuousTimeMode,
 }
 
 impl InstanceState {
-    pub const ALL: [InstanceState; 7] = [
+    pub const ALL: [InstanceState; 9] = [
         InstanceState::Instantiated,
         InstanceState::InitializationMode,
         InstanceState::StepComplete,
@@ -23,10 +29,12 @@ impl InstanceState {
         InstanceState::Terminated,
         InstanceState::Error,
         InstanceState::Fatal,
+        InstanceState::EventMode,
+        InstanceState::ContinuousTimeMode,
     ];
 
-    const fn bit(self) -> u8 {
-        1 << self as u8
+    const fn bit(self) -> u16 {
+        1 << self as u16
     }
 
     pub fn name(self) -> &'static str {
@@ -38,13 +46,15 @@ impl InstanceState {
             InstanceState::Terminated => "terminated",
             InstanceState::Error => "error",
             InstanceState::Fatal => "fatal",
+            InstanceState::EventMode => "event mode",
+            InstanceState::ContinuousTimeMode => "continuous-time mode",
         }
     }
 }
 
 /// A set of states, as in a column of the FMI call-sequence table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct StateMask(u8);
+pub struct StateMask(u16);
 
 const fn mask(states: &[InstanceState]) -> StateMask {
     let mut bits = 0;
@@ -67,6 +77,8 @@ impl StateMask {
         StepFailed,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ]);
     pub const SET_DEBUG_LOGGING: StateMask = Self::LIVE;
     /// fmi2FreeInstance; also after a fatal error, so that memory is not lost.
@@ -75,26 +87,66 @@ impl StateMask {
     pub const SETUP_EXPERIMENT: StateMask = mask(&[Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: StateMask = mask(&[Instantiated]);
     pub const EXIT_INITIALIZATION_MODE: StateMask = mask(&[InitializationMode]);
-    pub const TERMINATE: StateMask = mask(&[StepComplete, StepFailed]);
+    pub const TERMINATE: StateMask =
+        mask(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode]);
     pub const GET_VALUES: StateMask = mask(&[
         InitializationMode,
         StepComplete,
         StepFailed,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ]);
-    pub const SET_VALUES: StateMask = mask(&[Instantiated, InitializationMode, StepComplete]);
+    /// Which variables may be set in event and continuous-time mode is the variable's
+    /// business (inputs in both, tunable parameters in event mode).
+    pub const SET_VALUES: StateMask = mask(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        EventMode,
+        ContinuousTimeMode,
+    ]);
     pub const FMU_STATE: StateMask = Self::SET_DEBUG_LOGGING;
     pub const GET_DIRECTIONAL_DERIVATIVE: StateMask = Self::GET_VALUES;
-    pub const SET_REAL_INPUT_DERIVATIVES: StateMask = Self::SET_VALUES;
+    pub const SET_REAL_INPUT_DERIVATIVES: StateMask =
+        mask(&[Instantiated, InitializationMode, StepComplete]);
     pub const GET_REAL_OUTPUT_DERIVATIVES: StateMask =
         mask(&[StepComplete, StepFailed, Terminated, Error]);
     pub const DO_STEP: StateMask = mask(&[StepComplete]);
-    /// Functions this FMU never offers (fmi2CancelStep, which is for stepInProgress, a
-    /// state a synchronous FMU never enters; Model Exchange): the guard lets them through
-    /// in every live state so that the refusal names the reason, not the state.
+    /// fmi2CancelStep, which is for stepInProgress, a state a synchronous FMU never
+    /// enters: the guard lets it through in every live state so that the refusal
+    /// names the reason, not the state.
     pub const NEVER_OFFERED: StateMask = Self::LIVE;
     pub const GET_STATUS: StateMask = mask(&[StepComplete, StepFailed, Terminated]);
+    // Model Exchange.
+    pub const ENTER_EVENT_MODE: StateMask = mask(&[EventMode, ContinuousTimeMode]);
+    pub const NEW_DISCRETE_STATES: StateMask = mask(&[EventMode]);
+    pub const ENTER_CONTINUOUS_TIME_MODE: StateMask = mask(&[EventMode]);
+    pub const COMPLETED_INTEGRATOR_STEP: StateMask = mask(&[ContinuousTimeMode]);
+    pub const SET_TIME: StateMask = mask(&[EventMode, ContinuousTimeMode]);
+    pub const SET_CONTINUOUS_STATES: StateMask = mask(&[ContinuousTimeMode]);
+    pub const GET_MODEL_EXCHANGE_VALUES: StateMask = mask(&[
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ]);
+
+    /// Whether the mask belongs to a function of one interface only: it allows one of
+    /// that interface's own modes and none of the other's.
+    #[inline(always)]
+    pub fn model_exchange_only(self) -> bool {
+        (self.allows(EventMode) || self.allows(ContinuousTimeMode))
+            && !(self.allows(StepComplete) || self.allows(StepFailed))
+    }
+
+    #[inline(always)]
+    pub fn co_simulation_only(self) -> bool {
+        (self.allows(StepComplete) || self.allows(StepFailed))
+            && !(self.allows(EventMode) || self.allows(ContinuousTimeMode))
+    }
 
     pub fn allows(self, state: InstanceState) -> bool {
         self.0 & state.bit() != 0
@@ -114,5 +166,15 @@ mod tests {
         assert!(!StateMask::GET_VALUES.allows(Instantiated));
         assert!(StateMask::SET_VALUES.allows(StepComplete));
         assert!(!StateMask::SET_VALUES.allows(Terminated));
+    }
+
+    #[test]
+    fn model_exchange_modes_follow_the_standard() {
+        assert!(StateMask::SET_CONTINUOUS_STATES.allows(ContinuousTimeMode));
+        assert!(!StateMask::SET_CONTINUOUS_STATES.allows(EventMode));
+        assert!(StateMask::NEW_DISCRETE_STATES.allows(EventMode));
+        assert!(!StateMask::DO_STEP.allows(ContinuousTimeMode));
+        assert!(!StateMask::GET_REAL_OUTPUT_DERIVATIVES.allows(EventMode));
+        assert!(StateMask::TERMINATE.allows(EventMode));
     }
 }

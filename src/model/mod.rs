@@ -104,6 +104,27 @@ pub trait Model: Send {
     /// Whether initialization has checked the parameters and set up the state.
     fn initialized(&self) -> bool;
 
+    /// Model Exchange: the continuous states, in the table order of the state rows
+    /// (empty before initialization and for a model without states).
+    fn continuous_states(&self) -> &[f64] {
+        &[]
+    }
+
+    /// Model Exchange: take these continuous states from the integrator (as many as
+    /// [`Model::continuous_states`] gives). On error nothing changes.
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        if x.is_empty() {
+            Ok(())
+        } else {
+            Err(ModelError::new("this model has no continuous states"))
+        }
+    }
+
+    /// Model Exchange: the independent variable is now `time` (for models that read it).
+    fn set_time(&mut self, time: f64) {
+        let _ = time;
+    }
+
     /// Tunable parameters changed after initialization: `current` holds the values in
     /// force, `tuned` the same with the new parameter values. Check them as
     /// initialization does, keep the physical state continuous, and update the

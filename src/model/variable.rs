@@ -100,6 +100,8 @@ pub struct Variable {
     /// Value references of the inputs whose current value (or derivative) directly
     /// affects this output (FMI direct feedthrough); ModelStructure dependencies.
     pub depends_on_inputs: &'static [usize],
+    /// For a state derivative: the value reference of its continuous state.
+    pub derivative_of: Option<usize>,
 }
 
 impl Variable {
@@ -120,6 +122,7 @@ impl Variable {
             unit,
             description,
             depends_on_inputs: &[],
+            derivative_of: None,
         }
     }
 
@@ -149,6 +152,7 @@ impl Variable {
             unit: None,
             description,
             depends_on_inputs: &[],
+            derivative_of: None,
         }
     }
 
@@ -168,6 +172,7 @@ impl Variable {
             unit: None,
             description,
             depends_on_inputs: &[],
+            derivative_of: None,
         }
     }
 
@@ -197,6 +202,7 @@ impl Variable {
             unit: Some(unit),
             description,
             depends_on_inputs: &[],
+            derivative_of: None,
         }
     }
 
@@ -213,7 +219,44 @@ impl Variable {
             unit: Some(unit),
             description,
             depends_on_inputs: &[],
+            derivative_of: None,
         }
+    }
+
+    /// A continuous state for Model Exchange (x in x' = A x + B u), computed at
+    /// initialization from the parameters and set by the integrator afterwards.
+    pub const fn state(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Variable {
+            name,
+            var_type: VarType::Real,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            start: None,
+            unit: Some(unit),
+            description,
+            depends_on_inputs: &[],
+            derivative_of: None,
+        }
+    }
+
+    /// The time derivative of the state with value reference `state`.
+    pub const fn derivative(
+        name: &'static str,
+        state: usize,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            derivative_of: Some(state),
+            ..Self::state(name, unit, description)
+        }
+    }
+
+    /// The same variable under another name (one that is not a Rust identifier, such
+    /// as "der(x_zs)").
+    pub const fn named(self, name: &'static str) -> Self {
+        Variable { name, ..self }
     }
 
     /// The same parameter, tunable: settable between steps after initialization (the
@@ -249,6 +292,7 @@ impl Variable {
             unit,
             description,
             depends_on_inputs: &[],
+            derivative_of: None,
         }
     }
 
@@ -398,6 +442,19 @@ impl ModelSpec {
         self.variables.get(vr as usize)
     }
 
+    /// The continuous states for Model Exchange as (state, derivative) value-reference
+    /// pairs, in the table order of the states.
+    pub fn continuous_states(&self) -> Vec<(usize, usize)> {
+        let mut pairs: Vec<(usize, usize)> = self
+            .variables
+            .iter()
+            .enumerate()
+            .filter_map(|(vr, v)| v.derivative_of.map(|state| (state, vr)))
+            .collect();
+        pairs.sort_unstable();
+        pairs
+    }
+
     /// Start values of all variables; variables without a start value begin at 0.
     pub fn start_values(&self) -> Vec<f64> {
         self.variables
@@ -423,7 +480,7 @@ impl ModelSpec {
 /// dependency or in the model's code does not compile.
 #[macro_export]
 macro_rules! variable_table {
-    ($($name:ident : $kind:ident ( $($arg:expr),* $(,)? ) $(. $modifier:ident ())* $(<- [$($dep:ident),* $(,)?])?),* $(,)?) => {
+    ($($name:ident : $kind:ident ( $($arg:expr),* $(,)? ) $(. $modifier:ident ( $($modifier_arg:expr),* ))* $(<- [$($dep:ident),* $(,)?])?),* $(,)?) => {
         #[allow(non_camel_case_types, dead_code, clippy::upper_case_acronyms)]
         #[repr(usize)]
         enum Row { $($name,)* __Count }
@@ -439,7 +496,7 @@ macro_rules! variable_table {
 
         const TABLE: [$crate::model::Variable; VARIABLE_COUNT] = [
             $($crate::model::Variable::$kind(stringify!($name), $($arg),*)
-                $(.$modifier())*
+                $(.$modifier($($modifier_arg),*))*
                 $(.depends_on(&[$(vr::$dep),*]))?),*
         ];
 

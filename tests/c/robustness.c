@@ -11,7 +11,8 @@
  * ROBUSTNESS_LAYOUT gives another's value references, comma-separated: a fixed mass
  * parameter, a stiffness that must be > 0, a damping (refused at -1), the road input, a
  * second input, the first of the contiguous outputs, their number, the number of
- * variables, two parameters refused at 0 and one refused at -2.
+ * variables, two parameters refused at 0 and one refused at -2, and optionally the
+ * number of continuous states (Model Exchange).
  */
 #include <dlfcn.h>
 #include <limits.h>
@@ -73,19 +74,26 @@ static void expect(const char *what, int line, fmi2Status got, fmi2Status want, 
 enum { MAX_OUT = 64 };
 static fmi2ValueReference VR_MS = 0, VR_KT = 4, VR_BS = 3, VR_ZR = 10, VR_FA = 11, VR_ZS = 12;
 static size_t N_OUT = 10;
-static fmi2ValueReference N_VARS = 26;
+static fmi2ValueReference N_VARS = 34;
+/* Continuous states for Model Exchange. */
+enum { MAX_STATES = 64 };
+static size_t NX = 4;
 /* Three more parameters refused at 0, 0 and -2 when initialization ends. */
 static fmi2ValueReference VR_ZERO_A = 1, VR_ZERO_B = 2, VR_NEGATIVE = 5;
 
 static int read_layout(const char *text) {
-    unsigned long v[11];
-    if (sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2], &v[3], &v[4],
-               &v[5], &v[6], &v[7], &v[8], &v[9], &v[10]) != 11 || v[6] == 0 || v[6] > MAX_OUT) {
-        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 11 comma-separated numbers, outputs 1..%d\n", MAX_OUT);
+    unsigned long v[12];
+    v[11] = NX;
+    int n = sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2], &v[3],
+                   &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11]);
+    if (n < 11 || v[6] == 0 || v[6] > MAX_OUT || v[11] > MAX_STATES) {
+        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 11 or 12 comma-separated numbers, outputs 1..%d, "
+                        "states 0..%d\n", MAX_OUT, MAX_STATES);
         return 0;
     }
     VR_MS = v[0]; VR_KT = v[1]; VR_BS = v[2]; VR_ZR = v[3]; VR_FA = v[4]; VR_ZS = v[5];
     N_OUT = v[6]; N_VARS = v[7]; VR_ZERO_A = v[8]; VR_ZERO_B = v[9]; VR_NEGATIVE = v[10];
+    NX = v[11];
     return 1;
 }
 
@@ -96,6 +104,17 @@ static void output_refs(fmi2ValueReference *out) {
 
 static fmi2Component make(const char *name) {
     return Instantiate(name, fmi2CoSimulation, guid, NULL, &callbacks, fmi2False, fmi2False);
+}
+
+/* A Model Exchange instance, initialized and in continuous-time mode at t = 0. */
+static fmi2Component ready_me(void) {
+    fmi2Component c = Instantiate("me", fmi2ModelExchange, guid, NULL, &callbacks, fmi2False, fmi2False);
+    if (!c) return NULL;
+    SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 10.0);
+    EnterInitializationMode(c);
+    ExitInitializationMode(c);
+    EnterContinuousTimeMode(c);
+    return c;
 }
 
 /* Instantiated, set up with stop time 10 s, initialized: step complete at t = 0. */
@@ -161,7 +180,11 @@ static void hostile(void) {
     /* Instantiation. */
     CHECK(Instantiate("x", fmi2CoSimulation, "{wrong}", NULL, &callbacks, 0, 0) == NULL);
     CHECK(Instantiate("x", fmi2CoSimulation, NULL, NULL, &callbacks, 0, 0) == NULL);
-    CHECK(Instantiate("x", fmi2ModelExchange, guid, NULL, &callbacks, 0, 0) == NULL);
+    {
+        fmi2Component me = Instantiate("x", fmi2ModelExchange, guid, NULL, &callbacks, 0, 0);
+        CHECK(me != NULL);
+        if (me) FreeInstance(me);
+    }
     CHECK(Instantiate("x", (fmi2Type)7, guid, NULL, &callbacks, 0, 0) == NULL);
     CHECK(Instantiate(NULL, fmi2CoSimulation, guid, NULL, &callbacks, 0, 0) == NULL);
     CHECK(strstr(last_message, "instanceName is NULL") != NULL);
@@ -290,6 +313,78 @@ static void hostile(void) {
         expect(refusals[i].label, __LINE__, got, fmi2Error, before);
         FreeInstance(r); /* also frees any FMU state it made */
         state = NULL;
+    }
+
+    /* Model Exchange: wrong sizes, NULL arrays, non-finite numbers, calls in the wrong
+     * mode or of the other interface. */
+    struct { const char *label; int kind; } me_refusals[] = {
+        {"SetContinuousStates NULL", 0}, {"SetContinuousStates nx + 1", 1},
+        {"SetContinuousStates NaN", 2}, {"GetDerivatives NULL", 3}, {"GetDerivatives nx + 1", 4},
+        {"GetContinuousStates nx + 1", 5}, {"GetNominals NULL", 6}, {"GetEventIndicators ni = 1", 7},
+        {"SetTime NaN", 8}, {"SetTime inf", 9}, {"CompletedIntegratorStep NULL", 10},
+        {"NewDiscreteStates in continuous-time mode", 11}, {"DoStep on Model Exchange", 12},
+        {"GetRealOutputDerivatives on Model Exchange", 13},
+        {"SetRealInputDerivatives on Model Exchange", 14}, {"EnterContinuousTimeMode twice", 15},
+        {"SetContinuousStates in event mode", 16}, {"NewDiscreteStates NULL", 17},
+        {"SetContinuousStates +inf", 18},
+    };
+    for (size_t i = 0; i < sizeof me_refusals / sizeof me_refusals[0]; i++) {
+        fmi2Component r = ready_me();
+        fmi2Real x[MAX_STATES + 1] = {0}, dx[MAX_STATES + 1];
+        fmi2Boolean enter = fmi2False, stop = fmi2False;
+        fmi2ValueReference one = VR_ZR, out = VR_ZS;
+        fmi2Integer order1 = 1;
+        fmi2Real value = 1.0;
+        fmi2Status got = fmi2OK;
+        int before = logged;
+        switch (me_refusals[i].kind) {
+        case 0: got = NX ? SetContinuousStates(r, NULL, NX) : SetContinuousStates(r, NULL, 1); break;
+        case 1: got = SetContinuousStates(r, x, NX + 1); break;
+        case 2: x[0] = NAN; got = SetContinuousStates(r, x, NX ? NX : 1); break;
+        case 3: got = GetDerivatives(r, NULL, NX ? NX : 1); break;
+        case 4: got = GetDerivatives(r, dx, NX + 1); break;
+        case 5: got = GetContinuousStates(r, dx, NX + 1); break;
+        case 6: got = GetNominalsOfContinuousStates(r, NULL, NX ? NX : 1); break;
+        case 7: got = GetEventIndicators(r, dx, 1); break;
+        case 8: got = SetTime(r, NAN); break;
+        case 9: got = SetTime(r, INFINITY); break;
+        case 10: got = CompletedIntegratorStep(r, fmi2True, NULL, &stop); break;
+        case 11: got = NewDiscreteStates(r, &info); break;
+        case 12: got = DoStep(r, 0.0, 0.1, fmi2True); break;
+        case 13: got = GetRealOutputDerivatives(r, &out, 1, &order1, dx); break;
+        case 14: got = SetRealInputDerivatives(r, &one, 1, &order1, &value); break;
+        case 15: got = EnterContinuousTimeMode(r); break;
+        case 16: EnterEventMode(r); got = SetContinuousStates(r, x, NX); break;
+        case 17: EnterEventMode(r); got = NewDiscreteStates(r, NULL); break;
+        case 18: x[0] = INFINITY; got = SetContinuousStates(r, x, NX ? NX : 1); break;
+        }
+        (void)enter;
+        expect(me_refusals[i].label, __LINE__, got, fmi2Error, before);
+        FreeInstance(r);
+    }
+    /* The Model Exchange cycle itself works and keeps its numbers finite. */
+    {
+        fmi2Component m = ready_me();
+        fmi2Real x[MAX_STATES], dx[MAX_STATES], nominal[MAX_STATES];
+        fmi2Boolean enter = fmi2True, stop = fmi2True;
+        EXPECT(GetContinuousStates(m, x, NX), fmi2OK);
+        EXPECT(GetNominalsOfContinuousStates(m, nominal, NX), fmi2OK);
+        EXPECT(GetEventIndicators(m, NULL, 0), fmi2OK);
+        int all_ok = 1;
+        for (int k = 0; k < 100; k++) {
+            all_ok &= SetTime(m, 1e-3 * k) == fmi2OK;
+            all_ok &= GetDerivatives(m, dx, NX) == fmi2OK;
+            for (size_t j = 0; j < NX; j++) x[j] += 1e-3 * dx[j];
+            all_ok &= SetContinuousStates(m, x, NX) == fmi2OK;
+            all_ok &= CompletedIntegratorStep(m, fmi2True, &enter, &stop) == fmi2OK;
+        }
+        CHECK(all_ok && enter == fmi2False && stop == fmi2False);
+        for (size_t j = 0; j < NX; j++) CHECK(isfinite(x[j]) && nominal[j] == 1.0);
+        EXPECT(EnterEventMode(m), fmi2OK);
+        EXPECT(NewDiscreteStates(m, &info), fmi2OK);
+        CHECK(info.newDiscreteStatesNeeded == fmi2False && info.terminateSimulation == fmi2False);
+        EXPECT(Terminate(m), fmi2OK);
+        FreeInstance(m);
     }
 
     /* Non-physical parameters are refused when initialization ends. */

@@ -62,6 +62,22 @@ crate::variable_table! {
     wheel_hop_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of rear wheel hop"),
     wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of rear wheel hop"),
     start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state"),
+    x_zs: state("m", "state: the body heave zs"),
+    x_vs: state("m/s", "state: the body heave velocity vs"),
+    x_pitch: state("rad", "state: the body pitch angle"),
+    x_pitch_rate: state("rad/s", "state: the pitch rate"),
+    x_zu_f: state("m", "state: front wheel displacement zu_f"),
+    x_vu_f: state("m/s", "state: vu_f less the share beta u of the inputs its dampers feed through (vu_f itself when they are zero)"),
+    x_zu_r: state("m", "state: rear wheel displacement zu_r"),
+    x_vu_r: state("m/s", "state: vu_r less the share beta u of the inputs its dampers feed through (vu_r itself when they are zero)"),
+    der_x_zs: derivative(vr::x_zs, "m/s", "time derivative of x_zs").named("der(x_zs)"),
+    der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
+    der_x_pitch: derivative(vr::x_pitch, "rad/s", "time derivative of x_pitch").named("der(x_pitch)"),
+    der_x_pitch_rate: derivative(vr::x_pitch_rate, "rad/s2", "time derivative of x_pitch_rate").named("der(x_pitch_rate)"),
+    der_x_zu_f: derivative(vr::x_zu_f, "m/s", "time derivative of x_zu_f").named("der(x_zu_f)"),
+    der_x_vu_f: derivative(vr::x_vu_f, "m/s2", "time derivative of x_vu_f").named("der(x_vu_f)"),
+    der_x_zu_r: derivative(vr::x_zu_r, "m/s", "time derivative of x_zu_r").named("der(x_zu_r)"),
+    der_x_vu_r: derivative(vr::x_vu_r, "m/s2", "time derivative of x_vu_r").named("der(x_vu_r)"),
 }
 
 static UNITS: [UnitDef; 13] = [

@@ -304,18 +304,46 @@ struct Prepared {
     /// z = (x, u, u'); the state lives in its first `states` entries.
     z: Vec<f64>,
     next: Vec<f64>,
-    outputs: SparseRows,
+    /// The outputs, then the continuous states, then their derivatives, over z.
+    rows: SparseRows,
+    /// The value reference each of `rows` writes.
+    targets: Vec<usize>,
     cache: StepCache,
 }
 
 impl Prepared {
-    fn new(realisation: &Realisation, ports: Ports, state: &[f64]) -> Self {
+    fn new(
+        realisation: &Realisation,
+        ports: Ports,
+        continuous: &[(usize, usize)],
+        state: &[f64],
+    ) -> Self {
         let n = realisation.a.nrows();
         let m = ports.inputs.len();
         let mut z = vec![0.0; n + 2 * m];
         z[..n].copy_from_slice(state);
+        // States are x itself; derivatives are A x + B u (no u': that is what the
+        // shifted velocity states are for).
+        let p = realisation.c.nrows();
+        let rows = p + 2 * continuous.len();
+        let mut c = DMatrix::zeros(rows, n);
+        let mut d = DMatrix::zeros(rows, m);
+        let mut e = DMatrix::zeros(rows, m);
+        c.rows_mut(0, p).copy_from(&realisation.c);
+        d.rows_mut(0, p).copy_from(&realisation.d);
+        e.rows_mut(0, p).copy_from(&realisation.e);
+        for i in 0..continuous.len().min(n) {
+            c[(p + i, i)] = 1.0;
+            let k = p + continuous.len() + i;
+            c.row_mut(k).copy_from(&realisation.a.row(i));
+            d.row_mut(k).copy_from(&realisation.b.row(i));
+        }
+        let mut targets = ports.outputs.clone();
+        targets.extend(continuous.iter().map(|&(state, _)| state));
+        targets.extend(continuous.iter().map(|&(_, derivative)| derivative));
         Prepared {
-            outputs: SparseRows::new(&[&realisation.c, &realisation.d, &realisation.e]),
+            rows: SparseRows::new(&[&c, &d, &e]),
+            targets,
             a: realisation.a.clone(),
             b: realisation.b.clone(),
             ports,
@@ -378,7 +406,15 @@ impl<P: LinearPlant> Linear<P> {
                 realisation.a.nrows()
             )));
         }
-        let prepared = Prepared::new(&realisation, Ports::of(P::spec()), start);
+        let continuous = P::spec().continuous_states();
+        if continuous.len() != start.len() {
+            return Err(ModelError::new(format!(
+                "the variable table declares {} continuous states, the plant has {}",
+                continuous.len(),
+                start.len()
+            )));
+        }
+        let prepared = Prepared::new(&realisation, Ports::of(P::spec()), &continuous, start);
         Ok((prepared, realisation))
     }
 
@@ -491,10 +527,10 @@ impl<P: LinearPlant> Model for Linear<P> {
         };
         prepared.load_inputs(values, input_slopes);
         let Prepared {
-            z, outputs, ports, ..
+            z, rows, targets, ..
         } = prepared;
-        outputs.apply(z, |i, y| {
-            if let Some(slot) = ports.outputs.get(i).and_then(|&vr| values.get_mut(vr)) {
+        rows.apply(z, |i, y| {
+            if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
                 *slot = y;
             }
         });
@@ -519,13 +555,8 @@ impl<P: LinearPlant> Model for Linear<P> {
         for (k, &vr) in prepared.ports.inputs.iter().enumerate() {
             z_dot[n + k] = input_slopes[vr];
         }
-        prepared.outputs.apply(&z_dot, |i, y| {
-            if let Some(slot) = prepared
-                .ports
-                .outputs
-                .get(i)
-                .and_then(|&vr| out.get_mut(vr))
-            {
+        prepared.rows.apply(&z_dot, |i, y| {
+            if let Some(slot) = prepared.targets.get(i).and_then(|&vr| out.get_mut(vr)) {
                 *slot = y;
             }
         });
@@ -566,6 +597,23 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn initialized(&self) -> bool {
         self.prepared.is_some()
+    }
+
+    fn continuous_states(&self) -> &[f64] {
+        self.prepared.as_ref().map_or(&[], |p| p.state())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        if x.len() != prepared.states {
+            return Err(ModelError::new(format!(
+                "{} continuous states given, the plant has {}",
+                x.len(),
+                prepared.states
+            )));
+        }
+        prepared.z[..x.len()].copy_from_slice(x);
+        Ok(())
     }
 
     fn retune(&mut self, current: &[f64], tuned: &mut [f64]) -> Result<(), ModelError> {

@@ -107,6 +107,10 @@ impl<L: RoadLayout> Model for ProfileSource<L> {
         self.tracks.is_some()
     }
 
+    fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
     fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError> {
         match saved {
             [flag, time] => {
