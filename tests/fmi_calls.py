@@ -1,6 +1,6 @@
-"""ctypes bindings to the built library and a small reference model of the FMI 2.0
-Co-Simulation state machine, written from the standard's call-sequence table
-(section 4.2.4) independently of the Rust code."""
+"""ctypes bindings to the built library and small reference models of the FMI 2.0
+state machines, written from the standard's call-sequence tables (Co-Simulation
+section 4.2.4, Model Exchange section 3.2.3) independently of the Rust code."""
 
 import ctypes
 from ctypes import POINTER, byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
@@ -55,6 +55,40 @@ ALLOWED = {
     "fmi2GetEventIndicators": set(),
     "fmi2GetContinuousStates": set(),
     "fmi2GetNominalsOfContinuousStates": set(),
+}
+
+EVENT_MODE, CONTINUOUS_TIME_MODE = "event mode", "continuous-time mode"
+ME_LIVE = {INSTANTIATED, INIT, EVENT_MODE, CONTINUOUS_TIME_MODE, TERMINATED, ERROR_STATE}
+ME_GET = {INIT, EVENT_MODE, CONTINUOUS_TIME_MODE, TERMINATED, ERROR_STATE}
+ME_SET = {INSTANTIATED, INIT, EVENT_MODE, CONTINUOUS_TIME_MODE}
+
+# FMI 2.0 section 3.2.3: the states in which each function may be called in a Model
+# Exchange instance. The Co-Simulation functions are never allowed there.
+ALLOWED_ME = {
+    "fmi2SetDebugLogging": ME_LIVE,
+    "fmi2SetupExperiment": {INSTANTIATED},
+    "fmi2EnterInitializationMode": {INSTANTIATED},
+    "fmi2ExitInitializationMode": {INIT},
+    "fmi2Terminate": {EVENT_MODE, CONTINUOUS_TIME_MODE},
+    "fmi2Reset": ME_LIVE,
+    "fmi2GetReal": ME_GET, "fmi2GetInteger": ME_GET, "fmi2GetBoolean": ME_GET, "fmi2GetString": ME_GET,
+    "fmi2SetReal": ME_SET, "fmi2SetInteger": ME_SET, "fmi2SetBoolean": ME_SET, "fmi2SetString": ME_SET,
+    "fmi2GetFMUstate": ME_LIVE, "fmi2SetFMUstate": ME_LIVE, "fmi2FreeFMUstate": ME_LIVE,
+    "fmi2SerializedFMUstateSize": ME_LIVE, "fmi2SerializeFMUstate": ME_LIVE, "fmi2DeSerializeFMUstate": ME_LIVE,
+    "fmi2GetDirectionalDerivative": ME_GET,
+    "fmi2EnterEventMode": {EVENT_MODE, CONTINUOUS_TIME_MODE},
+    "fmi2NewDiscreteStates": {EVENT_MODE},
+    "fmi2EnterContinuousTimeMode": {EVENT_MODE},
+    "fmi2CompletedIntegratorStep": {CONTINUOUS_TIME_MODE},
+    "fmi2SetTime": {EVENT_MODE, CONTINUOUS_TIME_MODE},
+    "fmi2SetContinuousStates": {CONTINUOUS_TIME_MODE},
+    "fmi2GetEventIndicators": ME_GET,
+    "fmi2GetContinuousStates": ME_GET,
+    "fmi2GetDerivatives": {EVENT_MODE, CONTINUOUS_TIME_MODE, TERMINATED, ERROR_STATE},
+    "fmi2GetNominalsOfContinuousStates": {INSTANTIATED, EVENT_MODE, CONTINUOUS_TIME_MODE, TERMINATED, ERROR_STATE},
+    "fmi2SetRealInputDerivatives": set(), "fmi2GetRealOutputDerivatives": set(), "fmi2DoStep": set(),
+    "fmi2CancelStep": set(), "fmi2GetStatus": set(), "fmi2GetRealStatus": set(),
+    "fmi2GetIntegerStatus": set(), "fmi2GetBooleanStatus": set(), "fmi2GetStringStatus": set(),
 }
 
 LOGGER = ctypes.CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p)
@@ -124,8 +158,9 @@ class Library:
             f.argtypes, f.restype = args, result
             setattr(self, name, f)
 
-    def instantiate(self, guid, name=b"instance"):
-        return self.fmi2Instantiate(name, 1, guid.encode(), None, ctypes.addressof(self.callbacks), 0, 0)
+    def instantiate(self, guid, name=b"instance", model_exchange=False):
+        fmu_type = 0 if model_exchange else 1
+        return self.fmi2Instantiate(name, fmu_type, guid.encode(), None, ctypes.addressof(self.callbacks), 0, 0)
 
 
 def vr_array(*vrs):
@@ -140,9 +175,10 @@ def int_array(*values):
     return (c_int * len(values))(*values)
 
 
-def call_with_valid_arguments(lib, c, name, snapshot):
-    """Call `name` with arguments that are valid in a state that allows it. Returns the
-    status. `snapshot` is a c_void_p slot for FMU-state calls."""
+def call_with_valid_arguments(lib, c, name, snapshot, nx=4):
+    """Call `name` with arguments that are valid in a state that allows it (QuarterCar's
+    value references and its `nx` continuous states). Returns the status. `snapshot` is
+    a c_void_p slot for FMU-state calls."""
     zs, zr = 12, 10
     out_r, out_i, out_s = real_array(0.0), int_array(0), (c_char_p * 1)()
     if name == "fmi2SetDebugLogging":
@@ -210,13 +246,15 @@ def call_with_valid_arguments(lib, c, name, snapshot):
     if name == "fmi2SetTime":
         return lib.fmi2SetTime(c, 0.0)
     if name == "fmi2SetContinuousStates":
-        return lib.fmi2SetContinuousStates(c, real_array(0.0), 0)
-    return getattr(lib, name)(c, real_array(0.0), 0)
+        return lib.fmi2SetContinuousStates(c, real_array(*[0.0] * nx), nx)
+    if name == "fmi2GetEventIndicators":
+        return lib.fmi2GetEventIndicators(c, real_array(0.0), 0)
+    return getattr(lib, name)(c, real_array(*[0.0] * nx), nx)
 
 
-def expected_with_valid_arguments(name, state, initialized):
+def expected_with_valid_arguments(name, state, initialized, allowed=ALLOWED):
     """The status the standard and the model description promise for a valid call."""
-    if state not in ALLOWED[name]:
+    if state not in allowed[name]:
         return ERROR
     if name in ("fmi2GetStatus", "fmi2GetIntegerStatus", "fmi2GetStringStatus"):
         return DISCARD  # no asynchronous step: these kinds are not provided

@@ -9,9 +9,9 @@ from ctypes import byref, c_double, c_int, c_size_t, c_void_p
 
 import pytest
 
-from fmi_calls import (ALLOWED, DISCARD, ERROR, ERROR_STATE, INIT, INSTANTIATED, LIVE, OK, STEP_COMPLETE,
-                       TERMINATED, Library, call_with_valid_arguments, expected_with_valid_arguments,
-                       int_array, real_array, vr_array)
+from fmi_calls import (ALLOWED, ALLOWED_ME, CONTINUOUS_TIME_MODE, DISCARD, ERROR, ERROR_STATE, EVENT_MODE, INIT,
+                       INSTANTIATED, LIVE, OK, STEP_COMPLETE, TERMINATED, Library, call_with_valid_arguments,
+                       expected_with_valid_arguments, int_array, real_array, vr_array)
 
 ZR, FA, MS, ZS, UNKNOWN = 10, 11, 0, 12, 4242
 
@@ -72,6 +72,46 @@ def test_every_function_in_every_state(lib, quarter_car_description):
     print(f"call table: {checked} (function, state) pairs checked, {len(mismatches)} mismatches")
     assert not mismatches, mismatches
     assert checked == len(ALLOWED) * len(TABLE_STATES)
+
+
+def drive_to_model_exchange(lib, c, state):
+    """Bring a fresh Model Exchange instance to `state`; whether its model is initialized."""
+    if state == INSTANTIATED:
+        return False
+    assert lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
+    assert lib.fmi2EnterInitializationMode(c) == OK
+    if state == INIT:
+        return False
+    assert lib.fmi2ExitInitializationMode(c) == OK
+    if state == CONTINUOUS_TIME_MODE:
+        assert lib.fmi2EnterContinuousTimeMode(c) == OK
+    if state == TERMINATED:
+        assert lib.fmi2Terminate(c) == OK
+    if state == ERROR_STATE:
+        assert lib.fmi2DoStep(c, 0.0, 0.01, 1) == ERROR  # a Co-Simulation function
+    return True
+
+
+def test_every_function_in_every_model_exchange_state(lib, quarter_car_description):
+    guid = quarter_car_description.guid
+    states = [INSTANTIATED, INIT, EVENT_MODE, CONTINUOUS_TIME_MODE, TERMINATED, ERROR_STATE]
+    mismatches = []
+    for state in states:
+        for name in ALLOWED_ME:
+            c = lib.instantiate(guid, model_exchange=True)
+            assert c
+            initialized = drive_to_model_exchange(lib, c, state)
+            errors_before = lib.errors_logged
+            status = call_with_valid_arguments(lib, c, name, c_void_p())
+            want = expected_with_valid_arguments(name, state, initialized, ALLOWED_ME)
+            if status != want:
+                mismatches.append((name, state, status, want))
+            if status == ERROR and lib.errors_logged == errors_before:
+                mismatches.append((name, state, "no message logged", ""))
+            lib.fmi2FreeInstance(c)
+    print(f"Model Exchange call table: {len(states) * len(ALLOWED_ME)} pairs checked, {len(mismatches)} mismatches")
+    assert not mismatches, mismatches
+    assert set(ALLOWED_ME) == set(ALLOWED)
 
 
 class Reference:

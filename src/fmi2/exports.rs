@@ -784,22 +784,18 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 unsafe fn state_array(
     c: Fmi2Component,
     function: &'static str,
+    allowed: StateMask,
     out: *mut Fmi2Real,
     n: usize,
     fill: impl FnOnce(&mut Instance, &mut [f64]) -> Status,
 ) -> Fmi2Status {
     unsafe {
-        with_instance(
-            c,
-            function,
-            StateMask::GET_MODEL_EXCHANGE_VALUES,
-            |inst| match slice_mut(out, n) {
-                Some(out) => fill(inst, out),
-                None => inst.fail(format!(
-                    "{function}: the array is NULL while its size is {n}"
-                )),
-            },
-        )
+        with_instance(c, function, allowed, |inst| match slice_mut(out, n) {
+            Some(out) => fill(inst, out),
+            None => inst.fail(format!(
+                "{function}: the array is NULL while its size is {n}"
+            )),
+        })
     }
 }
 
@@ -811,9 +807,14 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetDerivatives";
     unsafe {
-        state_array(c, F, derivatives, nx, |inst, out| {
-            inst.get_state_values(F, true, out)
-        })
+        state_array(
+            c,
+            F,
+            StateMask::GET_DERIVATIVES,
+            derivatives,
+            nx,
+            |inst, out| inst.get_state_values(F, true, out),
+        )
     }
 }
 
@@ -824,9 +825,14 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     ni: usize,
 ) -> Fmi2Status {
     unsafe {
-        state_array(c, "fmi2GetEventIndicators", indicators, ni, |inst, out| {
-            inst.get_event_indicators(out.len())
-        })
+        state_array(
+            c,
+            "fmi2GetEventIndicators",
+            StateMask::GET_STATES,
+            indicators,
+            ni,
+            |inst, out| inst.get_event_indicators(out.len()),
+        )
     }
 }
 
@@ -838,7 +844,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetContinuousStates";
     unsafe {
-        state_array(c, F, x, nx, |inst, out| {
+        state_array(c, F, StateMask::GET_STATES, x, nx, |inst, out| {
             inst.get_state_values(F, false, out)
         })
     }
@@ -854,6 +860,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
         state_array(
             c,
             "fmi2GetNominalsOfContinuousStates",
+            StateMask::GET_NOMINALS,
             x_nominal,
             nx,
             |inst, out| inst.get_nominals(out),

@@ -126,8 +126,18 @@ impl StateMask {
     pub const COMPLETED_INTEGRATOR_STEP: StateMask = mask(&[ContinuousTimeMode]);
     pub const SET_TIME: StateMask = mask(&[EventMode, ContinuousTimeMode]);
     pub const SET_CONTINUOUS_STATES: StateMask = mask(&[ContinuousTimeMode]);
-    pub const GET_MODEL_EXCHANGE_VALUES: StateMask = mask(&[
+    /// fmi2GetContinuousStates and fmi2GetEventIndicators.
+    pub const GET_STATES: StateMask = mask(&[
         InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ]);
+    pub const GET_DERIVATIVES: StateMask =
+        mask(&[EventMode, ContinuousTimeMode, Terminated, Error]);
+    pub const GET_NOMINALS: StateMask = mask(&[
+        Instantiated,
         EventMode,
         ContinuousTimeMode,
         Terminated,
