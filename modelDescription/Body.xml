@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{f2122ecf-b0c4-5953-a41c-13799ba661f9}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="Body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{10f97d0b-5e6d-5695-899a-698141941244}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="Body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -175,32 +175,32 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
+      <Unknown index="14" dependencies="32 34 36"/>
+      <Unknown index="15" dependencies="33 35 37"/>
+      <Unknown index="16" dependencies="32 34 36"/>
+      <Unknown index="17" dependencies="33 35 37"/>
+      <Unknown index="18" dependencies="32 34 36"/>
+      <Unknown index="19" dependencies="33 35 37"/>
+      <Unknown index="20" dependencies="32 34 36"/>
+      <Unknown index="21" dependencies="33 35 37"/>
+      <Unknown index="22" dependencies="32"/>
+      <Unknown index="23" dependencies="34"/>
+      <Unknown index="24" dependencies="36"/>
+      <Unknown index="25" dependencies="33"/>
+      <Unknown index="26" dependencies="35"/>
+      <Unknown index="27" dependencies="37"/>
       <Unknown index="28" dependencies="10 11 12 13"/>
       <Unknown index="29" dependencies="10 11 12 13"/>
       <Unknown index="30" dependencies="10 11 12 13"/>
       <Unknown index="31" dependencies="10 11 12 13"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
+      <Unknown index="38" dependencies="33"/>
+      <Unknown index="39" dependencies="10 11 12 13"/>
+      <Unknown index="40" dependencies="35"/>
+      <Unknown index="41" dependencies="10 11 12 13"/>
+      <Unknown index="42" dependencies="37"/>
+      <Unknown index="43" dependencies="10 11 12 13"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="14"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{a05ced73-a693-595f-a79f-c4bc0df6ccb4}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{8c132690-3c70-5885-b4ac-e51d2aac0418}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -103,18 +103,18 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies="6 7 8 9"/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies="8"/>
-      <Unknown index="13" dependencies="6 7 8 9"/>
-      <Unknown index="14" dependencies="6"/>
-      <Unknown index="15" dependencies="8"/>
-      <Unknown index="16" dependencies="6 7 8"/>
-      <Unknown index="17" dependencies="8"/>
+      <Unknown index="10" dependencies="6 7 8 9 19 20"/>
+      <Unknown index="11" dependencies="19"/>
+      <Unknown index="12" dependencies="8 20"/>
+      <Unknown index="13" dependencies="6 7 8 9 19 20"/>
+      <Unknown index="14" dependencies="6 19"/>
+      <Unknown index="15" dependencies="8 19"/>
+      <Unknown index="16" dependencies="6 7 8 19 20"/>
+      <Unknown index="17" dependencies="8 19 20"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
+      <Unknown index="21" dependencies="8 20"/>
+      <Unknown index="22" dependencies="6 7 8 9 19 20"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>

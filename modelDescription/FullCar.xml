@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{2703d0bd-6cc8-57f9-830b-06cfa2405628}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{dd182fdb-ebb6-5967-97a5-c161a1072ba2}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -388,60 +388,60 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies="22 23 24 25 26 27 28 29"/>
-      <Unknown index="37" dependencies="22 23 24 25 26 27 28 29"/>
-      <Unknown index="38" dependencies="22 23 24 25 26 27 28 29"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies="22"/>
-      <Unknown index="41" dependencies="22 26"/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="22"/>
-      <Unknown index="44" dependencies="22"/>
-      <Unknown index="45" dependencies="22"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies="23"/>
-      <Unknown index="48" dependencies="23 27"/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="23"/>
-      <Unknown index="51" dependencies="23"/>
-      <Unknown index="52" dependencies="23"/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="24"/>
-      <Unknown index="55" dependencies="24 28"/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="24"/>
-      <Unknown index="58" dependencies="24"/>
-      <Unknown index="59" dependencies="24"/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies="25"/>
-      <Unknown index="62" dependencies="25 29"/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="25"/>
-      <Unknown index="65" dependencies="25"/>
-      <Unknown index="66" dependencies="25"/>
-      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29"/>
+      <Unknown index="30" dependencies="83"/>
+      <Unknown index="31" dependencies="85"/>
+      <Unknown index="32" dependencies="87"/>
+      <Unknown index="33" dependencies="84"/>
+      <Unknown index="34" dependencies="86"/>
+      <Unknown index="35" dependencies="88"/>
+      <Unknown index="36" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
+      <Unknown index="37" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
+      <Unknown index="38" dependencies="22 23 24 25 26 27 28 29 87 88 89 90 91 92 93 94 95 96"/>
+      <Unknown index="39" dependencies="89"/>
+      <Unknown index="40" dependencies="22 90"/>
+      <Unknown index="41" dependencies="22 26 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="42" dependencies="83 85 87 89"/>
+      <Unknown index="43" dependencies="22 89"/>
+      <Unknown index="44" dependencies="22 83 84 85 86 87 88 89 90"/>
+      <Unknown index="45" dependencies="22 89 90"/>
+      <Unknown index="46" dependencies="91"/>
+      <Unknown index="47" dependencies="23 92"/>
+      <Unknown index="48" dependencies="23 27 83 84 85 86 87 88 89 91 92"/>
+      <Unknown index="49" dependencies="83 85 87 91"/>
+      <Unknown index="50" dependencies="23 91"/>
+      <Unknown index="51" dependencies="23 83 84 85 86 87 88 91 92"/>
+      <Unknown index="52" dependencies="23 91 92"/>
+      <Unknown index="53" dependencies="93"/>
+      <Unknown index="54" dependencies="24 94"/>
+      <Unknown index="55" dependencies="24 28 83 84 85 86 87 88 93 94 95"/>
+      <Unknown index="56" dependencies="83 85 87 93"/>
+      <Unknown index="57" dependencies="24 93"/>
+      <Unknown index="58" dependencies="24 83 84 85 86 87 88 93 94"/>
+      <Unknown index="59" dependencies="24 93 94"/>
+      <Unknown index="60" dependencies="95"/>
+      <Unknown index="61" dependencies="25 96"/>
+      <Unknown index="62" dependencies="25 29 83 84 85 86 87 88 93 95 96"/>
+      <Unknown index="63" dependencies="83 85 87 95"/>
+      <Unknown index="64" dependencies="25 95"/>
+      <Unknown index="65" dependencies="25 83 84 85 86 87 88 95 96"/>
+      <Unknown index="66" dependencies="25 95 96"/>
+      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
+      <Unknown index="97" dependencies="84"/>
+      <Unknown index="98" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
+      <Unknown index="99" dependencies="86"/>
+      <Unknown index="100" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
+      <Unknown index="101" dependencies="88"/>
+      <Unknown index="102" dependencies="22 23 24 25 26 27 28 29 87 88 89 90 91 92 93 94 95 96"/>
+      <Unknown index="103" dependencies="22 90"/>
+      <Unknown index="104" dependencies="22 26 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="105" dependencies="23 92"/>
+      <Unknown index="106" dependencies="23 27 83 84 85 86 87 88 89 91 92"/>
+      <Unknown index="107" dependencies="24 94"/>
+      <Unknown index="108" dependencies="24 28 83 84 85 86 87 88 93 94 95"/>
+      <Unknown index="109" dependencies="25 96"/>
+      <Unknown index="110" dependencies="25 29 83 84 85 86 87 88 93 95 96"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="30"/>

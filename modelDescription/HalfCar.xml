@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{8a0ca0a6-25f7-56bc-a540-a17e1e464900}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{fd4750b3-2a60-5939-a4a2-881e930c5291}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -250,37 +250,37 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies="16 17 18 19"/>
-      <Unknown index="25" dependencies="16 17 18 19"/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies="16"/>
-      <Unknown index="28" dependencies="16 18"/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="16"/>
-      <Unknown index="31" dependencies="16"/>
-      <Unknown index="32" dependencies="16"/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies="17"/>
-      <Unknown index="35" dependencies="17 19"/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="17"/>
-      <Unknown index="38" dependencies="17"/>
-      <Unknown index="39" dependencies="17"/>
-      <Unknown index="40" dependencies="16 17 18 19"/>
+      <Unknown index="20" dependencies="50"/>
+      <Unknown index="21" dependencies="52"/>
+      <Unknown index="22" dependencies="51"/>
+      <Unknown index="23" dependencies="53"/>
+      <Unknown index="24" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="25" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="26" dependencies="54"/>
+      <Unknown index="27" dependencies="16 55"/>
+      <Unknown index="28" dependencies="16 18 50 51 52 53 54 55"/>
+      <Unknown index="29" dependencies="50 52 54"/>
+      <Unknown index="30" dependencies="16 54"/>
+      <Unknown index="31" dependencies="16 50 51 52 53 54 55"/>
+      <Unknown index="32" dependencies="16 54 55"/>
+      <Unknown index="33" dependencies="56"/>
+      <Unknown index="34" dependencies="17 57"/>
+      <Unknown index="35" dependencies="17 19 50 51 52 53 56 57"/>
+      <Unknown index="36" dependencies="50 52 56"/>
+      <Unknown index="37" dependencies="17 56"/>
+      <Unknown index="38" dependencies="17 50 51 52 53 56 57"/>
+      <Unknown index="39" dependencies="17 56 57"/>
+      <Unknown index="40" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
+      <Unknown index="58" dependencies="51"/>
+      <Unknown index="59" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="60" dependencies="53"/>
+      <Unknown index="61" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="62" dependencies="16 55"/>
+      <Unknown index="63" dependencies="16 18 50 51 52 53 54 55"/>
+      <Unknown index="64" dependencies="17 57"/>
+      <Unknown index="65" dependencies="17 19 50 51 52 53 56 57"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="20"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{fb19b152-a531-5db0-a034-b94125d76888}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{d246bcdb-7fa9-572e-a048-1568254c8e2a}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -148,22 +148,22 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies="11"/>
-      <Unknown index="17" dependencies="11 12"/>
-      <Unknown index="18" dependencies="11 12"/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies="11"/>
-      <Unknown index="21" dependencies="11"/>
-      <Unknown index="22" dependencies="11"/>
+      <Unknown index="13" dependencies="28"/>
+      <Unknown index="14" dependencies="30"/>
+      <Unknown index="15" dependencies="29"/>
+      <Unknown index="16" dependencies="11 31"/>
+      <Unknown index="17" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="18" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="19" dependencies="28 30"/>
+      <Unknown index="20" dependencies="11 30"/>
+      <Unknown index="21" dependencies="11 28 29 30 31"/>
+      <Unknown index="22" dependencies="11 30 31"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
+      <Unknown index="32" dependencies="29"/>
+      <Unknown index="33" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="34" dependencies="11 31"/>
+      <Unknown index="35" dependencies="11 12 28 29 30 31"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="13"/>

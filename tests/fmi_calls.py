@@ -258,8 +258,7 @@ def expected_with_valid_arguments(name, state, initialized, allowed=ALLOWED):
         return ERROR
     if name in ("fmi2GetStatus", "fmi2GetIntegerStatus", "fmi2GetStringStatus"):
         return DISCARD  # no asynchronous step: these kinds are not provided
-    if name in ("fmi2GetDirectionalDerivative",):
-        return ERROR  # providesDirectionalDerivative="false"
-    if name == "fmi2GetRealOutputDerivatives" and not initialized:
-        return ERROR  # no state to differentiate before initialization
+    if name in ("fmi2GetRealOutputDerivatives", "fmi2GetDirectionalDerivative") and not initialized \
+            and state != INIT:
+        return ERROR  # no model to differentiate before initialization (initialization mode makes one)
     return OK

@@ -12,6 +12,7 @@ mod xml;
 
 use crate::interface::logging::{Category, LOG_ALL};
 use crate::interface::CAPABILITIES;
+use crate::model::lti::structure::structure;
 use crate::model::{Causality, Initial, ModelEntry, ModelSpec, VarType, Variable};
 use serde::Serialize;
 use std::fmt;
@@ -201,33 +202,55 @@ fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
     }
 }
 
+fn dependency_list(mut indices: Vec<usize>) -> Option<String> {
+    indices.sort_unstable();
+    indices.dedup();
+    Some(
+        indices
+            .iter()
+            .map(|i| (i + 1).to_string())
+            .collect::<Vec<_>>()
+            .join(" "),
+    )
+}
+
 fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
+    // A linear plant's outputs and derivatives depend on the states its matrices say;
+    // without a realisation a derivative depends on all knowns (no attribute).
+    let structure = crate::model::find(spec.model_identifier)
+        .and_then(|entry| entry.realise)
+        .and_then(|realise| structure(spec, realise));
+    let states_of = |vr: usize| -> Vec<usize> {
+        structure
+            .as_ref()
+            .and_then(|s| s.outputs.iter().find(|(output, _)| *output == vr))
+            .map_or_else(Vec::new, |(_, states)| states.clone())
+    };
     let outputs = spec
         .variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| {
-            let mut deps: Vec<usize> = v.depends_on_inputs.iter().map(|vr| vr + 1).collect();
-            deps.sort_unstable();
+            let mut knowns = states_of(i);
+            knowns.extend(v.depends_on_inputs);
             xml::Unknown {
                 index: i + 1,
-                dependencies: Some(
-                    deps.iter()
-                        .map(|d| d.to_string())
-                        .collect::<Vec<_>>()
-                        .join(" "),
-                ),
+                dependencies: dependency_list(knowns),
             }
         })
         .collect();
-    // The state derivatives (Model Exchange); each depends on all knowns.
     let derivatives = spec
         .continuous_states()
         .iter()
         .map(|&(_, derivative)| xml::Unknown {
             index: derivative + 1,
-            dependencies: None,
+            dependencies: structure.as_ref().and_then(|s| {
+                s.derivatives
+                    .iter()
+                    .find(|(d, _)| *d == derivative)
+                    .and_then(|(_, knowns)| dependency_list(knowns.clone()))
+            }),
         })
         .collect();
     // Outputs, states, derivatives and calculated parameters that initialization
@@ -367,13 +390,16 @@ mod tests {
     #[test]
     fn structure_indices_are_one_based() {
         let xml = model_description(&SPEC).expect("xml");
-        // zs (vr 12) is the first output: index 13, no direct feedthrough.
+        // zs (vr 12) is the first output: index 13, no direct feedthrough, only its
+        // state x_zs (vr 27).
         assert!(
-            xml.contains("<Unknown index=\"13\" dependencies=\"\"/>"),
+            xml.contains("<Unknown index=\"13\" dependencies=\"28\"/>"),
             "{xml}"
         );
-        // acc_s (vr 16) depends on zr (11) and Fa (12).
-        assert!(xml.contains("<Unknown index=\"17\" dependencies=\"11 12\"/>"));
+        // acc_s (vr 16) depends on zr (11), Fa (12) and all four states.
+        assert!(xml.contains("<Unknown index=\"17\" dependencies=\"11 12 28 29 30 31\"/>"));
+        // der(x_zu) (vr 33) on zr through the tire damper and on x_vu (vr 30).
+        assert!(xml.contains("<Unknown index=\"34\" dependencies=\"11 31\"/>"));
         assert!(!xml.contains("xmlns"));
     }
 }

@@ -661,19 +661,35 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     }
 }
 
-not_offered!(
-    fmi2GetDirectionalDerivative,
-    StateMask::GET_DIRECTIONAL_DERIVATIVE,
-    "directional derivatives are not offered (providesDirectionalDerivative=\"false\")",
-    (
-        unknown: *const Fmi2ValueReference,
-        n_unknown: usize,
-        known: *const Fmi2ValueReference,
-        n_known: usize,
-        dv_known: *const Fmi2Real,
-        dv_unknown: *mut Fmi2Real
-    )
-);
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    unknown: *const Fmi2ValueReference,
+    n_unknown: usize,
+    known: *const Fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const Fmi2Real,
+    dv_unknown: *mut Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    unsafe {
+        with_instance(c, F, StateMask::GET_DIRECTIONAL_DERIVATIVE, |inst| {
+            match (
+                slice(unknown, n_unknown),
+                slice(known, n_known),
+                slice(dv_known, n_known),
+                slice_mut(dv_unknown, n_unknown),
+            ) {
+                (Some(unknowns), Some(knowns), Some(seed), Some(out)) => {
+                    inst.get_directional_derivative(unknowns, knowns, seed, out)
+                }
+                _ => inst.fail(format!(
+                    "{F}: vUnknown_ref, vKnown_ref, dvKnown or dvUnknown is NULL while nUnknown = {n_unknown}, nKnown = {n_known}"
+                )),
+            }
+        })
+    }
+}
 
 // ----------------------------------------------------------------------------
 // Model Exchange

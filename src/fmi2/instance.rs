@@ -634,6 +634,65 @@ impl Instance {
         }
     }
 
+    // ----- directional derivatives -----
+
+    /// dv_unknown = J dv_known for J = d unknowns / d knowns: unknowns are outputs or
+    /// state derivatives, knowns inputs or continuous states.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let spec = self.entry.spec;
+        let is_state = |vr: usize| self.continuous.iter().any(|&(state, _)| state == vr);
+        for &vr in unknowns {
+            match spec.variable(vr) {
+                Some(v) if v.var_type == VarType::Real
+                    && (v.causality == Causality::Output || v.derivative_of.is_some()) => {}
+                Some(v) => {
+                    return self.fail(format!(
+                        "{F}: unknown \"{}\" (value reference {vr}) is neither an output nor a state derivative",
+                        v.name
+                    ))
+                }
+                None => return self.fail(format!("{F}: unknown value reference {vr}")),
+            }
+        }
+        for (&vr, &s) in knowns.iter().zip(seed) {
+            match spec.variable(vr) {
+                Some(v) if v.var_type == VarType::Real
+                    && (v.causality == Causality::Input || is_state(vr as usize)) =>
+                {
+                    if !s.is_finite() {
+                        return self.fail(format!("{F}: the seed of \"{}\" = {s} is not finite", v.name));
+                    }
+                }
+                Some(v) => {
+                    return self.fail(format!(
+                        "{F}: known \"{}\" (value reference {vr}) is neither an input nor a continuous state",
+                        v.name
+                    ))
+                }
+                None => return self.fail(format!("{F}: unknown value reference {vr}")),
+            }
+        }
+        if let Err(status) = self.refresh_outputs(F) {
+            return status;
+        }
+        let unknowns: Vec<usize> = unknowns.iter().map(|&vr| vr as usize).collect();
+        let knowns: Vec<usize> = knowns.iter().map(|&vr| vr as usize).collect();
+        match self
+            .model
+            .directional_derivative(&unknowns, &knowns, seed, out)
+        {
+            Ok(()) => Status::Ok,
+            Err(error) => self.fail_model(F, error),
+        }
+    }
+
     // ----- stepping -----
 
     #[inline]

@@ -29,5 +29,5 @@ pub const CAPABILITIES: Capabilities = Capabilities {
     can_not_use_memory_management_functions: true,
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
-    provides_directional_derivative: false,
+    provides_directional_derivative: true,
 };

@@ -125,6 +125,22 @@ pub trait Model: Send {
         let _ = time;
     }
 
+    /// Directional derivative: `out[i]` = sum over j of d unknown_i / d known_j times
+    /// `seed[j]`, for unknowns that are outputs or state derivatives and knowns that are
+    /// inputs or continuous states (value references the FMI layer has checked).
+    fn directional_derivative(
+        &self,
+        unknowns: &[usize],
+        knowns: &[usize],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let _ = (unknowns, knowns, seed, out);
+        Err(ModelError::new(
+            "this model gives no directional derivatives",
+        ))
+    }
+
     /// Tunable parameters changed after initialization: `current` holds the values in
     /// force, `tuned` the same with the new parameter values. Check them as
     /// initialization does, keep the physical state continuous, and update the

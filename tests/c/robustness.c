@@ -251,8 +251,11 @@ static void hostile(void) {
         {"past stop time", 27}, {"derivative order 0", 28}, {"derivative order 2", 29},
         {"output derivative order 2", 30}, {"SetFMUstate NULL", 31}, {"FreeFMUstate NULL slot", 32},
         {"status NULL value", 33}, {"unknown log category", 34}, {"NULL categories", 35},
-        {"Model Exchange call", 36}, {"CancelStep", 37}, {"directional derivative", 38},
+        {"Model Exchange call", 36}, {"CancelStep", 37}, {"directional derivative of an input", 38},
         {"serialize into a short buffer", 39}, {"NaN communication point", 40},
+        {"directional derivative by an output", 41}, {"directional derivative NaN seed", 42},
+        {"directional derivative NULL unknowns", 43}, {"directional derivative NULL seed", 44},
+        {"directional derivative unknown known", 45},
     };
     for (size_t i = 0; i < sizeof refusals / sizeof refusals[0]; i++) {
         fmi2Component r = ready();
@@ -301,7 +304,12 @@ static void hostile(void) {
         case 35: got = SetDebugLogging(r, fmi2True, 2, NULL); break;
         case 36: got = GetDerivatives(r, real, 3); break;
         case 37: got = CancelStep(r); break;
-        case 38: got = GetDirectionalDerivative(r, &out, 1, &one, 1, &value, real); break;
+        case 38: got = GetDirectionalDerivative(r, &one, 1, &one, 1, &value, real); break;
+        case 41: got = GetDirectionalDerivative(r, &out, 1, &out, 1, &value, real); break;
+        case 42: got = GetDirectionalDerivative(r, &out, 1, &one, 1, &nan_, real); break;
+        case 43: got = GetDirectionalDerivative(r, NULL, 1, &one, 1, &value, real); break;
+        case 44: got = GetDirectionalDerivative(r, &out, 1, &one, 1, NULL, real); break;
+        case 45: got = GetDirectionalDerivative(r, &out, 1, &worst, 1, &value, real); break;
         case 39: {
             char tiny[4];
             GetFMUstate(r, &state);

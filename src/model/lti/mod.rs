@@ -11,6 +11,8 @@
 
 #![forbid(unsafe_code)]
 
+pub mod structure;
+
 use super::mechanical::modes::{modes, Motion};
 use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
 use super::{check_saved_finite, saved_flag, Causality, Model, ModelError, ModelSpec, VarType};
@@ -613,6 +615,42 @@ impl<P: LinearPlant> Model for Linear<P> {
             )));
         }
         prepared.z[..x.len()].copy_from_slice(x);
+        Ok(())
+    }
+
+    fn directional_derivative(
+        &self,
+        unknowns: &[usize],
+        knowns: &[usize],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
+        // The unknowns are linear in z = (x, u, u'): seed the known columns of z (u'
+        // is no known) and apply each unknown's row.
+        let n = prepared.states;
+        let mut z_seed = vec![0.0; prepared.z.len()];
+        let continuous = P::spec().continuous_states();
+        for (&known, &s) in knowns.iter().zip(seed) {
+            let column = match continuous.iter().position(|&(state, _)| state == known) {
+                Some(i) => i,
+                None => n + prepared.ports.input(known)?,
+            };
+            z_seed[column] += s;
+        }
+        let mut by_target = vec![0.0; P::spec().variables.len()];
+        prepared.rows.apply(&z_seed, |i, y| {
+            if let Some(slot) = prepared
+                .targets
+                .get(i)
+                .and_then(|&vr| by_target.get_mut(vr))
+            {
+                *slot = y;
+            }
+        });
+        for (slot, &unknown) in out.iter_mut().zip(unknowns) {
+            *slot = by_target.get(unknown).copied().unwrap_or(0.0);
+        }
         Ok(())
     }
 

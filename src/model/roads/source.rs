@@ -111,6 +111,18 @@ impl<L: RoadLayout> Model for ProfileSource<L> {
         self.time = time;
     }
 
+    /// A road has no inputs and no states: nothing its outputs could depend on.
+    fn directional_derivative(
+        &self,
+        _unknowns: &[usize],
+        _knowns: &[usize],
+        _seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        out.fill(0.0);
+        Ok(())
+    }
+
     fn restore_state(&mut self, values: &[f64], saved: &[f64]) -> Result<(), ModelError> {
         match saved {
             [flag, time] => {
