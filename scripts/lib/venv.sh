@@ -18,6 +18,8 @@ ensure_venv() {
         "$python" -m venv "$venv" \
             && "$venv/bin/pip" install --quiet --disable-pip-version-check -r "$root/requirements.txt" \
             || { echo "$(basename "$0"): could not install .venv from requirements.txt" >&2; rm -rf "$venv"; exit 2; }
+        # ecospy's wheel ships its out-of-process programs without the run bit.
+        chmod +x "$venv"/lib/python3*/site-packages/ecospy/binaries/{ecos,proxyfmu} 2>/dev/null || true
         echo "$want" > "$stamp"
     fi
     VENV_PYTHON="$venv/bin/python"

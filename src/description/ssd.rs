@@ -206,6 +206,10 @@ struct FixedStep {
     base_step_size: f64,
 }
 
+/// The name of every component's inline parameter set: importers that pick one set by
+/// name (Ecos) get them all with this one.
+pub const PARAMETER_SET: &str = "initialValues";
+
 /// Where a component's FMU lives inside the `.ssp` archive.
 pub fn fmu_resource(component: &Component) -> String {
     format!("resources/{}.fmu", component.model.model_identifier)
@@ -254,7 +258,7 @@ fn component_element(system: &System, component: &Component) -> ComponentElement
                 values: ParameterValues {
                     set: ParameterSet {
                         version: "1.0",
-                        name: component.name.clone(),
+                        name: PARAMETER_SET.to_string(),
                         parameters: Parameters { parameters },
                     },
                 },
