@@ -12,15 +12,31 @@ import pytest
 from conftest import LIBRARY, ROOT
 
 PACKER = ROOT / "target" / "release" / "suspension"
+# The libraries scripts/cross-build makes, by the FMU folder they are packed into.
+CROSS = {"win64": ("x86_64-pc-windows-gnu", "suspension_fmu.dll", ".dll"),
+         "aarch64-linux": ("aarch64-unknown-linux-gnu", "libsuspension_fmu.so", ".so")}
+
+
+def binaries(model):
+    """The library members an FMU must hold: linux64 always, and each cross build that
+    exists, with the bytes each must have."""
+    members = {f"binaries/linux64/{model}.so": LIBRARY}
+    for folder, (triple, name, suffix) in CROSS.items():
+        built = ROOT / "target" / "cross" / triple / "release" / name
+        if built.is_file():
+            members[f"binaries/{folder}/{model}{suffix}"] = built
+    return members
 ALLOWED_LIBRARIES = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "linux-vdso.so.1"}
 
 
 def test_archive_layout(quarter_car_fmu):
     with zipfile.ZipFile(quarter_car_fmu) as z:
         names = set(z.namelist())
-        assert names == {"modelDescription.xml", "binaries/linux64/QuarterCar.so", "documentation/index.html"}
+        libraries = binaries("QuarterCar")
+        assert names == {"modelDescription.xml", "documentation/index.html"} | set(libraries)
         assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in z.infolist())
-        assert z.read("binaries/linux64/QuarterCar.so") == LIBRARY.read_bytes()
+        for member, built in libraries.items():
+            assert z.read(member) == built.read_bytes(), member
         assert z.read("modelDescription.xml") == (ROOT / "modelDescription" / "QuarterCar.xml").read_bytes()
         page = z.read("documentation/index.html").decode()
     for text in ["Ms zs'' = Ks (zu - zs)", "Van Loan", "<code>tire_force</code>", "250.0", "passenger-car corner"]:
@@ -84,7 +100,7 @@ def test_pack_refuses_unknown_arguments(tmp_path):
 def test_road_archive_layout_and_shared_library():
     road = ROOT / "target" / "fmu" / "Road.fmu"
     with zipfile.ZipFile(road) as z:
-        assert set(z.namelist()) == {"modelDescription.xml", "binaries/linux64/Road.so", "documentation/index.html"}
+        assert set(z.namelist()) == {"modelDescription.xml", "documentation/index.html"} | set(binaries("Road"))
         # One library serves both FMUs; fmi2Instantiate picks the model by GUID.
         assert z.read("binaries/linux64/Road.so") == LIBRARY.read_bytes()
         assert z.read("modelDescription.xml") == (ROOT / "modelDescription" / "Road.xml").read_bytes()

@@ -38,19 +38,25 @@ def executable(tmp_path_factory):
     return exe
 
 
-@pytest.fixture(params=sorted(LAYOUT), scope="module")
-def robustness(request, executable):
-    model = request.param
+def layout_of(model):
+    """The model's GUID and its ROBUSTNESS_LAYOUT for tests/c/robustness.c."""
     description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
     vr = {v.name: v.valueReference for v in description.modelVariables}
     ms, kt, bs, zr, second, first, last, zero_a, zero_b, negative = (vr[n] for n in LAYOUT[model])
     nx = sum(1 for v in description.modelVariables if v.derivative is not None)
     layout = (f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)},{zero_a},{zero_b},"
               f"{negative},{nx}")
+    return description.guid, layout
+
+
+@pytest.fixture(params=sorted(LAYOUT), scope="module")
+def robustness(request, executable):
+    model = request.param
+    guid, layout = layout_of(model)
     env = dict(os.environ, ROBUSTNESS_LAYOUT=layout)
 
     def run(*mode, valgrind=False):
-        command = [str(executable), str(LIBRARY), description.guid, *map(str, mode)]
+        command = [str(executable), str(LIBRARY), guid, *map(str, mode)]
         if valgrind:
             command = ["valgrind", "--tool=memcheck", "--leak-check=full",
                        "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=99"] + command

@@ -5,7 +5,9 @@ use super::{options, CliError};
 use crate::description::{html::markdown_table, model_description};
 use crate::model::{self, MODELS};
 use crate::pack::ssp::write_ssp;
-use crate::pack::{check_library, write_fmu, LIBRARY_SUFFIX};
+use crate::pack::{
+    check_library, read_binary, write_fmu, Binary, CROSS_TARGETS, LIBRARY_SUFFIX, PLATFORM,
+};
 use crate::system::systems;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -50,10 +52,35 @@ pub fn pack(args: &[String]) -> Result<String, CliError> {
         root.join("Cargo.lock"),
     ];
     check_library(&library, &sources).map_err(|e| CliError::usage(e.to_string()))?;
+    let usage = |e: crate::pack::PackError| CliError::usage(e.to_string());
+    let mut binaries = vec![read_binary(&library, PLATFORM, LIBRARY_SUFFIX).map_err(usage)?];
     let mut report = String::new();
+    // Libraries scripts/cross-build made, when they are as new as the sources.
+    for cross in CROSS_TARGETS {
+        let built = target
+            .join("cross")
+            .join(cross.triple)
+            .join("release")
+            .join(cross.file_name);
+        match check_library(&built, &sources) {
+            Ok(()) => {
+                binaries.push(read_binary(&built, cross.folder, cross.suffix).map_err(usage)?)
+            }
+            Err(_) if built.exists() => report.push_str(&format!(
+                "binaries/{}: {} is older than the sources; run scripts/cross-build\n",
+                cross.folder,
+                built.display()
+            )),
+            Err(_) => report.push_str(&format!(
+                "binaries/{}: not built (scripts/cross-build builds it)\n",
+                cross.folder
+            )),
+        }
+    }
+    let folders: Vec<&str> = binaries.iter().map(|b: &Binary| b.folder).collect();
+    report.push_str(&format!("platforms: {}\n", folders.join(", ")));
     for entry in MODELS {
-        let (path, size) = write_fmu(entry.spec, &library, &out_dir)
-            .map_err(|e| CliError::usage(e.to_string()))?;
+        let (path, size) = write_fmu(entry.spec, &binaries, &out_dir).map_err(usage)?;
         report.push_str(&format!("wrote {} ({size} bytes)\n", path.display()));
     }
     for system in systems() {

@@ -1,5 +1,5 @@
-//! The `.fmu` archive: modelDescription.xml, the shared library under
-//! `binaries/<platform>/<modelIdentifier>.so` and `documentation/index.html`, zipped
+//! The `.fmu` archive: modelDescription.xml, the shared library for each platform under
+//! `binaries/<platform>/<modelIdentifier>.<suffix>` and `documentation/index.html`, zipped
 //! with deflate and a fixed timestamp so that equal inputs give equal archives; and the
 //! `.ssp` archive of a system (`ssp`).
 
@@ -32,6 +32,56 @@ pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_pointer_width
 
 /// The shared-library file suffix of this platform.
 pub const LIBRARY_SUFFIX: &str = std::env::consts::DLL_SUFFIX;
+
+/// A built library for one platform folder of the FMU.
+#[derive(Debug, Clone)]
+pub struct Binary {
+    /// The folder under `binaries/`: `linux64`, `win64`, `aarch64-linux`.
+    pub folder: &'static str,
+    /// The file suffix: `.so` or `.dll`.
+    pub suffix: &'static str,
+    pub bytes: Vec<u8>,
+}
+
+/// A platform `scripts/cross-build` builds for: the Rust target, the FMU's folder for
+/// it (FMI 2.0 names Windows `win64`; it has no arm64 folder, so the FMI 3.0 platform
+/// tuple `aarch64-linux` is used), and the library's file name.
+#[derive(Debug, Clone, Copy)]
+pub struct CrossTarget {
+    pub triple: &'static str,
+    pub folder: &'static str,
+    pub suffix: &'static str,
+    pub file_name: &'static str,
+}
+
+pub const CROSS_TARGETS: [CrossTarget; 2] = [
+    CrossTarget {
+        triple: "x86_64-pc-windows-gnu",
+        folder: "win64",
+        suffix: ".dll",
+        file_name: "suspension_fmu.dll",
+    },
+    CrossTarget {
+        triple: "aarch64-unknown-linux-gnu",
+        folder: "aarch64-linux",
+        suffix: ".so",
+        file_name: "libsuspension_fmu.so",
+    },
+];
+
+/// Read a library into a [`Binary`] for `folder`.
+pub fn read_binary(
+    path: &Path,
+    folder: &'static str,
+    suffix: &'static str,
+) -> Result<Binary, PackError> {
+    let bytes = fs::read(path).map_err(|e| io_error("cannot read", path, e))?;
+    Ok(Binary {
+        folder,
+        suffix,
+        bytes,
+    })
+}
 
 /// Why packing failed, in words for the command line.
 #[derive(Debug)]
@@ -90,25 +140,38 @@ pub fn check_library(library: &Path, sources: &[PathBuf]) -> Result<(), PackErro
     Ok(())
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` for one model; returns its path and size.
+/// Write `<out_dir>/<modelIdentifier>.fmu` for one model with these libraries;
+/// returns its path and size.
 pub fn write_fmu(
     spec: &ModelSpec,
-    library: &Path,
+    binaries: &[Binary],
     out_dir: &Path,
 ) -> Result<(PathBuf, u64), PackError> {
-    let binary = fs::read(library).map_err(|e| io_error("cannot read", library, e))?;
     let xml = model_description(spec).map_err(|e| PackError(e.to_string()))?;
     let documentation = documentation_page(spec);
     let path = out_dir.join(format!("{}.fmu", spec.model_identifier));
-    let library_entry = format!(
-        "binaries/{PLATFORM}/{}{LIBRARY_SUFFIX}",
-        spec.model_identifier
-    );
-    let entries = [
-        Entry::deflated("modelDescription.xml", xml.as_bytes(), 0o644),
-        Entry::deflated(&library_entry, &binary, 0o755),
-        Entry::deflated("documentation/index.html", documentation.as_bytes(), 0o644),
-    ];
+    let names: Vec<String> = binaries
+        .iter()
+        .map(|b| {
+            format!(
+                "binaries/{}/{}{}",
+                b.folder, spec.model_identifier, b.suffix
+            )
+        })
+        .collect();
+    let mut entries = vec![Entry::deflated(
+        "modelDescription.xml",
+        xml.as_bytes(),
+        0o644,
+    )];
+    for (name, binary) in names.iter().zip(binaries) {
+        entries.push(Entry::deflated(name, &binary.bytes, 0o755));
+    }
+    entries.push(Entry::deflated(
+        "documentation/index.html",
+        documentation.as_bytes(),
+        0o644,
+    ));
     let size = write_zip(&path, &entries)?;
     Ok((path, size))
 }

@@ -74,7 +74,7 @@ static void expect(const char *what, int line, fmi2Status got, fmi2Status want, 
 enum { MAX_OUT = 64 };
 static fmi2ValueReference VR_MS = 0, VR_KT = 4, VR_BS = 3, VR_ZR = 10, VR_FA = 11, VR_ZS = 12;
 static size_t N_OUT = 10;
-static fmi2ValueReference N_VARS = 34;
+static fmi2ValueReference N_VARS = 35;
 /* Continuous states for Model Exchange. */
 enum { MAX_STATES = 64 };
 static size_t NX = 4;
@@ -242,7 +242,7 @@ static void hostile(void) {
         {"GetReal NULL vr", 0}, {"GetReal NULL value", 1}, {"SetReal NULL value", 2},
         {"GetInteger NULL", 3}, {"SetBoolean NULL", 4}, {"GetString NULL", 5},
         {"SetString NULL", 6}, {"SetRealInputDerivatives NULL", 7},
-        {"GetRealOutputDerivatives NULL", 8}, {"unknown vr 26", 9}, {"unknown vr UINT_MAX", 10},
+        {"GetRealOutputDerivatives NULL", 8}, {"unknown vr past the table", 9}, {"unknown vr UINT_MAX", 10},
         {"GetInteger on Real", 11}, {"SetInteger on Real", 12}, {"GetBoolean on Real", 13},
         {"SetBoolean on Real", 14}, {"GetString on Real", 15}, {"NaN input", 16},
         {"+inf input", 17}, {"-inf input", 18}, {"fixed parameter after init", 19},
