@@ -71,10 +71,12 @@ pub fn pack(args: &[String]) -> Result<String, CliError> {
                 cross.folder,
                 built.display()
             )),
-            Err(_) => report.push_str(&format!(
+            Err(_) if cross.suffix != ".dylib" => report.push_str(&format!(
                 "binaries/{}: not built (scripts/cross-build builds it)\n",
                 cross.folder
             )),
+            // macOS libraries come only from the release workflow's runners.
+            Err(_) => {}
         }
     }
     let folders: Vec<&str> = binaries.iter().map(|b: &Binary| b.folder).collect();

@@ -54,7 +54,9 @@ pub struct CrossTarget {
     pub file_name: &'static str,
 }
 
-pub const CROSS_TARGETS: [CrossTarget; 2] = [
+/// Built here by scripts/cross-build (Windows, arm64 Linux) or by the release workflow
+/// on macOS runners (.github/workflows/release.yml), which puts them in the same place.
+pub const CROSS_TARGETS: [CrossTarget; 4] = [
     CrossTarget {
         triple: "x86_64-pc-windows-gnu",
         folder: "win64",
@@ -66,6 +68,18 @@ pub const CROSS_TARGETS: [CrossTarget; 2] = [
         folder: "aarch64-linux",
         suffix: ".so",
         file_name: "libsuspension_fmu.so",
+    },
+    CrossTarget {
+        triple: "x86_64-apple-darwin",
+        folder: "darwin64",
+        suffix: ".dylib",
+        file_name: "libsuspension_fmu.dylib",
+    },
+    CrossTarget {
+        triple: "aarch64-apple-darwin",
+        folder: "aarch64-darwin",
+        suffix: ".dylib",
+        file_name: "libsuspension_fmu.dylib",
     },
 ];
 
