@@ -50,7 +50,8 @@ STATE_OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl"]
 
 
 @pytest.mark.parametrize("process", ["in-process", "out-of-process"])
-def test_ecos_runs_road_and_quarter_car_like_our_master(process):
+def test_ecos_runs_road_and_quarter_car_like_our_master(process, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # proxyfmu writes logs/<instance>.txt where it runs
     ecospy = ecos()
     prefix = "proxyfmu://localhost?file=" if process == "out-of-process" else ""
     structure = ecospy.EcosSimulationStructure()
@@ -74,7 +75,8 @@ def test_ecos_runs_road_and_quarter_car_like_our_master(process):
     assert np.all(np.max(np.abs(theirs - ours), axis=0) <= 1e-13 * peak)
 
 
-def test_ecos_runs_vehicle_ssp_with_its_bindings_like_fmpy():
+def test_ecos_runs_vehicle_ssp_with_its_bindings_like_fmpy(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
