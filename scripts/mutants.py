@@ -94,7 +94,8 @@ def first_failure(output, pattern):
 
 def suite(python, with_valgrind):
     """The fast suite; returns (caught, first failing test)."""
-    env = dict(os.environ)
+    # The copy packs linux64 only (no cross build per mutant): skip the Windows and arm64 tests.
+    env = dict(os.environ, SUSPENSION_SKIP_CROSS="1")
     selection = [] if with_valgrind else ["-k", "not valgrind"]
     tests = run([python, "-m", "pytest", "tests", "-x", "-q", "-p", "no:cacheprovider", *selection],
                 env=env)
