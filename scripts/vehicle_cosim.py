@@ -70,6 +70,17 @@ def read_system(ssp):
     return components, connections
 
 
+def fmpy_bindings(ssp):
+    """The SSD's own parameter bindings as the one parameter set fmpy's simulate_ssp
+    takes (it reads the bindings but applies only the set it is given)."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    components, _ = read_system(ssp)
+    return ParameterSet(name="bindings", parameters=[
+        Parameter(name=f"{c}.{n}", type="Real", value=str(v))
+        for c, (_, values) in components.items() for n, v in values.items()])
+
+
 class System:
     """The components of an SSP instantiated with fmpy and initialized: bound parameters,
     then `overrides` {component: {name: value}}, then the inputs settled."""
@@ -169,9 +180,9 @@ def run_libcosim(ssp, overrides, stop, step, first, every=1):
     indices = {s.name.decode(): s.index for s in execution.slave_infos()}
     refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(index)}
             for name, index in indices.items()}
+    components, _ = read_system(ssp)
     for component, values in overrides.items():
-        model = pathlib.Path(read_system(ssp)[0][component][0]).stem
-        kinds = parameters_of(model)
+        kinds = parameters_of(pathlib.Path(components[component][0]).stem)
         for name, value in values.items():
             libcosim_initial_value(execution, indices[component], refs[component][name], kinds[name], value,
                                    f"{component}.{name}")

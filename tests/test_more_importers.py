@@ -17,7 +17,7 @@ from conftest import FMU_DIR, ROOT
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import cosim  # noqa: E402
-from vehicle_cosim import read_system  # noqa: E402
+from vehicle_cosim import fmpy_bindings  # noqa: E402
 
 MODELS = sorted(p.stem for p in FMU_DIR.glob("*.fmu"))
 VENV_BIN = pathlib.Path(sys.executable).parent
@@ -78,7 +78,6 @@ def test_ecos_runs_road_and_quarter_car_like_our_master(process, tmp_path, monke
 def test_ecos_runs_vehicle_ssp_with_its_bindings_like_fmpy(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.ssp.ssd import Parameter, ParameterSet
 
     ssp = ROOT / "target" / "ssp" / "Vehicle.ssp"
     ecospy = ecos()
@@ -92,10 +91,7 @@ def test_ecos_runs_vehicle_ssp_with_its_bindings_like_fmpy(tmp_path, monkeypatch
         theirs.append([simulation.get_real(n.replace(".", "::")) for n in names])
     simulation.terminate()
     simulation.free()
-    components, _ = read_system(ssp)
-    bindings = ParameterSet(name="bindings", parameters=[
-        Parameter(name=f"{c}.{n}", type="Real", value=str(v))
-        for c, (_, values) in components.items() for n, v in values.items()])
+    bindings = fmpy_bindings(ssp)
     fmpy_rows = simulate_ssp(str(ssp), stop_time=1.5, step_size=1e-3, parameter_set=bindings)
     theirs = np.array(theirs)
     for j, name in enumerate(names):

@@ -14,13 +14,13 @@ import zipfile
 import numpy as np
 import pytest
 import fmpy
-from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+from fmpy.ssp.ssd import read_ssd
 from fmpy.ssp.simulation import simulate_ssp
 
 from conftest import FMU_DIR, ROOT
 
 sys.path.insert(0, str(ROOT / "scripts"))
-from vehicle_cosim import read_system, run_fmpy, run_libcosim, first_row  # noqa: E402
+from vehicle_cosim import fmpy_bindings, first_row, read_system, run_fmpy, run_libcosim  # noqa: E402
 from vehicle_convergence import NO_ROLL_BARS, ROADS, body_motion, error  # noqa: E402
 
 SSP_DIR = ROOT / "target" / "ssp"
@@ -83,12 +83,7 @@ def split(road, step, derivatives, stop=1.5):
 
 
 def test_fmpy_ssp_master_and_libcosim_run_the_file_unchanged_and_agree():
-    components, _ = read_system(VEHICLE)
-    # fmpy's simulate_ssp reads the SSD but applies only the parameter set it is given:
-    # give it the SSD's own bindings.
-    bindings = ParameterSet(name="bindings", parameters=[
-        Parameter(name=f"{c}.{n}", type="Real", value=str(v))
-        for c, (_, values) in components.items() for n, v in values.items()])
+    bindings = fmpy_bindings(VEHICLE)
     fmpy_rows = simulate_ssp(str(VEHICLE), stop_time=1.5, step_size=1e-3, parameter_set=bindings)
     header, libcosim_rows = run_libcosim(VEHICLE, {}, 1.5, 1e-3, first_row(VEHICLE, {}, 1.5))
     # fmpy labels the values after each step with the step's start time.
