@@ -14,5 +14,6 @@ pub mod interface;
 pub mod model;
 pub mod numerics;
 pub mod pack;
+pub mod runtime;
 pub mod solver;
 pub mod system;

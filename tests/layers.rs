@@ -1,6 +1,7 @@
-//! The layers of DESIGN.md: dependencies point one way. The runtime (fmi2, model,
-//! solver, numerics) never reaches the command-line tools or the analyses; description
-//! and fmi2 share only `interface`; `unsafe` lives in fmi2 alone.
+//! The layers of DESIGN.md: dependencies point one way. The runtime (fmi2, fmi3,
+//! runtime, model, solver, numerics) never reaches the command-line tools or the
+//! analyses; description and the ABI layers share only `interface`; `unsafe` lives in
+//! the ABI layers (fmi2, fmi3) alone.
 
 use std::path::Path;
 
@@ -38,6 +39,8 @@ fn dependencies_point_one_way() {
                 "model",
                 "solver",
                 "fmi2",
+                "fmi3",
+                "runtime",
                 "description",
                 "analysis",
                 "cli",
@@ -61,7 +64,9 @@ fn dependencies_point_one_way() {
             &["model", "fmi2", "description", "analysis", "cli", "pack"],
         ),
         ("description", &["fmi2", "analysis", "cli", "pack"]),
-        ("fmi2", &["analysis", "cli", "pack"]),
+        ("fmi2", &["analysis", "cli", "pack", "fmi3"]),
+        ("fmi3", &["analysis", "cli", "pack", "fmi2"]),
+        ("runtime", &["fmi2", "fmi3", "analysis", "cli", "pack"]),
         ("analysis", &["fmi2", "cli", "pack"]),
     ];
     for (folder, banned) in forbidden {
@@ -75,7 +80,7 @@ fn dependencies_point_one_way() {
 }
 
 #[test]
-fn unsafe_code_is_forbidden_outside_fmi2() {
+fn unsafe_code_is_forbidden_outside_the_abi_layers() {
     for folder in [
         "analysis",
         "cli",
@@ -84,6 +89,7 @@ fn unsafe_code_is_forbidden_outside_fmi2() {
         "model",
         "numerics",
         "pack",
+        "runtime",
         "solver",
         "system",
     ] {

@@ -202,7 +202,7 @@ def test_output_derivative_refusals(slave, vr_name, order, reason):
 # ----- restored states are checked like set values (issue 17) -----
 
 class Blob:
-    """Our serialized-state layout (src/fmi2/fmu_state.rs), read and written again here
+    """Our serialized-state layout (src/runtime/fmu_state.rs), read and written again here
     so that a test can edit one field and reseal the length and the CRC."""
 
     def __init__(self, data):

@@ -5,14 +5,16 @@
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
-use super::fmu_state::Snapshot;
-use super::instance::{Instance, Interface, Logger, INSTANCE_MAGIC};
-use super::state::StateMask;
+use super::logger::Logger;
 use super::types::*;
 use crate::description::cached_guid;
 use crate::interface::logging::Category;
 use crate::model::{VarType, MODELS};
-use std::ffi::{c_char, CStr, CString};
+use crate::runtime::fmu_state::Snapshot;
+use crate::runtime::instance::{Instance, Interface, INSTANCE_MAGIC};
+use crate::runtime::state::StateMask;
+use crate::runtime::{Abi, LogSink};
+use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
@@ -145,9 +147,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 // ----------------------------------------------------------------------------
 
 /// Log through the importer's logger before an instance exists.
-fn log_instantiation_error(logger: Logger, name: &str, message: &str) {
-    let name = CString::new(name.replace('\0', " ")).unwrap_or_default();
-    logger.emit(&name, Status::Error, Category::Error, message);
+fn log_instantiation_error(callbacks: Option<&CallbackFunctions>, name: &str, message: &str) {
+    Logger::new(callbacks, name).emit(Status::Error, Category::Error, message);
 }
 
 #[no_mangle]
@@ -168,7 +169,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         } else {
             Some(*functions)
         };
-        let logger = Logger::from_callbacks(callbacks.as_ref());
+        let logger = callbacks.as_ref();
         let Some(name) = c_string(instance_name) else {
             log_instantiation_error(logger, "", "fmi2Instantiate: instanceName is NULL");
             return ptr::null_mut();
@@ -207,12 +208,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
             );
             return ptr::null_mut();
         };
-        let c_name = CString::new(name).unwrap_or_default();
         let inst = Box::new(Instance::new(
             entry,
+            Abi::Fmi2,
             interface,
-            c_name,
-            logger,
+            Box::new(Logger::new(logger, &name)),
             logging_on != FMI2_FALSE,
         ));
         Box::into_raw(inst).cast()
@@ -257,7 +257,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             StateMask::SETUP_EXPERIMENT,
             |inst| {
                 let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
-                inst.setup_experiment(start_time, stop)
+                inst.setup_experiment("fmi2SetupExperiment", start_time, stop)
             },
         )
     }
@@ -547,7 +547,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
     unsafe {
         with_instance(c, F, StateMask::FMU_STATE, |inst| {
             match inst.owned_state(state.cast()).cloned() {
-                Some(snapshot) => inst.restore(&snapshot),
+                Some(snapshot) => inst.restore(F, &snapshot),
                 None => inst.refuse(format!("{F}: {FOREIGN_STATE}")),
             }
         })
@@ -924,7 +924,9 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             slice(order, nvr),
             slice_mut(value, nvr),
         ) {
-            (Some(vrs), Some(orders), Some(out)) => inst.get_output_derivatives(vrs, orders, out),
+            (Some(vrs), Some(orders), Some(out)) => {
+                inst.get_output_derivatives(F, vrs, orders, out)
+            }
             _ => null_array(inst, F, "vr, order or value", nvr),
         })
     }
@@ -1035,8 +1037,9 @@ const _: [Fmi2StatusKind; 2] = [FMI2_DO_STEP_STATUS, FMI2_PENDING_STATUS];
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::state::InstanceState;
     use crate::model::quarter_car::ENTRY;
+    use crate::runtime::state::InstanceState;
+    use std::ffi::CString;
 
     fn instantiate() -> Fmi2Component {
         let guid = CString::new(cached_guid(&ENTRY).unwrap_or_default()).unwrap_or_default();

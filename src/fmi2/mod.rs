@@ -1,9 +1,8 @@
-//! The FMI 2.0 C ABI, generic over [`crate::model::Model`]: the exported functions,
-//! instances and their state machine, logging. The only module with `unsafe`; it
-//! knows nothing about suspensions.
+//! The FMI 2.0 C ABI over the ABI-neutral [`crate::runtime`]: the exported functions,
+//! their state masks, the C types and the logger. With `fmi3` the only modules with
+//! `unsafe`; they know nothing about suspensions.
 
 pub mod exports;
-pub mod fmu_state;
-pub mod instance;
+pub mod logger;
 pub mod state;
 pub mod types;

@@ -1,86 +1,10 @@
 //! The FMI 2.0 state machines of Co-Simulation (section 4.2.4) and Model Exchange
-//! (section 3.2.3): the states an instance can be in and, per exported function, the
-//! mask of states it may be called in. A Co-Simulation instance never enters the
-//! Model Exchange modes and the other way round, so one mask per function serves both.
+//! (section 3.2.3): per exported function, the mask of states it may be called in.
 
-/// The states an instance can be in. stepInProgress and stepCanceled never occur:
-/// fmi2DoStep always completes before it returns.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum InstanceState {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-    Fatal,
-    /// Model Exchange: event mode (after initialization and fmi2EnterEventMode).
-    EventMode,
-    /// Model Exchange: continuous-time mode, where the integrator sets states and time.
-    ContinuousTimeMode,
-}
-
-impl InstanceState {
-    pub const ALL: [InstanceState; 9] = [
-        InstanceState::Instantiated,
-        InstanceState::InitializationMode,
-        InstanceState::StepComplete,
-        InstanceState::StepFailed,
-        InstanceState::Terminated,
-        InstanceState::Error,
-        InstanceState::Fatal,
-        InstanceState::EventMode,
-        InstanceState::ContinuousTimeMode,
-    ];
-
-    const fn bit(self) -> u16 {
-        1 << self as u16
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            InstanceState::Instantiated => "instantiated",
-            InstanceState::InitializationMode => "initialization mode",
-            InstanceState::StepComplete => "step complete",
-            InstanceState::StepFailed => "step failed",
-            InstanceState::Terminated => "terminated",
-            InstanceState::Error => "error",
-            InstanceState::Fatal => "fatal",
-            InstanceState::EventMode => "event mode",
-            InstanceState::ContinuousTimeMode => "continuous-time mode",
-        }
-    }
-}
-
-/// A set of states, as in a column of the FMI call-sequence table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct StateMask(u16);
-
-const fn mask(states: &[InstanceState]) -> StateMask {
-    let mut bits = 0;
-    let mut i = 0;
-    while i < states.len() {
-        bits |= states[i].bit();
-        i += 1;
-    }
-    StateMask(bits)
-}
-
-use InstanceState::*;
+use crate::runtime::state::{mask, InstanceState, InstanceState::*, StateMask};
 
 impl StateMask {
-    /// Every state but fatal.
-    const LIVE: StateMask = mask(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    pub const SET_DEBUG_LOGGING: StateMask = Self::LIVE;
+    pub const SET_DEBUG_LOGGING: StateMask = StateMask::LIVE;
     /// fmi2FreeInstance; also after a fatal error, so that memory is not lost.
     pub const FREE_INSTANCE: StateMask = mask(&InstanceState::ALL);
     pub const RESET: StateMask = Self::SET_DEBUG_LOGGING;
@@ -117,7 +41,7 @@ impl StateMask {
     /// fmi2CancelStep, which is for stepInProgress, a state a synchronous FMU never
     /// enters: the guard lets it through in every live state so that the refusal
     /// names the reason, not the state.
-    pub const NEVER_OFFERED: StateMask = Self::LIVE;
+    pub const NEVER_OFFERED: StateMask = StateMask::LIVE;
     pub const GET_STATUS: StateMask = mask(&[StepComplete, StepFailed, Terminated]);
     // Model Exchange.
     pub const ENTER_EVENT_MODE: StateMask = mask(&[EventMode, ContinuousTimeMode]);
@@ -143,24 +67,6 @@ impl StateMask {
         Terminated,
         Error,
     ]);
-
-    /// Whether the mask belongs to a function of one interface only: it allows one of
-    /// that interface's own modes and none of the other's.
-    #[inline(always)]
-    pub fn model_exchange_only(self) -> bool {
-        (self.allows(EventMode) || self.allows(ContinuousTimeMode))
-            && !(self.allows(StepComplete) || self.allows(StepFailed))
-    }
-
-    #[inline(always)]
-    pub fn co_simulation_only(self) -> bool {
-        (self.allows(StepComplete) || self.allows(StepFailed))
-            && !(self.allows(EventMode) || self.allows(ContinuousTimeMode))
-    }
-
-    pub fn allows(self, state: InstanceState) -> bool {
-        self.0 & state.bit() != 0
-    }
 }
 
 #[cfg(test)]

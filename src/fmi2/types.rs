@@ -31,21 +31,7 @@ pub const FMI2_PENDING_STATUS: Fmi2StatusKind = 1;
 pub const FMI2_LAST_SUCCESSFUL_TIME: Fmi2StatusKind = 2;
 pub const FMI2_TERMINATED: Fmi2StatusKind = 3;
 
-/// `fmi2Status` on the Rust side; ordered by severity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-}
-
-impl Status {
-    pub fn to_c(self) -> Fmi2Status {
-        self as Fmi2Status
-    }
-}
+pub use crate::runtime::Status;
 
 /// `fmi2CallbackLogger`: printf-style, so the message always goes as the argument of "%s".
 pub type CallbackLogger = unsafe extern "C" fn(

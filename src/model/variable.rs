@@ -20,6 +20,15 @@ impl VarType {
             VarType::Boolean => "Boolean",
         }
     }
+
+    /// The FMI 3.0 type name (Float64, Int32, Boolean).
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Float64",
+            VarType::Integer => "Int32",
+            VarType::Boolean => "Boolean",
+        }
+    }
 }
 
 /// FMI 2.0 causality.

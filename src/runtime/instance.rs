@@ -1,13 +1,12 @@
 //! One FMU instance: its state machine, time, value array, input derivatives, logger
-//! and the model it drives. Every method takes Rust slices; `exports` turns the C
+//! and the model it drives. Every method takes Rust slices; the ABI layers turn the C
 //! arguments into them.
 
 use super::fmu_state::Snapshot;
 use super::state::{InstanceState, StateMask};
-use super::types::{CallbackFunctions, CallbackLogger, Fmi2ComponentEnvironment, Status};
+use super::{Abi, LogSink, NoLog, Status};
 use crate::interface::logging::{Category, CategoryFilter};
 use crate::model::{Access, Causality, Model, ModelEntry, ModelError, VarType, Variable};
-use std::ffi::{CStr, CString};
 use std::fmt::Display;
 
 /// Set at creation and cleared at free: a cheap check that a handle is an instance.
@@ -17,53 +16,8 @@ pub const INSTANCE_MAGIC: u64 = 0x5155_4152_5445_5243; // "QUARTERC"
 /// max(1 s, |time|): masters accumulate time in floating point.
 const TIME_RELATIVE_TOLERANCE: f64 = 1e-9;
 
-/// The logger and its environment, copied from the importer's callbacks struct.
-#[derive(Clone, Copy)]
-pub struct Logger {
-    callback: Option<CallbackLogger>,
-    environment: Fmi2ComponentEnvironment,
-}
-
-impl Logger {
-    pub fn none() -> Self {
-        Logger {
-            callback: None,
-            environment: std::ptr::null_mut(),
-        }
-    }
-
-    pub fn from_callbacks(callbacks: Option<&CallbackFunctions>) -> Self {
-        match callbacks {
-            Some(c) => Logger {
-                callback: c.logger,
-                environment: c.component_environment,
-            },
-            None => Self::none(),
-        }
-    }
-
-    /// Pass `message` to the importer's logger as the argument of "%s".
-    pub fn emit(&self, instance_name: &CStr, status: Status, category: Category, message: &str) {
-        let Some(callback) = self.callback else {
-            return;
-        };
-        let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
-        // SAFETY: the importer gave this logger for this environment; every pointer
-        // passed is a NUL-terminated string that lives until the call returns.
-        unsafe {
-            callback(
-                self.environment,
-                instance_name.as_ptr(),
-                status.to_c(),
-                category.c_name().as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
-        }
-    }
-}
-
-/// Which FMI 2.0 interface an instance was made for (fmi2Instantiate's fmuType).
+/// Which interface an instance was made for (fmi2Instantiate's fmuType, or which of
+/// fmi3Instantiate* was called).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Interface {
     ModelExchange,
@@ -73,12 +27,12 @@ pub enum Interface {
 pub struct Instance {
     pub magic: u64,
     entry: &'static ModelEntry,
+    abi: Abi,
     interface: Interface,
     /// Model Exchange: the (state, derivative) value references of the continuous
     /// states, in table order.
     continuous: Vec<(usize, usize)>,
-    name: CString,
-    logger: Logger,
+    logger: Box<dyn LogSink>,
     logging_on_at_instantiation: bool,
     filter: CategoryFilter,
     state: InstanceState,
@@ -103,17 +57,17 @@ type Lookup = Result<(usize, &'static Variable), String>;
 impl Instance {
     pub fn new(
         entry: &'static ModelEntry,
+        abi: Abi,
         interface: Interface,
-        name: CString,
-        logger: Logger,
+        logger: Box<dyn LogSink>,
         logging_on: bool,
     ) -> Self {
         Instance {
             magic: INSTANCE_MAGIC,
             entry,
+            abi,
             interface,
             continuous: entry.spec.continuous_states(),
-            name,
             logger,
             logging_on_at_instantiation: logging_on,
             filter: CategoryFilter::new(logging_on),
@@ -141,7 +95,7 @@ impl Instance {
 
     fn log(&self, status: Status, category: Category, message: &str) {
         if self.filter.enabled(category) {
-            self.logger.emit(&self.name, status, category, message);
+            self.logger.emit(status, category, message);
         }
     }
 
@@ -154,7 +108,7 @@ impl Instance {
         Status::Error
     }
 
-    fn fail_model(&mut self, function: &str, error: ModelError) -> Status {
+    fn fail_model(&mut self, function: impl Display, error: ModelError) -> Status {
         self.fail(format!("{function}: {error}"))
     }
 
@@ -214,7 +168,7 @@ impl Instance {
             Some(reason) => self.fail(format!("{function} is {reason}")),
             None => self.fail(format!(
                 "{function} may not be called in state \"{}\"",
-                self.state.name()
+                self.state.name_in(self.abi)
             )),
         }
     }
@@ -230,7 +184,8 @@ impl Instance {
         for name in categories {
             if !filter.set_by_name(name, logging_on) {
                 return self.fail(format!(
-                    "fmi2SetDebugLogging: unknown log category \"{name}\" (see LogCategories)"
+                    "{}: unknown log category \"{name}\" (see LogCategories)",
+                    self.abi.named("SetDebugLogging")
                 ));
             }
         }
@@ -238,16 +193,20 @@ impl Instance {
         Status::Ok
     }
 
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
+    /// The experiment's times: fmi2SetupExperiment, or fmi3EnterInitializationMode.
+    pub fn setup_experiment(
+        &mut self,
+        function: &str,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
         if !start_time.is_finite() {
-            return self.fail(format!(
-                "fmi2SetupExperiment: startTime {start_time} is not finite"
-            ));
+            return self.fail(format!("{function}: startTime {start_time} is not finite"));
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
                 return self.fail(format!(
-                    "fmi2SetupExperiment: stopTime {stop} must be finite and >= startTime {start_time}"
+                    "{function}: stopTime {stop} must be finite and >= startTime {start_time}"
                 ));
             }
         }
@@ -264,11 +223,11 @@ impl Instance {
 
     pub fn exit_initialization_mode(&mut self) -> Status {
         if let Err(error) = self.model.initialize(&mut self.values, self.time) {
-            return self.fail_model("fmi2ExitInitializationMode", error);
+            return self.fail_model(self.abi.named("ExitInitializationMode"), error);
         }
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
-        if let Err(status) = self.check_finite("fmi2ExitInitializationMode") {
+        if let Err(status) = self.check_finite(self.abi.named("ExitInitializationMode")) {
             return status;
         }
         self.outputs_current = true;
@@ -288,9 +247,9 @@ impl Instance {
     pub fn reset(&mut self) {
         let mut fresh = Instance::new(
             self.entry,
+            self.abi,
             self.interface,
-            std::mem::take(&mut self.name),
-            self.logger,
+            std::mem::replace(&mut self.logger, Box::new(NoLog)),
             self.logging_on_at_instantiation,
         );
         fresh.owned_states = std::mem::take(&mut self.owned_states);
@@ -325,15 +284,22 @@ impl Instance {
             Some(variable) => format!(
                 "{function}: variable \"{}\" (value reference {vr}) is of type {}, not {}",
                 variable.name,
-                variable.var_type.xml_name(),
-                expected.xml_name()
+                self.type_name(variable.var_type),
+                self.type_name(expected)
             ),
+        }
+    }
+
+    fn type_name(&self, var_type: VarType) -> &'static str {
+        match self.abi {
+            Abi::Fmi2 => var_type.xml_name(),
+            Abi::Fmi3 => var_type.fmi3_name(),
         }
     }
 
     /// Make outputs and calculated parameters reflect the current parameters, state
     /// and inputs. In initialization mode this checks the parameters first.
-    fn refresh_outputs(&mut self, function: &str) -> Result<(), Status> {
+    fn refresh_outputs(&mut self, function: impl Display) -> Result<(), Status> {
         if self.outputs_current {
             return Ok(());
         }
@@ -558,7 +524,10 @@ impl Instance {
 
     pub fn set_time(&mut self, time: f64) -> Status {
         if !time.is_finite() {
-            return self.fail(format!("fmi2SetTime: time {time} is not finite"));
+            return self.fail(format!(
+                "{}: time {time} is not finite",
+                self.abi.named("SetTime")
+            ));
         }
         self.time = time;
         self.model.set_time(time);
@@ -567,7 +536,7 @@ impl Instance {
     }
 
     /// Check the length of a state-sized array the importer passed.
-    fn check_state_count(&mut self, function: &str, n: usize) -> Result<(), Status> {
+    fn check_state_count(&mut self, function: impl Display, n: usize) -> Result<(), Status> {
         let expected = self.continuous.len();
         if n == expected {
             Ok(())
@@ -580,16 +549,16 @@ impl Instance {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        const F: &str = "fmi2SetContinuousStates";
-        if let Err(status) = self.check_state_count(F, x.len()) {
+        let function = self.abi.named("SetContinuousStates");
+        if let Err(status) = self.check_state_count(function, x.len()) {
             return status;
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             let name = self.entry.spec.variables[self.continuous[i].0].name;
-            return self.fail(format!("{F}: \"{name}\" = {} is not finite", x[i]));
+            return self.fail(format!("{function}: \"{name}\" = {} is not finite", x[i]));
         }
         if let Err(error) = self.model.set_continuous_states(x) {
-            return self.fail_model(F, error);
+            return self.fail_model(function, error);
         }
         self.outputs_current = false;
         Status::Ok
@@ -615,7 +584,8 @@ impl Instance {
     }
 
     pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
-        if let Err(status) = self.check_state_count("fmi2GetNominalsOfContinuousStates", out.len())
+        if let Err(status) =
+            self.check_state_count(self.abi.named("GetNominalsOfContinuousStates"), out.len())
         {
             return status;
         }
@@ -628,7 +598,8 @@ impl Instance {
             Status::Ok
         } else {
             self.fail(format!(
-                "fmi2GetEventIndicators: ni = {n}, but {} has no event indicators",
+                "{}: ni = {n}, but {} has no event indicators",
+                self.abi.named("GetEventIndicators"),
                 self.entry.spec.model_name
             ))
         }
@@ -645,7 +616,7 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Status {
-        const F: &str = "fmi2GetDirectionalDerivative";
+        let function = self.abi.named("GetDirectionalDerivative");
         let spec = self.entry.spec;
         let is_state = |vr: usize| self.continuous.iter().any(|&(state, _)| state == vr);
         for &vr in unknowns {
@@ -654,11 +625,11 @@ impl Instance {
                     && (v.causality == Causality::Output || v.derivative_of.is_some()) => {}
                 Some(v) => {
                     return self.fail(format!(
-                        "{F}: unknown \"{}\" (value reference {vr}) is neither an output nor a state derivative",
+                        "{function}: unknown \"{}\" (value reference {vr}) is neither an output nor a state derivative",
                         v.name
                     ))
                 }
-                None => return self.fail(format!("{F}: unknown value reference {vr}")),
+                None => return self.fail(format!("{function}: unknown value reference {vr}")),
             }
         }
         for (&vr, &s) in knowns.iter().zip(seed) {
@@ -667,19 +638,19 @@ impl Instance {
                     && (v.causality == Causality::Input || is_state(vr as usize)) =>
                 {
                     if !s.is_finite() {
-                        return self.fail(format!("{F}: the seed of \"{}\" = {s} is not finite", v.name));
+                        return self.fail(format!("{function}: the seed of \"{}\" = {s} is not finite", v.name));
                     }
                 }
                 Some(v) => {
                     return self.fail(format!(
-                        "{F}: known \"{}\" (value reference {vr}) is neither an input nor a continuous state",
+                        "{function}: known \"{}\" (value reference {vr}) is neither an input nor a continuous state",
                         v.name
                     ))
                 }
-                None => return self.fail(format!("{F}: unknown value reference {vr}")),
+                None => return self.fail(format!("{function}: unknown value reference {vr}")),
             }
         }
-        if let Err(status) = self.refresh_outputs(F) {
+        if let Err(status) = self.refresh_outputs(function) {
             return status;
         }
         let unknowns: Vec<usize> = unknowns.iter().map(|&vr| vr as usize).collect();
@@ -689,7 +660,7 @@ impl Instance {
             .directional_derivative(&unknowns, &knowns, seed, out)
         {
             Ok(()) => Status::Ok,
-            Err(error) => self.fail_model(F, error),
+            Err(error) => self.fail_model(function, error),
         }
     }
 
@@ -697,29 +668,29 @@ impl Instance {
 
     #[inline]
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
-        const F: &str = "fmi2DoStep";
+        let function = self.abi.named("DoStep");
         let tc = current_communication_point;
         let h = step_size;
         if !(h.is_finite() && h > 0.0) {
             return self.fail(format!(
-                "{F}: communicationStepSize {h} must be positive and finite"
+                "{function}: communicationStepSize {h} must be positive and finite"
             ));
         }
         let tolerance = TIME_RELATIVE_TOLERANCE * self.time.abs().max(1.0);
         if !tc.is_finite() || (tc - self.time).abs() > tolerance {
             return self.fail(format!(
-                "{F}: currentCommunicationPoint {tc} does not match the instance's time {}",
+                "{function}: currentCommunicationPoint {tc} does not match the instance's time {}",
                 self.time
             ));
         }
         let end = tc + h;
         if !end.is_finite() {
-            return self.fail(format!("{F}: the step end {tc} + {h} is not finite"));
+            return self.fail(format!("{function}: the step end {tc} + {h} is not finite"));
         }
         if let Some(stop) = self.stop_time {
             if end - stop > TIME_RELATIVE_TOLERANCE * stop.abs().max(1.0) {
                 return self.fail(format!(
-                    "{F}: the step to {end} passes the stop time {stop}"
+                    "{function}: the step to {end} passes the stop time {stop}"
                 ));
             }
         }
@@ -729,14 +700,14 @@ impl Instance {
                 let value = self.values[i] + h * self.input_slopes[i];
                 if !value.is_finite() {
                     return self.fail(format!(
-                        "{F}: input \"{}\" would leave the finite range over the step",
+                        "{function}: input \"{}\" would leave the finite range over the step",
                         variable.name
                     ));
                 }
             }
         }
         if let Err(error) = self.model.do_step(&self.values, &self.input_slopes, tc, h) {
-            return self.fail_model(F, error);
+            return self.fail_model(function, error);
         }
         if self.slopes_active {
             for (value, slope) in self.values.iter_mut().zip(&self.input_slopes) {
@@ -746,7 +717,7 @@ impl Instance {
         self.time = end;
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
-        if let Err(status) = self.check_finite(F) {
+        if let Err(status) = self.check_finite(function) {
             return status;
         }
         self.outputs_current = true;
@@ -756,7 +727,7 @@ impl Instance {
     /// Refuse outputs that overflowed (finite inputs and states far out of range can
     /// still give infinite forces): never report fmi2OK with a non-finite value.
     #[inline]
-    fn check_finite(&mut self, function: &str) -> Result<(), Status> {
+    fn check_finite(&mut self, function: impl Display) -> Result<(), Status> {
         if self.values.iter().all(|v| v.is_finite()) {
             return Ok(());
         }
@@ -764,7 +735,7 @@ impl Instance {
     }
 
     #[cold]
-    fn refuse_non_finite(&mut self, function: &str) -> Status {
+    fn refuse_non_finite(&mut self, function: impl Display) -> Status {
         let spec = self.entry.spec;
         let name = spec
             .variables
@@ -897,10 +868,10 @@ impl Instance {
 
     /// Continue from a snapshot; a snapshot that [`Instance::admit`] refuses changes
     /// nothing. Outputs are recomputed from the restored state before they are read.
-    pub fn restore(&mut self, snapshot: &Snapshot) -> Status {
+    pub fn restore(&mut self, function: &str, snapshot: &Snapshot) -> Status {
         let model = match self.admit(snapshot) {
             Ok(model) => model,
-            Err(reason) => return self.refuse(format!("fmi2SetFMUstate: {reason}")),
+            Err(reason) => return self.refuse(format!("{function}: {reason}")),
         };
         self.model = model;
         self.values.copy_from_slice(&snapshot.values);
@@ -955,22 +926,25 @@ impl Instance {
     /// fmi2GetRealOutputDerivatives: first derivatives of outputs only.
     pub fn get_output_derivatives(
         &mut self,
+        function: &str,
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
     ) -> Status {
-        const F: &str = "fmi2GetRealOutputDerivatives";
         for (&vr, &order) in vrs.iter().zip(orders) {
-            let (_, variable) = match self.lookup(vr, VarType::Real, F) {
+            let (_, variable) = match self.lookup(vr, VarType::Real, function) {
                 Ok(found) => found,
                 Err(message) => return self.fail(message),
             };
             if variable.causality != Causality::Output {
-                return self.fail(format!("{F}: \"{}\" is not an output", variable.name));
+                return self.fail(format!(
+                    "{function}: \"{}\" is not an output",
+                    variable.name
+                ));
             }
             if order != 1 {
                 return self.fail(format!(
-                    "{F}: order {order} for \"{}\" is not provided (maxOutputDerivativeOrder=\"1\")",
+                    "{function}: order {order} for \"{}\" is not provided (maxOutputDerivativeOrder=\"1\")",
                     variable.name
                 ));
             }
@@ -980,7 +954,7 @@ impl Instance {
             self.model
                 .output_derivatives(&self.values, &self.input_slopes, &mut derivatives)
         {
-            return self.fail_model(F, error);
+            return self.fail_model(function, error);
         }
         for (slot, &vr) in out.iter_mut().zip(vrs) {
             *slot = derivatives[vr as usize];
@@ -1008,22 +982,24 @@ impl Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::fmu_state::Snapshot;
     use crate::model::quarter_car::{vr, ENTRY};
 
     fn instance() -> Instance {
         Instance::new(
             &ENTRY,
+            Abi::Fmi2,
             Interface::CoSimulation,
-            c"test".to_owned(),
-            Logger::none(),
+            Box::new(NoLog),
             false,
         )
     }
 
     fn initialized() -> Instance {
         let mut inst = instance();
-        assert_eq!(inst.setup_experiment(0.0, Some(1.0)), Status::Ok);
+        assert_eq!(
+            inst.setup_experiment("fmi2SetupExperiment", 0.0, Some(1.0)),
+            Status::Ok
+        );
         inst.enter_initialization_mode();
         assert_eq!(inst.exit_initialization_mode(), Status::Ok);
         inst
@@ -1204,7 +1180,7 @@ mod tests {
                 }
             };
             accepted += 1;
-            assert_eq!(target.restore(&snapshot), Status::Ok);
+            assert_eq!(target.restore("fmi2SetFMUstate", &snapshot), Status::Ok);
             let time = target.time();
             let step = target.do_step(time, 0.01);
             let mut out = vec![0.0; 10];
