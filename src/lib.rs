@@ -9,6 +9,7 @@
 pub mod analysis;
 pub mod cli;
 pub mod description;
+pub mod ffi;
 pub mod fmi2;
 pub mod interface;
 pub mod model;

@@ -1,7 +1,7 @@
 //! The layers of DESIGN.md: dependencies point one way. The runtime (fmi2, fmi3,
 //! runtime, model, solver, numerics) never reaches the command-line tools or the
 //! analyses; description and the ABI layers share only `interface`; `unsafe` lives in
-//! the ABI layers (fmi2, fmi3) alone.
+//! the ABI layers (fmi2, fmi3 and the ffi helpers they share) alone.
 
 use std::path::Path;
 

@@ -7,98 +7,18 @@
 
 use super::logger::Logger;
 use super::types::*;
-use crate::description::cached_guid;
+use crate::ffi::{
+    c_string, fmu_state, free_instance, model_for_token, null_array, slice, slice_mut,
+    with_instance,
+};
 use crate::interface::logging::Category;
-use crate::model::{VarType, MODELS};
-use crate::runtime::fmu_state::Snapshot;
-use crate::runtime::instance::{Instance, Interface, INSTANCE_MAGIC};
+use crate::model::VarType;
+use crate::runtime::instance::{Instance, Interface};
 use crate::runtime::state::StateMask;
 use crate::runtime::{Abi, LogSink};
-use std::ffi::{c_char, CStr};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
-
-/// The instance behind a handle, if the handle looks like one of ours.
-unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
-    let inst = c.cast::<Instance>();
-    if inst.is_null() || !inst.is_aligned() {
-        return None;
-    }
-    // SAFETY: the importer passes the handle fmi2Instantiate returned; the magic
-    // number catches some misuse (a freed or foreign pointer) cheaply.
-    let inst = unsafe { &mut *inst };
-    (inst.magic == INSTANCE_MAGIC).then_some(inst)
-}
-
-/// Run `body` on the instance behind `c` after the state guard; NULL handles give
-/// fmi2Error, panics give fmi2Fatal.
-unsafe fn with_instance(
-    c: Fmi2Component,
-    function: &str,
-    allowed: StateMask,
-    body: impl FnOnce(&mut Instance) -> Status,
-) -> Fmi2Status {
-    let Some(inst) = (unsafe { instance(c) }) else {
-        return Status::Error.to_c();
-    };
-    let inst_ptr: *mut Instance = inst;
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: inst_ptr was just derived from a live instance.
-        let inst = unsafe { &mut *inst_ptr };
-        match inst.enter(function, allowed) {
-            Ok(()) => body(inst),
-            Err(status) => status,
-        }
-    }));
-    match outcome {
-        Ok(status) => status.to_c(),
-        Err(_) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: as above; the panic left plain data behind.
-                let inst = unsafe { &mut *inst_ptr };
-                inst.fatal(&format!("{function}: internal error (panic caught)"));
-            }));
-            Status::Fatal.to_c()
-        }
-    }
-}
-
-/// A slice from a C array; `None` when the pointer is NULL but `n > 0`.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() || !p.is_aligned() {
-        None
-    } else {
-        // SAFETY: the importer promises n readable elements at p.
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// A mutable slice from a C array; `None` when the pointer is NULL but `n > 0`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() || !p.is_aligned() {
-        None
-    } else {
-        // SAFETY: the importer promises n writable elements at p.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-fn null_array(inst: &mut Instance, function: &str, what: &str, n: usize) -> Status {
-    inst.fail(format!("{function}: {what} is NULL while nvr = {n}"))
-}
-
-unsafe fn c_string(p: Fmi2String) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: the importer passes NUL-terminated strings.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
-}
 
 // ----------------------------------------------------------------------------
 // Inquiry and logging
@@ -189,24 +109,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
             log_instantiation_error(logger, &name, "fmi2Instantiate: fmuGUID is NULL");
             return ptr::null_mut();
         };
-        let entry = MODELS
-            .iter()
-            .copied()
-            .find(|entry| cached_guid(entry) == Some(guid.as_str()));
-        let Some(entry) = entry else {
-            let known: Vec<String> = MODELS
-                .iter()
-                .map(|e| format!("{} {}", e.spec.model_name, cached_guid(e).unwrap_or("?")))
-                .collect();
-            log_instantiation_error(
-                logger,
-                &name,
-                &format!(
-                    "fmi2Instantiate: GUID {guid} matches no model of this library (it serves {})",
-                    known.join(", ")
-                ),
-            );
-            return ptr::null_mut();
+        let entry = match model_for_token("fmi2Instantiate: GUID", &guid) {
+            Ok(entry) => entry,
+            Err(message) => {
+                log_instantiation_error(logger, &name, &message);
+                return ptr::null_mut();
+            }
         };
         let inst = Box::new(Instance::new(
             entry,
@@ -222,19 +130,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
-        if let Some(inst) = instance(c) {
-            if inst
-                .enter("fmi2FreeInstance", StateMask::FREE_INSTANCE)
-                .is_err()
-            {
-                return;
-            }
-            inst.magic = 0;
-            // SAFETY: c came from Box::into_raw in fmi2Instantiate and is freed once.
-            drop(Box::from_raw(c.cast::<Instance>()));
-        }
-    }));
+    unsafe { free_instance(c, "fmi2FreeInstance") }
 }
 
 // ----------------------------------------------------------------------------
@@ -505,53 +401,23 @@ macro_rules! not_offered {
     };
 }
 
-/// Hand a snapshot to the importer: into the state it passed for reuse, or new.
-unsafe fn deliver(inst: &mut Instance, slot: *mut Fmi2FmuState, snapshot: Snapshot) {
-    unsafe {
-        let previous = (*slot).cast::<Snapshot>();
-        if let Some(existing) = inst.owned_state(previous) {
-            *existing = snapshot;
-        } else {
-            *slot = inst.adopt_state(snapshot).cast();
-        }
-    }
-}
-
-const FOREIGN_STATE: &str = "FMUstate was not made by this instance (or was freed)";
-
-fn foreign_state(inst: &mut Instance, function: &str) -> Status {
-    inst.fail(format!("{function}: {FOREIGN_STATE}"))
-}
+const STATE_NAMES: fmu_state::Names = fmu_state::Names {
+    get: "fmi2GetFMUstate",
+    set: "fmi2SetFMUstate",
+    free: "fmi2FreeFMUstate",
+    size: "fmi2SerializedFMUstateSize",
+    serialize: "fmi2SerializeFMUstate",
+    deserialize: "fmi2DeSerializeFMUstate",
+};
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    unsafe {
-        with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            if state.is_null() || !state.is_aligned() {
-                return inst.fail(format!("{F}: FMUstate is NULL"));
-            }
-            if !(*state).is_null() && inst.owned_state((*state).cast()).is_none() {
-                return foreign_state(inst, F);
-            }
-            let snapshot = inst.snapshot();
-            deliver(inst, state, snapshot);
-            Status::Ok
-        })
-    }
+    unsafe { fmu_state::get(c, &STATE_NAMES, StateMask::FMU_STATE, state) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
-    unsafe {
-        with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            match inst.owned_state(state.cast()).cloned() {
-                Some(snapshot) => inst.restore(F, &snapshot),
-                None => inst.refuse(format!("{F}: {FOREIGN_STATE}")),
-            }
-        })
-    }
+    unsafe { fmu_state::set(c, &STATE_NAMES, StateMask::FMU_STATE, state) }
 }
 
 #[no_mangle]
@@ -559,23 +425,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: Fmi2Component,
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    unsafe {
-        with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            if state.is_null() || !state.is_aligned() {
-                return inst.fail(format!("{F}: FMUstate is NULL"));
-            }
-            if (*state).is_null() {
-                return Status::Ok;
-            }
-            if inst.free_state((*state).cast()) {
-                *state = ptr::null_mut();
-                Status::Ok
-            } else {
-                foreign_state(inst, F)
-            }
-        })
-    }
+    unsafe { fmu_state::free(c, &STATE_NAMES, StateMask::FMU_STATE, state) }
 }
 
 #[no_mangle]
@@ -584,21 +434,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: Fmi2FmuState,
     size: *mut usize,
 ) -> Fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    unsafe {
-        with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            if size.is_null() || !size.is_aligned() {
-                return inst.fail(format!("{F}: size is NULL"));
-            }
-            match inst.owned_state(state.cast()).map(|s| s.serialized_size()) {
-                Some(needed) => {
-                    *size = needed;
-                    Status::Ok
-                }
-                None => foreign_state(inst, F),
-            }
-        })
-    }
+    unsafe { fmu_state::size(c, &STATE_NAMES, StateMask::FMU_STATE, state, size) }
 }
 
 #[no_mangle]
@@ -608,24 +444,15 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut Fmi2Byte,
     size: usize,
 ) -> Fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
     unsafe {
-        with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            let Some(serialized) = inst.owned_state(state.cast()).map(|s| s.to_bytes()) else {
-                return foreign_state(inst, F);
-            };
-            if size < serialized.len() {
-                return inst.fail(format!(
-                    "{F}: the buffer has {size} bytes; the state needs {} (fmi2SerializedFMUstateSize)",
-                    serialized.len()
-                ));
-            }
-            let Some(out) = slice_mut(bytes.cast::<u8>(), serialized.len()) else {
-                return inst.fail(format!("{F}: serializedState is NULL"));
-            };
-            out.copy_from_slice(&serialized);
-            Status::Ok
-        })
+        fmu_state::serialize(
+            c,
+            &STATE_NAMES,
+            StateMask::FMU_STATE,
+            state,
+            bytes.cast(),
+            size,
+        )
     }
 }
 
@@ -636,28 +463,15 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
     unsafe {
-        with_instance(c, F, StateMask::FMU_STATE, |inst| {
-            if state.is_null() || !state.is_aligned() {
-                return inst.refuse(format!("{F}: FMUstate is NULL"));
-            }
-            if !(*state).is_null() && inst.owned_state((*state).cast()).is_none() {
-                return inst.refuse(format!("{F}: {FOREIGN_STATE}"));
-            }
-            let Some(serialized) = slice(bytes.cast::<u8>(), size) else {
-                return inst.refuse(format!("{F}: serializedState is NULL while size = {size}"));
-            };
-            let checked = Snapshot::from_bytes(serialized, inst.guid())
-                .and_then(|snapshot| inst.admit(&snapshot).map(|_| snapshot));
-            match checked {
-                Ok(snapshot) => {
-                    deliver(inst, state, snapshot);
-                    Status::Ok
-                }
-                Err(reason) => inst.refuse(format!("{F}: {reason}")),
-            }
-        })
+        fmu_state::deserialize(
+            c,
+            &STATE_NAMES,
+            StateMask::FMU_STATE,
+            bytes.cast(),
+            size,
+            state,
+        )
     }
 }
 
@@ -1037,6 +851,8 @@ const _: [Fmi2StatusKind; 2] = [FMI2_DO_STEP_STATUS, FMI2_PENDING_STATUS];
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::description::cached_guid;
+    use crate::ffi::instance;
     use crate::model::quarter_car::ENTRY;
     use crate::runtime::state::InstanceState;
     use std::ffi::CString;
