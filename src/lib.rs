@@ -1,6 +1,7 @@
-//! suspension-fmu: vehicle-suspension plants behind the FMI 2.0 C ABI.
+//! suspension-fmu: vehicle-suspension plants behind the FMI 2.0 and 3.0 C ABIs.
 //!
-//! Layers: [`fmi2`] (C ABI, state machine) drives a [`model::Model`]; models step
+//! Layers: [`fmi2`] and [`fmi3`] (C ABIs, over [`runtime`]: instance and state
+//! machine) drive a [`model::Model`]; models step
 //! exactly with [`solver`]; [`description`] derives modelDescription.xml and the GUID
 //! from a model's variable table; [`pack`] writes the `.fmu` archive.
 
@@ -11,6 +12,7 @@ pub mod cli;
 pub mod description;
 pub mod ffi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod interface;
 pub mod model;
 pub mod numerics;

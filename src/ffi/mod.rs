@@ -132,3 +132,27 @@ pub unsafe fn free_instance(c: *mut c_void, function: &str) {
         }
     }));
 }
+
+/// fmi2SetDebugLogging and fmi3SetDebugLogging: the category names, then the switch.
+pub unsafe fn set_debug_logging(
+    inst: &mut Instance,
+    function: &str,
+    logging_on: bool,
+    categories: *const *const c_char,
+    n_categories: usize,
+) -> Status {
+    let Some(pointers) = (unsafe { slice(categories, n_categories) }) else {
+        return inst.fail(format!(
+            "{function}: categories is NULL while nCategories = {n_categories}"
+        ));
+    };
+    let mut names = Vec::with_capacity(pointers.len());
+    for &p in pointers {
+        match unsafe { c_string(p) } {
+            Some(name) => names.push(name),
+            None => return inst.fail(format!("{function}: a category name is NULL")),
+        }
+    }
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    inst.set_debug_logging(logging_on, &names)
+}

@@ -8,8 +8,8 @@
 use super::logger::Logger;
 use super::types::*;
 use crate::ffi::{
-    c_string, fmu_state, free_instance, model_for_token, null_array, slice, slice_mut,
-    with_instance,
+    c_string, fmu_state, free_instance, model_for_token, null_array, set_debug_logging, slice,
+    slice_mut, with_instance,
 };
 use crate::interface::logging::Category;
 use crate::model::VarType;
@@ -44,20 +44,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     const F: &str = "fmi2SetDebugLogging";
     unsafe {
         with_instance(c, F, StateMask::SET_DEBUG_LOGGING, |inst| {
-            let Some(pointers) = slice(categories, n_categories) else {
-                return inst.fail(format!(
-                    "{F}: categories is NULL while nCategories = {n_categories}"
-                ));
-            };
-            let mut names = Vec::with_capacity(pointers.len());
-            for &p in pointers {
-                match c_string(p) {
-                    Some(name) => names.push(name),
-                    None => return inst.fail(format!("{F}: a category name is NULL")),
-                }
-            }
-            let names: Vec<&str> = names.iter().map(String::as_str).collect();
-            inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
+            set_debug_logging(inst, F, logging_on != FMI2_FALSE, categories, n_categories)
         })
     }
 }

@@ -446,6 +446,12 @@ pub struct ModelSpec {
 }
 
 impl ModelSpec {
+    /// FMI 3.0's independent variable `time`: one value reference past the table,
+    /// so that it can never collide with a variable.
+    pub fn time_value_reference(&self) -> u32 {
+        self.variables.len() as u32
+    }
+
     /// The variable with this value reference.
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
         self.variables.get(vr as usize)

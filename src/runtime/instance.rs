@@ -4,7 +4,7 @@
 
 use super::fmu_state::Snapshot;
 use super::state::{InstanceState, StateMask};
-use super::{Abi, LogSink, NoLog, Status};
+use super::{Abi, FunctionName, LogSink, NoLog, Status};
 use crate::interface::logging::{Category, CategoryFilter};
 use crate::model::{Access, Causality, Model, ModelEntry, ModelError, VarType, Variable};
 use std::fmt::Display;
@@ -85,6 +85,18 @@ impl Instance {
 
     pub fn state(&self) -> InstanceState {
         self.state
+    }
+
+    pub fn spec(&self) -> &'static crate::model::ModelSpec {
+        self.entry.spec
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    pub fn continuous_state_count(&self) -> usize {
+        self.continuous.len()
     }
 
     pub fn time(&self) -> f64 {
@@ -329,6 +341,31 @@ impl Instance {
         let message = match self.lookup(vr, expected, function) {
             Err(message) => message,
             Ok(_) => format!("{function}: value reference {vr} refused"),
+        };
+        self.fail(message)
+    }
+
+    /// A get or set of a type no variable of this model has (FMI 3.0's Int8, String,
+    /// ...): refused, naming the first value reference and its real type.
+    #[cold]
+    pub fn refuse_type(&mut self, function: &str, vrs: &[u32], type_name: &str) -> Status {
+        let Some(&vr) = vrs.first() else {
+            return Status::Ok;
+        };
+        let spec = self.entry.spec;
+        let message = match spec.variable(vr) {
+            Some(variable) => format!(
+                "{function}: variable \"{}\" (value reference {vr}) is of type {}, not {type_name}",
+                variable.name,
+                self.type_name(variable.var_type)
+            ),
+            None if vr == spec.time_value_reference() && self.abi == Abi::Fmi3 => format!(
+                "{function}: \"time\" (value reference {vr}) is of type Float64, not {type_name}"
+            ),
+            None => format!(
+                "{function}: unknown value reference {vr} ({} has no {type_name} variables)",
+                spec.model_name
+            ),
         };
         self.fail(message)
     }
@@ -617,40 +654,7 @@ impl Instance {
         out: &mut [f64],
     ) -> Status {
         let function = self.abi.named("GetDirectionalDerivative");
-        let spec = self.entry.spec;
-        let is_state = |vr: usize| self.continuous.iter().any(|&(state, _)| state == vr);
-        for &vr in unknowns {
-            match spec.variable(vr) {
-                Some(v) if v.var_type == VarType::Real
-                    && (v.causality == Causality::Output || v.derivative_of.is_some()) => {}
-                Some(v) => {
-                    return self.fail(format!(
-                        "{function}: unknown \"{}\" (value reference {vr}) is neither an output nor a state derivative",
-                        v.name
-                    ))
-                }
-                None => return self.fail(format!("{function}: unknown value reference {vr}")),
-            }
-        }
-        for (&vr, &s) in knowns.iter().zip(seed) {
-            match spec.variable(vr) {
-                Some(v) if v.var_type == VarType::Real
-                    && (v.causality == Causality::Input || is_state(vr as usize)) =>
-                {
-                    if !s.is_finite() {
-                        return self.fail(format!("{function}: the seed of \"{}\" = {s} is not finite", v.name));
-                    }
-                }
-                Some(v) => {
-                    return self.fail(format!(
-                        "{function}: known \"{}\" (value reference {vr}) is neither an input nor a continuous state",
-                        v.name
-                    ))
-                }
-                None => return self.fail(format!("{function}: unknown value reference {vr}")),
-            }
-        }
-        if let Err(status) = self.refresh_outputs(function) {
+        if let Err(status) = self.check_derivative_arguments(function, unknowns, knowns, seed) {
             return status;
         }
         let unknowns: Vec<usize> = unknowns.iter().map(|&vr| vr as usize).collect();
@@ -662,6 +666,87 @@ impl Instance {
             Ok(()) => Status::Ok,
             Err(error) => self.fail_model(function, error),
         }
+    }
+
+    /// fmi3GetAdjointDerivative: `out` = Jᵀ `seed`, with J the partial derivatives of
+    /// the unknowns with respect to the knowns; one column of J per known.
+    pub fn get_adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        let function = self.abi.named("GetAdjointDerivative");
+        let unit_seeds = vec![0.0; knowns.len()];
+        if let Err(status) =
+            self.check_derivative_arguments(function, unknowns, knowns, &unit_seeds)
+        {
+            return status;
+        }
+        if let Some(s) = seed.iter().find(|s| !s.is_finite()) {
+            return self.fail(format!("{function}: a seed is {s}, not finite"));
+        }
+        let unknowns: Vec<usize> = unknowns.iter().map(|&vr| vr as usize).collect();
+        let mut column = vec![0.0; unknowns.len()];
+        for (slot, &known) in out.iter_mut().zip(knowns) {
+            let result = self.model.directional_derivative(
+                &unknowns,
+                &[known as usize],
+                &[1.0],
+                &mut column,
+            );
+            if let Err(error) = result {
+                return self.fail_model(function, error);
+            }
+            *slot = column.iter().zip(seed).map(|(j, s)| j * s).sum();
+        }
+        Status::Ok
+    }
+
+    /// The unknowns must be outputs or state derivatives, the knowns inputs or states,
+    /// their seeds finite; the outputs are brought up to date for the derivative.
+    fn check_derivative_arguments(
+        &mut self,
+        function: FunctionName,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<(), Status> {
+        let spec = self.entry.spec;
+        let is_state = |vr: usize| self.continuous.iter().any(|&(state, _)| state == vr);
+        for &vr in unknowns {
+            match spec.variable(vr) {
+                Some(v) if v.var_type == VarType::Real
+                    && (v.causality == Causality::Output || v.derivative_of.is_some()) => {}
+                Some(v) => {
+                    return Err(self.fail(format!(
+                        "{function}: unknown \"{}\" (value reference {vr}) is neither an output nor a state derivative",
+                        v.name
+                    )))
+                }
+                None => return Err(self.fail(format!("{function}: unknown value reference {vr}"))),
+            }
+        }
+        for (&vr, &s) in knowns.iter().zip(seed) {
+            match spec.variable(vr) {
+                Some(v) if v.var_type == VarType::Real
+                    && (v.causality == Causality::Input || is_state(vr as usize)) =>
+                {
+                    if !s.is_finite() {
+                        return Err(self.fail(format!("{function}: the seed of \"{}\" = {s} is not finite", v.name)));
+                    }
+                }
+                Some(v) => {
+                    return Err(self.fail(format!(
+                        "{function}: known \"{}\" (value reference {vr}) is neither an input nor a continuous state",
+                        v.name
+                    )))
+                }
+                None => return Err(self.fail(format!("{function}: unknown value reference {vr}"))),
+            }
+        }
+        self.refresh_outputs(function)
     }
 
     // ----- stepping -----
