@@ -1,7 +1,7 @@
 //! Files derived from the variable table stay in step with the code: the committed
 //! modelDescription XML and the README's variable table.
 
-use suspension_fmu::description::{html::markdown_table, model_description};
+use suspension_fmu::description::{fmi3, html::markdown_table, model_description};
 use suspension_fmu::model::MODELS;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
@@ -10,14 +10,24 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 fn committed_model_descriptions_match_the_code() {
     for entry in MODELS {
         let id = entry.spec.model_identifier;
-        let path = format!("{ROOT}/modelDescription/{id}.xml");
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        let generated = model_description(entry.spec).expect("the XML serialises");
-        assert!(
-            committed == generated,
-            "{path} differs from what the code generates: the interface changed. \
-             Run `cargo run --release -- describe` and commit the diff."
-        );
+        for (path, generated) in [
+            (
+                format!("{ROOT}/modelDescription/{id}.xml"),
+                model_description(entry.spec),
+            ),
+            (
+                format!("{ROOT}/modelDescription/fmi3/{id}.xml"),
+                fmi3::model_description(entry.spec),
+            ),
+        ] {
+            let committed = std::fs::read_to_string(&path).unwrap_or_default();
+            let generated = generated.expect("the XML serialises");
+            assert!(
+                committed == generated,
+                "{path} differs from what the code generates: the interface changed. \
+                 Run `cargo run --release -- describe` and commit the diff."
+            );
+        }
     }
 }
 

@@ -61,7 +61,8 @@ built library, then the SSP 1.0 systems with their FMUs inside: <SSP-DIR>/Vehicl
 
 const HELP_DESCRIBE: &str = "usage: suspension describe [--out DIR]
 
-Write <DIR>/<Model>.xml, the modelDescription.xml of every model.
+Write <DIR>/<Model>.xml and <DIR>/fmi3/<Model>.xml, the FMI 2.0 and 3.0
+modelDescription.xml of every model.
   --out DIR    where to write (default: modelDescription/ in the source tree)";
 
 const HELP_VARIABLES: &str = "usage: suspension variables [MODEL]

@@ -2,11 +2,12 @@
 //! from the variable tables.
 
 use super::{options, CliError};
-use crate::description::{html::markdown_table, model_description};
+use crate::description::{fmi3, html::markdown_table, model_description};
 use crate::model::{self, MODELS};
 use crate::pack::ssp::write_ssp;
 use crate::pack::{
-    check_library, read_binary, write_fmu, Binary, CROSS_TARGETS, LIBRARY_SUFFIX, PLATFORM,
+    check_library, read_binary, write_fmu, Binary, Standard, CROSS_TARGETS, LIBRARY_SUFFIX,
+    PLATFORM,
 };
 use crate::system::systems;
 use std::fs;
@@ -82,7 +83,15 @@ pub fn pack(args: &[String]) -> Result<String, CliError> {
     let folders: Vec<&str> = binaries.iter().map(|b: &Binary| b.folder).collect();
     report.push_str(&format!("platforms: {}\n", folders.join(", ")));
     for entry in MODELS {
-        let (path, size) = write_fmu(entry.spec, &binaries, &out_dir).map_err(usage)?;
+        let (path, size) =
+            write_fmu(entry.spec, &binaries, &out_dir, Standard::Fmi2).map_err(usage)?;
+        report.push_str(&format!("wrote {} ({size} bytes)\n", path.display()));
+    }
+    // FMI 3.0 beside them, from the same libraries (they export both ABIs).
+    let fmi3_dir = out_dir.join("fmi3");
+    for entry in MODELS {
+        let (path, size) =
+            write_fmu(entry.spec, &binaries, &fmi3_dir, Standard::Fmi3).map_err(usage)?;
         report.push_str(&format!("wrote {} ({size} bytes)\n", path.display()));
     }
     for system in systems() {
@@ -100,13 +109,21 @@ pub fn describe(args: &[String]) -> Result<String, CliError> {
     }
     fs::create_dir_all(&out_dir)
         .map_err(|e| CliError::usage(format!("cannot create {}: {e}", out_dir.display())))?;
+    let fmi3_dir = out_dir.join("fmi3");
+    fs::create_dir_all(&fmi3_dir)
+        .map_err(|e| CliError::usage(format!("cannot create {}: {e}", fmi3_dir.display())))?;
     let mut report = String::new();
     for entry in MODELS {
-        let xml = model_description(entry.spec).map_err(|e| CliError::usage(e.to_string()))?;
-        let path = out_dir.join(format!("{}.xml", entry.spec.model_identifier));
-        fs::write(&path, xml)
-            .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
-        report.push_str(&format!("wrote {}\n", path.display()));
+        let file = format!("{}.xml", entry.spec.model_identifier);
+        for (xml, path) in [
+            (model_description(entry.spec), out_dir.join(&file)),
+            (fmi3::model_description(entry.spec), fmi3_dir.join(&file)),
+        ] {
+            let xml = xml.map_err(|e| CliError::usage(e.to_string()))?;
+            fs::write(&path, xml)
+                .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
+            report.push_str(&format!("wrote {}\n", path.display()));
+        }
     }
     Ok(report)
 }

@@ -6,9 +6,11 @@
 
 #![forbid(unsafe_code)]
 
+pub mod fmi3;
 pub mod html;
 pub mod ssd;
 mod xml;
+mod xml3;
 
 use crate::interface::logging::{Category, LOG_ALL};
 use crate::interface::CAPABILITIES;
@@ -118,39 +120,9 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
             can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
             provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
         },
-        unit_definitions: xml::UnitDefinitions {
-            units: spec
-                .units
-                .iter()
-                .map(|u| xml::Unit {
-                    name: u.name,
-                    base_unit: xml::BaseUnit {
-                        kg: (u.kg != 0).then_some(u.kg),
-                        m: (u.m != 0).then_some(u.m),
-                        s: (u.s != 0).then_some(u.s),
-                        rad: (u.rad != 0).then_some(u.rad),
-                    },
-                })
-                .collect(),
-        },
-        log_categories: xml::LogCategories {
-            categories: Category::ALL
-                .iter()
-                .map(|c| xml::Category {
-                    name: c.name(),
-                    description: c.description(),
-                })
-                .chain(std::iter::once(xml::Category {
-                    name: LOG_ALL,
-                    description: "every category at once",
-                }))
-                .collect(),
-        },
-        default_experiment: xml::DefaultExperiment {
-            start_time: format_real(spec.default_experiment.start_time),
-            stop_time: format_real(spec.default_experiment.stop_time),
-            step_size: format_real(spec.default_experiment.step_size),
-        },
+        unit_definitions: unit_definitions(spec),
+        log_categories: log_categories(),
+        default_experiment: default_experiment(spec),
         model_variables: xml::ModelVariables {
             variables: spec
                 .variables
@@ -176,15 +148,61 @@ fn xml_document(document: &impl Serialize) -> Result<String, DescriptionError> {
     Ok(out)
 }
 
-fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
-    let start = v.start.map(|s| match v.var_type {
+fn unit_definitions(spec: &ModelSpec) -> xml::UnitDefinitions {
+    xml::UnitDefinitions {
+        units: spec
+            .units
+            .iter()
+            .map(|u| xml::Unit {
+                name: u.name,
+                base_unit: xml::BaseUnit {
+                    kg: (u.kg != 0).then_some(u.kg),
+                    m: (u.m != 0).then_some(u.m),
+                    s: (u.s != 0).then_some(u.s),
+                    rad: (u.rad != 0).then_some(u.rad),
+                },
+            })
+            .collect(),
+    }
+}
+
+fn log_categories() -> xml::LogCategories {
+    xml::LogCategories {
+        categories: Category::ALL
+            .iter()
+            .map(|c| xml::Category {
+                name: c.name(),
+                description: c.description(),
+            })
+            .chain(std::iter::once(xml::Category {
+                name: LOG_ALL,
+                description: "every category at once",
+            }))
+            .collect(),
+    }
+}
+
+fn default_experiment(spec: &ModelSpec) -> xml::DefaultExperiment {
+    xml::DefaultExperiment {
+        start_time: format_real(spec.default_experiment.start_time),
+        stop_time: format_real(spec.default_experiment.stop_time),
+        step_size: format_real(spec.default_experiment.step_size),
+    }
+}
+
+/// A start value as the XML writes it for the variable's type.
+fn start_text(v: &Variable) -> Option<String> {
+    v.start.map(|s| match v.var_type {
         VarType::Real => format_real(s),
         VarType::Integer => format!("{}", s as i64),
         VarType::Boolean => (if s != 0.0 { "true" } else { "false" }).to_string(),
-    });
+    })
+}
+
+fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
     let attributes = xml::TypeAttributes {
         unit: v.unit,
-        start,
+        start: start_text(v),
         derivative: v.derivative_of.map(|state| state + 1),
     };
     xml::ScalarVariable {
@@ -202,19 +220,30 @@ fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
     }
 }
 
-fn dependency_list(mut indices: Vec<usize>) -> Option<String> {
-    indices.sort_unstable();
-    indices.dedup();
+/// Value references as an attribute: sorted, unique, space-separated, each shifted by
+/// `offset` (1 for FMI 2.0's 1-based indices, 0 for FMI 3.0's value references).
+fn dependency_list(mut references: Vec<usize>, offset: usize) -> Option<String> {
+    references.sort_unstable();
+    references.dedup();
     Some(
-        indices
+        references
             .iter()
-            .map(|i| (i + 1).to_string())
+            .map(|i| (i + offset).to_string())
             .collect::<Vec<_>>()
             .join(" "),
     )
 }
 
-fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
+/// The model structure by value reference, for both standards' XML: each output and
+/// state derivative with what it depends on (`None`: on all knowns), and the initial
+/// unknowns.
+struct Structure {
+    outputs: Vec<(usize, Vec<usize>)>,
+    derivatives: Vec<(usize, Option<Vec<usize>>)>,
+    initial_unknowns: Vec<usize>,
+}
+
+fn structure_of(spec: &ModelSpec) -> Structure {
     // A linear plant's outputs and derivatives depend on the states its matrices say;
     // without a realisation a derivative depends on all knowns (no attribute).
     let structure = crate::model::find(spec.model_identifier)
@@ -234,23 +263,20 @@ fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
         .map(|(i, v)| {
             let mut knowns = states_of(i);
             knowns.extend(v.depends_on_inputs);
-            xml::Unknown {
-                index: i + 1,
-                dependencies: dependency_list(knowns),
-            }
+            (i, knowns)
         })
         .collect();
     let derivatives = spec
         .continuous_states()
         .iter()
-        .map(|&(_, derivative)| xml::Unknown {
-            index: derivative + 1,
-            dependencies: structure.as_ref().and_then(|s| {
+        .map(|&(_, derivative)| {
+            let knowns = structure.as_ref().and_then(|s| {
                 s.derivatives
                     .iter()
                     .find(|(d, _)| *d == derivative)
-                    .and_then(|(_, knowns)| dependency_list(knowns.clone()))
-            }),
+                    .map(|(_, knowns)| knowns.clone())
+            });
+            (derivative, knowns)
         })
         .collect();
     // Outputs, states, derivatives and calculated parameters that initialization
@@ -264,19 +290,42 @@ fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
                 && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
                 || v.causality == Causality::CalculatedParameter
         })
-        .map(|(i, _)| xml::Unknown {
-            index: i + 1,
-            dependencies: None,
-        })
+        .map(|(i, _)| i)
         .collect();
+    Structure {
+        outputs,
+        derivatives,
+        initial_unknowns,
+    }
+}
+
+fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
+    let structure = structure_of(spec);
+    let unknowns = |list: Vec<(usize, Option<Vec<usize>>)>| xml::Unknowns {
+        unknowns: list
+            .into_iter()
+            .map(|(vr, knowns)| xml::Unknown {
+                index: vr + 1,
+                dependencies: knowns.and_then(|k| dependency_list(k, 1)),
+            })
+            .collect(),
+    };
     xml::ModelStructure {
-        outputs: xml::Unknowns { unknowns: outputs },
-        derivatives: xml::Unknowns {
-            unknowns: derivatives,
-        },
-        initial_unknowns: xml::Unknowns {
-            unknowns: initial_unknowns,
-        },
+        outputs: unknowns(
+            structure
+                .outputs
+                .into_iter()
+                .map(|(vr, knowns)| (vr, Some(knowns)))
+                .collect(),
+        ),
+        derivatives: unknowns(structure.derivatives),
+        initial_unknowns: unknowns(
+            structure
+                .initial_unknowns
+                .into_iter()
+                .map(|vr| (vr, None))
+                .collect(),
+        ),
     }
 }
 

@@ -7,7 +7,7 @@
 
 pub mod ssp;
 
-use crate::description::{html::documentation_page, model_description};
+use crate::description::{fmi3, html::documentation_page, model_description};
 use crate::model::ModelSpec;
 use std::fmt;
 use std::fs::{self, File};
@@ -154,14 +154,41 @@ pub fn check_library(library: &Path, sources: &[PathBuf]) -> Result<(), PackErro
     Ok(())
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` for one model with these libraries;
-/// returns its path and size.
+/// Which standard an archive follows: its modelDescription.xml and platform folders.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    /// The folder under `binaries/` for a library packed as `fmi2_folder` in FMI 2.0.
+    /// FMI 3.0 names platforms by architecture and system (`x86_64-linux`).
+    pub fn platform_folder(self, fmi2_folder: &'static str) -> &'static str {
+        match (self, fmi2_folder) {
+            (Standard::Fmi2, folder) => folder,
+            (Standard::Fmi3, "linux64") => "x86_64-linux",
+            (Standard::Fmi3, "linux32") => "x86-linux",
+            (Standard::Fmi3, "win64") => "x86_64-windows",
+            (Standard::Fmi3, "darwin64") => "x86_64-darwin",
+            (Standard::Fmi3, folder) => folder,
+        }
+    }
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` for one model with these libraries, in the
+/// given standard; returns its path and size.
 pub fn write_fmu(
     spec: &ModelSpec,
     binaries: &[Binary],
     out_dir: &Path,
+    standard: Standard,
 ) -> Result<(PathBuf, u64), PackError> {
-    let xml = model_description(spec).map_err(|e| PackError(e.to_string()))?;
+    let xml = match standard {
+        Standard::Fmi2 => model_description(spec),
+        Standard::Fmi3 => fmi3::model_description(spec),
+    }
+    .map_err(|e| PackError(e.to_string()))?;
     let documentation = documentation_page(spec);
     let path = out_dir.join(format!("{}.fmu", spec.model_identifier));
     let names: Vec<String> = binaries
@@ -169,7 +196,9 @@ pub fn write_fmu(
         .map(|b| {
             format!(
                 "binaries/{}/{}{}",
-                b.folder, spec.model_identifier, b.suffix
+                standard.platform_folder(b.folder),
+                spec.model_identifier,
+                b.suffix
             )
         })
         .collect();

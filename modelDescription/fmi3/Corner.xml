@@ -1,0 +1,85 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{8c132690-3c70-5885-b4ac-e51d2aac0418}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
+  <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="a trace of every FMI call (debug logging)"/>
+    <Category name="logAll" description="every category at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="22" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="Mu" valueReference="0" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
+    <Float64 name="Ks" valueReference="1" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
+    <Float64 name="Bs" valueReference="2" description="suspension damping coefficient B_s" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="1500.0"/>
+    <Float64 name="Kt" valueReference="3" description="tire vertical stiffness K_t" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="160000.0"/>
+    <Float64 name="Bt" valueReference="4" description="tire damping coefficient B_t" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.0"/>
+    <Float64 name="z_mount" valueReference="5" description="displacement of the body at the suspension mount" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="v_mount" valueReference="6" description="velocity of the body at the suspension mount" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="zr" valueReference="7" description="road displacement Z_r under the tire" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="Fa" valueReference="8" description="actuator force F_a; + pushes the body up and the wheel down" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="F_mount" valueReference="9" description="force of the suspension on the body, + up: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount) + F_a" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="zu" valueReference="10" description="unsprung-mass displacement Z_u" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vu" valueReference="11" description="unsprung-mass velocity Z_u'" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_u" valueReference="12" description="unsprung-mass acceleration Z_u''" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="susp_defl" valueReference="13" description="suspension deflection z_mount - Z_u" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tire_defl" valueReference="14" description="tire deflection Z_u - Z_r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_force" valueReference="15" description="suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="tire_force" valueReference="16" description="dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Boolean name="start_in_equilibrium" valueReference="17" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of at zero" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="x_zu" valueReference="18" description="state: unsprung-mass displacement zu" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="x_vu" valueReference="19" description="state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(x_zu)" valueReference="20" description="time derivative of x_zu" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="18"/>
+    <Float64 name="der(x_vu)" valueReference="21" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="19"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="9" dependencies="5 6 7 8 18 19"/>
+    <Output valueReference="10" dependencies="18"/>
+    <Output valueReference="11" dependencies="7 19"/>
+    <Output valueReference="12" dependencies="5 6 7 8 18 19"/>
+    <Output valueReference="13" dependencies="5 18"/>
+    <Output valueReference="14" dependencies="7 18"/>
+    <Output valueReference="15" dependencies="5 6 7 18 19"/>
+    <Output valueReference="16" dependencies="7 18 19"/>
+    <ContinuousStateDerivative valueReference="20" dependencies="7 19"/>
+    <ContinuousStateDerivative valueReference="21" dependencies="5 6 7 8 18 19"/>
+    <InitialUnknown valueReference="9"/>
+    <InitialUnknown valueReference="10"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+  </ModelStructure>
+</fmiModelDescription>

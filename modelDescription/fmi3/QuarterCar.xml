@@ -1,0 +1,118 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{d246bcdb-7fa9-572e-a048-1568254c8e2a}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
+  <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="messages of calls that return fmi2Warning"/>
+    <Category name="logStatusError" description="messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="messages of calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="a trace of every FMI call (debug logging)"/>
+    <Category name="logAll" description="every category at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="35" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="Ms" valueReference="0" description="sprung mass M_s (body corner)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="250.0"/>
+    <Float64 name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
+    <Float64 name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
+    <Float64 name="Bs" valueReference="3" description="suspension damping coefficient B_s" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="1500.0"/>
+    <Float64 name="Kt" valueReference="4" description="tire vertical stiffness K_t" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="160000.0"/>
+    <Float64 name="Bt" valueReference="5" description="tire damping coefficient B_t (0 in the seeds)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.0"/>
+    <Float64 name="zs0" valueReference="6" description="initial sprung-mass displacement Z_s(t0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="vs0" valueReference="7" description="initial sprung-mass velocity Z_s'(t0)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.0"/>
+    <Float64 name="zu0" valueReference="8" description="initial unsprung-mass displacement Z_u(t0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="vu0" valueReference="9" description="initial unsprung-mass velocity Z_u'(t0)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.0"/>
+    <Float64 name="zr" valueReference="10" description="road displacement Z_r under the tire" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="Fa" valueReference="11" description="actuator force F_a between the masses; + pushes the body up and the wheel down" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="zs" valueReference="12" description="sprung-mass displacement Z_s" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="zu" valueReference="13" description="unsprung-mass displacement Z_u" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="vs" valueReference="14" description="sprung-mass velocity Z_s'" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="vu" valueReference="15" description="unsprung-mass velocity Z_u'" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s" valueReference="16" description="sprung-mass acceleration Z_s'' (ride comfort, seed 1)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="acc_u" valueReference="17" description="unsprung-mass acceleration Z_u''" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="susp_defl" valueReference="18" description="suspension deflection Z_s - Z_u (rattle space)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tire_defl" valueReference="19" description="tire deflection Z_u - Z_r (road holding)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_force" valueReference="20" description="suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="tire_force" valueReference="21" description="dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="body_freq_hz" valueReference="22" description="undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="wheel_freq_hz" valueReference="23" description="undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="body_damping_ratio" valueReference="24" description="damping ratio of the body-bounce mode (above 1 when overdamped)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Float64 name="wheel_damping_ratio" valueReference="25" description="damping ratio of the wheel-hop mode (above 1 when overdamped)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
+    <Boolean name="start_in_equilibrium" valueReference="26" description="start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="x_zs" valueReference="27" description="state: sprung-mass displacement zs" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="x_vs" valueReference="28" description="state: the sprung-mass velocity vs" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="x_zu" valueReference="29" description="state: unsprung-mass displacement zu" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="x_vu" valueReference="30" description="state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(x_zs)" valueReference="31" description="time derivative of x_zs" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="27"/>
+    <Float64 name="der(x_vs)" valueReference="32" description="time derivative of x_vs" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="28"/>
+    <Float64 name="der(x_zu)" valueReference="33" description="time derivative of x_zu" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="29"/>
+    <Float64 name="der(x_vu)" valueReference="34" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="30"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="12" dependencies="27"/>
+    <Output valueReference="13" dependencies="29"/>
+    <Output valueReference="14" dependencies="28"/>
+    <Output valueReference="15" dependencies="10 30"/>
+    <Output valueReference="16" dependencies="10 11 27 28 29 30"/>
+    <Output valueReference="17" dependencies="10 11 27 28 29 30"/>
+    <Output valueReference="18" dependencies="27 29"/>
+    <Output valueReference="19" dependencies="10 29"/>
+    <Output valueReference="20" dependencies="10 27 28 29 30"/>
+    <Output valueReference="21" dependencies="10 29 30"/>
+    <ContinuousStateDerivative valueReference="31" dependencies="28"/>
+    <ContinuousStateDerivative valueReference="32" dependencies="10 11 27 28 29 30"/>
+    <ContinuousStateDerivative valueReference="33" dependencies="10 30"/>
+    <ContinuousStateDerivative valueReference="34" dependencies="10 11 27 28 29 30"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+  </ModelStructure>
+</fmiModelDescription>
