@@ -262,3 +262,34 @@ pub fn write_zip(path: &Path, entries: &[Entry]) -> Result<u64, PackError> {
         .map_err(|e| io_error("cannot read", path, e))?
         .len())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// FMI 3.0 section 2.5.1.1: platform tuples, not FMI 2.0's folder names.
+    #[test]
+    fn fmi3_platform_folders_follow_the_standard() {
+        let fmi3: Vec<&str> = [
+            "linux64",
+            "win64",
+            "aarch64-linux",
+            "darwin64",
+            "aarch64-darwin",
+        ]
+        .iter()
+        .map(|folder| Standard::Fmi3.platform_folder(folder))
+        .collect();
+        assert_eq!(
+            fmi3,
+            [
+                "x86_64-linux",
+                "x86_64-windows",
+                "aarch64-linux",
+                "x86_64-darwin",
+                "aarch64-darwin"
+            ]
+        );
+        assert_eq!(Standard::Fmi2.platform_folder("win64"), "win64");
+    }
+}
