@@ -34,16 +34,19 @@ def cross_tools():
 class Platform:
     """How to build the C tests for a platform, run them, and find its library."""
 
-    def __init__(self, name, folder, suffix, compiler, flags, runner, env=None):
-        self.name, self.folder, self.suffix = name, folder, suffix
+    def __init__(self, name, folder, fmi3_folder, suffix, compiler, flags, runner, env=None):
+        self.name, self.folder, self.fmi3_folder, self.suffix = name, folder, fmi3_folder, suffix
         self.compiler, self.flags, self.runner, self.env = compiler, flags, runner, env or {}
 
-    def library(self, model, directory):
-        """The model's library for this platform, taken out of its FMU."""
-        with zipfile.ZipFile(FMU_DIR / f"{model}.fmu") as fmu:
-            member = f"binaries/{self.folder}/{model}{self.suffix}"
-            assert member in fmu.namelist(), f"{model}.fmu has no {member}: run scripts/build-fmu"
-            path = directory / f"{model}{self.suffix}"
+    def library(self, model, directory, fmi3=False):
+        """The model's library for this platform, taken out of its FMU (FMI 2.0, or the
+        FMI 3.0 one with its platform-tuple folder)."""
+        archive = FMU_DIR / "fmi3" / f"{model}.fmu" if fmi3 else FMU_DIR / f"{model}.fmu"
+        folder = self.fmi3_folder if fmi3 else self.folder
+        with zipfile.ZipFile(archive) as fmu:
+            member = f"binaries/{folder}/{model}{self.suffix}"
+            assert member in fmu.namelist(), f"{archive.name} has no {member}: run scripts/build-fmu"
+            path = directory / f"{model}{'-fmi3' if fmi3 else ''}{self.suffix}"
             path.write_bytes(fmu.read(member))
         return path
 
@@ -54,10 +57,10 @@ class Platform:
 
 
 PLATFORMS = {
-    "win64": Platform("win64", "win64", ".dll", "x86_64-w64-mingw32-gcc",
+    "win64": Platform("win64", "win64", "x86_64-windows", ".dll", "x86_64-w64-mingw32-gcc",
                       ["-static", "-D__USE_MINGW_ANSI_STDIO=1", f"-I{C_DIR / 'windows'}"], ["wine"],
                       {"WINEPREFIX": str(WINE_PREFIX), "WINEDEBUG": "-all"}),
-    "aarch64-linux": Platform("aarch64-linux", "aarch64-linux", ".so", "aarch64-linux-gnu-gcc", ["-ldl"],
+    "aarch64-linux": Platform("aarch64-linux", "aarch64-linux", "aarch64-linux", ".so", "aarch64-linux-gnu-gcc", ["-ldl"],
                               ["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"]),
 }
 
@@ -67,7 +70,8 @@ def platform(request, tmp_path_factory):
     cross_tools()
     p = PLATFORMS[request.param]
     p.dir = tmp_path_factory.mktemp(p.name)
-    for source, exe in (("drive_quarter_car.c", "drive"), ("robustness.c", "robustness")):
+    for source, exe in (("drive_quarter_car.c", "drive"), ("robustness.c", "robustness"),
+                        ("drive_fmi3.c", "drive_fmi3")):
         output = p.dir / (exe + (".exe" if p.name == "win64" else ""))
         subprocess.run([p.compiler, "-std=c11", "-D_GNU_SOURCE", "-Wall", "-Wextra", "-Werror", "-pthread",
                         f"-I{HEADERS}", str(C_DIR / source), "-o", str(output), *p.flags, "-lm"], check=True)
@@ -105,12 +109,31 @@ def test_hostile_catalogue_on_the_platform(platform, model):
     assert "0 failed" in run.stdout and "hostile: " in run.stdout, run.stdout
 
 
-def test_windows_library_exports_fmi2_only_and_has_no_timestamp(tmp_path):
+def test_fmi3_driver_and_hostile_catalogue_on_the_platform(platform, tmp_path):
+    import fmpy
+
+    token = fmpy.read_model_description(str(FMU_DIR / "fmi3" / "QuarterCar.fmu")).instantiationToken
+    native_exe = tmp_path / "drive_fmi3_native"
+    subprocess.run(["gcc", "-std=c11", "-D_GNU_SOURCE", "-Wall", "-Wextra", "-Werror", f"-I{HEADERS}",
+                    str(C_DIR / "drive_fmi3.c"), "-o", str(native_exe), "-ldl", "-lm"], check=True)
+    native = subprocess.run([str(native_exe), "run", str(LIBRARY), token, "0.001"], capture_output=True, text=True)
+    assert native.returncode == 0, native.stderr
+    library = platform.library("QuarterCar", platform.dir, fmi3=True)
+    run = platform.run(platform.drive_fmi3, "run", library, token, "0.001")
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.replace("\r\n", "\n") == native.stdout
+    hostile = platform.run(platform.drive_fmi3, "hostile", library, token)
+    assert hostile.returncode == 0, hostile.stdout + hostile.stderr
+    assert len(hostile.stdout.splitlines()) >= 40
+
+
+def test_windows_library_exports_fmi2_and_fmi3_and_has_no_timestamp(tmp_path):
     cross_tools()
     library = PLATFORMS["win64"].library("QuarterCar", tmp_path)
     dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(library)], capture_output=True, text=True,
                           check=True).stdout
-    exported = {line.split()[-1] for line in dump.splitlines() if line.strip().startswith("[") and "fmi2" in line}
+    exported = {line.split()[-1] for line in dump.splitlines()
+                if line.strip().startswith("[") and ("fmi2" in line or "fmi3" in line)}
     native = subprocess.run(["nm", "-D", "--defined-only", str(LIBRARY)], capture_output=True, text=True,
                             check=True).stdout
     assert exported == {line.split()[-1] for line in native.splitlines() if line.strip()}

@@ -1,8 +1,9 @@
 """Issue 12, part 5: two more independent importers and checkers. The Ecos
 co-simulation engine (ecospy) runs Road + QuarterCar in-process and out-of-process
-(proxyfmu) and agrees with our fmpy master of the same ordering; it runs Vehicle.ssp
-with its bindings and agrees with fmpy's SSP master; fmu-manipulation-toolbox's
-`fmutool -check` (XSD and semantic checks) passes every FMU."""
+(proxyfmu), as FMI 2.0 and as FMI 3.0 FMUs, and agrees with our fmpy master of the
+same ordering; it runs Vehicle.ssp with its bindings and agrees with fmpy's SSP
+master; fmu-manipulation-toolbox's `fmutool -check` (XSD and semantic checks) passes
+every FMU of both standards."""
 
 import ctypes
 import os
@@ -32,14 +33,16 @@ def ecos():
     return ecospy
 
 
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("model", MODELS)
-def test_fmutool_finds_no_error(model):
+def test_fmutool_finds_no_error(model, version):
     assert len(MODELS) >= 7
-    run = subprocess.run([str(VENV_BIN / "fmutool"), "-input", str(FMU_DIR / f"{model}.fmu"), "-check"],
+    fmu = FMU_DIR / f"{model}.fmu" if version == "2.0" else FMU_DIR / "fmi3" / f"{model}.fmu"
+    run = subprocess.run([str(VENV_BIN / "fmutool"), "-input", str(fmu), "-check"],
                          capture_output=True, text=True, timeout=120)
     report = run.stdout + run.stderr
     assert run.returncode == 0, report
-    assert "seems to be compliant with FMI-2.0" in report and "No semantic error" in report, report
+    assert f"seems to be compliant with FMI-{version}" in report and "No semantic error" in report, report
     assert "ERROR" not in report.upper().replace("NO SEMANTIC ERROR", ""), report
 
 
@@ -49,14 +52,18 @@ ROAD = {"profile": 2, "bump_start": 0.1, "bump_height": 0.04}
 STATE_OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl"]
 
 
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("process", ["in-process", "out-of-process"])
-def test_ecos_runs_road_and_quarter_car_like_our_master(process, tmp_path, monkeypatch):
+def test_ecos_runs_road_and_quarter_car_like_our_master(process, version, tmp_path, monkeypatch):
+    """Both standards' FMUs against the same fmpy master of FMI 2.0 FMUs: FMI 3.0
+    Co-Simulation holds inputs like FMI 2.0 without input derivatives."""
     monkeypatch.chdir(tmp_path)  # proxyfmu writes logs/<instance>.txt where it runs
     ecospy = ecos()
     prefix = "proxyfmu://localhost?file=" if process == "out-of-process" else ""
+    folder = FMU_DIR if version == "2.0" else FMU_DIR / "fmi3"
     structure = ecospy.EcosSimulationStructure()
-    structure.add_model("road", f"{prefix}{FMU_DIR / 'Road.fmu'}")
-    structure.add_model("car", f"{prefix}{FMU_DIR / 'QuarterCar.fmu'}")
+    structure.add_model("road", f"{prefix}{folder / 'Road.fmu'}")
+    structure.add_model("car", f"{prefix}{folder / 'QuarterCar.fmu'}")
     structure.make_real_connection("road::zr", "car::zr")
     structure.add_parameter_set("init", {f"road::{k}": v for k, v in ROAD.items()})
     simulation = ecospy.EcosSimulation(structure=structure, step_size=1e-3)

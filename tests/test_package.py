@@ -43,15 +43,17 @@ def test_archive_layout(quarter_car_fmu):
         assert text in page
 
 
-def test_library_exports_fmi2_functions_only():
+def test_library_exports_the_fmi2_and_fmi3_functions_only():
     out = subprocess.run(["nm", "-D", "--defined-only", str(LIBRARY)], capture_output=True, text=True, check=True).stdout
     symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
     assert symbols, "no exported symbols"
-    assert all(s.startswith("fmi2") for s in symbols), sorted(s for s in symbols if not s.startswith("fmi2"))
-    header = (ROOT / "fmi-headers" / "fmi2Functions.h").read_text()
-    declared = set(re.findall(r"FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+);", header))
-    assert len(declared) >= 44
-    assert declared == symbols
+    declared = set()
+    for version, least in (("2", 44), ("3", 75)):
+        header = (ROOT / "fmi-headers" / f"fmi{version}Functions.h").read_text()
+        found = set(re.findall(rf"FMI{version}_Export\s+fmi{version}\w+TYPE\s+(fmi{version}\w+);", header))
+        assert len(found) >= least
+        declared |= found
+    assert declared == symbols, sorted(declared ^ symbols)
 
 
 def test_library_needs_only_libc_libm_libgcc():
