@@ -29,8 +29,16 @@ pub const FMU_STATE: StateMask = StateMask::LIVE;
 pub const DERIVATIVES_OF_UNKNOWNS: StateMask = GET_VALUES;
 pub const GET_OUTPUT_DERIVATIVES: StateMask = mask(&[StepComplete, Terminated, Error]);
 pub const DO_STEP: StateMask = mask(&[StepComplete]);
-/// Functions whose counts do not depend on the state.
-pub const INQUIRY: StateMask = StateMask::LIVE;
+/// fmi3GetNumberOfContinuousStates and fmi3GetNumberOfEventIndicators: Model Exchange
+/// functions whose answers do not depend on the state.
+pub const INQUIRY: StateMask = mask(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
 /// Functions this FMU exports but does not offer: the guard lets them through in every
 /// live state so that the refusal names the reason, not the state.
 pub const NEVER_OFFERED: StateMask = StateMask::LIVE;
@@ -72,6 +80,7 @@ mod tests {
         }
         assert!(!GET_VALUES.allows(Instantiated));
         assert!(ENTER_EVENT_MODE.model_exchange_only());
+        assert!(INQUIRY.model_exchange_only());
         assert!(GET_OUTPUT_DERIVATIVES.co_simulation_only());
         assert!(!SET_CONTINUOUS_STATES.allows(EventMode));
         assert!(UPDATE_DISCRETE_STATES.allows(EventMode));
