@@ -97,8 +97,10 @@ def suite(python, with_valgrind):
     # The copy packs linux64 only (no cross build per mutant): skip the Windows and arm64 tests.
     env = dict(os.environ, SUSPENSION_SKIP_CROSS="1")
     selection = [] if with_valgrind else ["-k", "not valgrind"]
-    tests = run([python, "-m", "pytest", "tests", "-x", "-q", "-p", "no:cacheprovider", *selection],
-                env=env)
+    # The catalogue's own check fails under every mutant (its find text is gone), so it
+    # would "catch" them all: leave it out, it tests the catalogue, not the code.
+    tests = run([python, "-m", "pytest", "tests", "-x", "-q", "-p", "no:cacheprovider",
+                 "--ignore", "tests/test_mutant_catalogue.py", *selection], env=env)
     if tests.returncode != 0:
         return True, first_failure(tests.stdout, r"^FAILED (\S+)") if "FAILED" in tests.stdout \
             else first_failure(tests.stdout + tests.stderr, r"^(ERROR \S+)")
