@@ -6,3 +6,4 @@
 
 pub mod expm;
 pub mod linear;
+pub mod roots;

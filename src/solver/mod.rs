@@ -13,6 +13,8 @@
 
 #![forbid(unsafe_code)]
 
+pub mod events;
+
 use crate::numerics::expm::expm_row_major;
 use nalgebra::DMatrix;
 use std::fmt;
