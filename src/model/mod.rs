@@ -9,6 +9,7 @@ pub mod full_car;
 pub mod half_car;
 pub mod lti;
 pub mod mechanical;
+pub mod piecewise;
 pub mod quarter_car;
 pub mod road;
 pub mod roads;

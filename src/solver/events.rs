@@ -21,22 +21,24 @@ use crate::numerics::roots::brent;
 use nalgebra::DMatrix;
 use std::fmt;
 
-/// g(x, u) = state·x + input·u + offset; the mode holds while g >= 0.
+/// g(x, u, u') = state·x + input·u + rate·u' + offset; the mode holds while g >= 0.
+/// The input's slope u' is constant over a step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Guard {
     pub state: Vec<f64>,
     pub input: Vec<f64>,
+    pub rate: Vec<f64>,
     pub offset: f64,
 }
 
 impl Guard {
-    pub fn value(&self, x: &[f64], u: &[f64]) -> f64 {
-        dot(&self.state, x) + dot(&self.input, u) + self.offset
+    pub fn value(&self, x: &[f64], u: &[f64], slope: &[f64]) -> f64 {
+        dot(&self.state, x) + dot(&self.input, u) + dot(&self.rate, slope) + self.offset
     }
 
-    /// dg/dt from x' and u'.
-    pub fn rate(&self, x_dot: &[f64], u_dot: &[f64]) -> f64 {
-        dot(&self.state, x_dot) + dot(&self.input, u_dot)
+    /// dg/dt from x' and u' (u'' = 0 within a step).
+    pub fn change(&self, x_dot: &[f64], slope: &[f64]) -> f64 {
+        dot(&self.state, x_dot) + dot(&self.input, slope)
     }
 }
 
@@ -73,11 +75,14 @@ impl Mode {
     }
 }
 
-/// The model's rule for what follows a crossing.
-pub trait Switching {
+/// A piecewise-linear system: its modes, and its rule for what follows a crossing.
+pub trait Switched {
+    /// Mode `index`, realised if it was not yet.
+    fn mode(&mut self, index: usize) -> Result<&mut Mode, SolverError>;
+
     /// The mode that holds once guard `guard` of mode `mode` has been crossed at
-    /// (x, u). It may also change the state (a restitution, a locked velocity).
-    fn next_mode(&self, mode: usize, guard: usize, x: &mut [f64], u: &[f64]) -> usize;
+    /// (x, u). It may also change the state (a change of variable, a restitution).
+    fn next_mode(&mut self, mode: usize, guard: usize, x: &mut [f64], u: &[f64]) -> usize;
 }
 
 /// The bounds of event location.
@@ -177,24 +182,24 @@ fn first_crossing(
     let rate1 = mode.derivative(x1, &u1);
     let value_at = |guard: &Guard, s: f64| {
         let x = advance(mode, x0, u0, slope, ramped, s);
-        guard.value(&x, &input_at(u0, slope, s))
+        guard.value(&x, &input_at(u0, slope, s), slope)
     };
     let mut earliest: Option<(usize, f64)> = None;
     for (index, guard) in mode.guards.iter().enumerate() {
         if !armed[index] {
             continue;
         }
-        let (g0, g1) = (guard.value(x0, u0), guard.value(x1, &u1));
+        let (g0, g1) = (guard.value(x0, u0, slope), guard.value(x1, &u1, slope));
         let bracket = if g1 < 0.0 {
             Some(width)
         } else {
             // Both ends at or above zero: a dip between them shows as a falling then
             // rising rate; its minimum decides.
-            let (r0, r1) = (guard.rate(&rate0, slope), guard.rate(&rate1, slope));
+            let (r0, r1) = (guard.change(&rate0, slope), guard.change(&rate1, slope));
             if r0 < 0.0 && r1 > 0.0 {
                 let rate_at = |s: f64| {
                     let x = advance(mode, x0, u0, slope, ramped, s);
-                    guard.rate(&mode.derivative(&x, &input_at(u0, slope, s)), slope)
+                    guard.change(&mode.derivative(&x, &input_at(u0, slope, s)), slope)
                 };
                 let (lowest, _) = brent(rate_at, (0.0, r0), (width, r1), tolerance, 200);
                 (value_at(guard, lowest) < 0.0).then_some(lowest)
@@ -234,10 +239,10 @@ fn arm(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64]) -> (Vec<bool>, Option<u
         .iter()
         .enumerate()
         .map(|(index, guard)| {
-            let g = guard.value(x, u);
+            let g = guard.value(x, u, slope);
             if g > 0.0 {
                 true
-            } else if guard.rate(&rate, slope) < 0.0 {
+            } else if guard.change(&rate, slope) < 0.0 {
                 immediate.get_or_insert(index);
                 false
             } else {
@@ -252,8 +257,7 @@ fn arm(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64]) -> (Vec<bool>, Option<u
 /// `x` and `*mode` become the state and mode at the end.
 #[allow(clippy::too_many_arguments)]
 pub fn step(
-    modes: &mut [Mode],
-    switching: &impl Switching,
+    system: &mut impl Switched,
     mode: &mut usize,
     x: &mut [f64],
     u0: &[f64],
@@ -268,12 +272,12 @@ pub fn step(
     while h - elapsed > limits.time_tolerance * 0.5
         || report.event_times.is_empty() && elapsed == 0.0
     {
-        let current = modes.get_mut(*mode).ok_or(SolverError::Shape)?;
+        let current = system.mode(*mode)?;
         let u_start = input_at(u0, slope, elapsed);
         let (mut armed, immediate) = arm(current, x, &u_start, slope);
         if let Some(guard) = immediate {
             switch(
-                switching,
+                system,
                 mode,
                 guard,
                 x,
@@ -318,7 +322,7 @@ pub fn step(
             // Guards that were touched at the start arm once they are above zero.
             let u_next = input_at(u0, slope, s + width);
             for (flag, guard) in armed.iter_mut().zip(&current.guards) {
-                *flag |= guard.value(&next, &u_next) > 0.0;
+                *flag |= guard.value(&next, &u_next, slope) > 0.0;
             }
             at = next;
         }
@@ -337,7 +341,7 @@ pub fn step(
                 elapsed = s + time;
                 let u_event = input_at(u0, slope, elapsed);
                 switch(
-                    switching,
+                    system,
                     mode,
                     guard,
                     x,
@@ -354,7 +358,7 @@ pub fn step(
 
 #[allow(clippy::too_many_arguments)]
 fn switch(
-    switching: &impl Switching,
+    system: &mut impl Switched,
     mode: &mut usize,
     guard: usize,
     x: &mut [f64],
@@ -370,7 +374,7 @@ fn switch(
             time,
         });
     }
-    *mode = switching.next_mode(*mode, guard, x, u);
+    *mode = system.next_mode(*mode, guard, x, u);
     Ok(())
 }
 
@@ -380,16 +384,28 @@ mod tests {
 
     /// A mass dropped on an elastic floor: free flight y'' = -g above it, a spring
     /// y'' = -g - w^2 y below it. Mode 0 flies (guard y >= 0), mode 1 touches (-y >= 0).
-    struct Floor;
+    struct Floor(Vec<Mode>, bool);
 
-    impl Switching for Floor {
-        fn next_mode(&self, mode: usize, _guard: usize, _x: &mut [f64], _u: &[f64]) -> usize {
-            1 - mode
+    impl Switched for Floor {
+        fn mode(&mut self, index: usize) -> Result<&mut Mode, SolverError> {
+            self.0.get_mut(index).ok_or(SolverError::Shape)
+        }
+
+        fn next_mode(&mut self, mode: usize, _guard: usize, _x: &mut [f64], _u: &[f64]) -> usize {
+            if self.1 {
+                mode // a rule that never settles
+            } else {
+                1 - mode
+            }
         }
     }
 
     const G: f64 = 9.81;
     const W: f64 = 40.0;
+
+    fn floor() -> Floor {
+        Floor(floor_modes(), false)
+    }
 
     fn floor_modes() -> Vec<Mode> {
         // x = (y, v), u = (1): gravity enters as a constant input.
@@ -399,6 +415,7 @@ mod tests {
             vec![Guard {
                 state: vec![1.0, 0.0],
                 input: vec![0.0],
+                rate: vec![0.0],
                 offset: 0.0,
             }],
         );
@@ -408,6 +425,7 @@ mod tests {
             vec![Guard {
                 state: vec![-1.0, 0.0],
                 input: vec![0.0],
+                rate: vec![0.0],
                 offset: 0.0,
             }],
         );
@@ -422,7 +440,7 @@ mod tests {
         // In contact y = (g/w^2)(cos wt - 1) - (speed/w) sin wt returns to 0 after
         // wt = 2 (pi - atan(speed w / g)).
         let contact = 2.0 * (std::f64::consts::PI - (speed * W / G).atan()) / W;
-        let mut modes = floor_modes();
+        let mut modes = floor();
         let (mut mode, mut x) = (0, vec![height, 0.0]);
         let h = 0.013;
         let mut times = Vec::new();
@@ -430,7 +448,6 @@ mod tests {
         for _ in 0..40 {
             let report = step(
                 &mut modes,
-                &Floor,
                 &mut mode,
                 &mut x,
                 &[1.0],
@@ -457,8 +474,7 @@ mod tests {
         let mut x_apex = vec![height, 0.0];
         let mut m = 0;
         let report = step(
-            &mut floor_modes(),
-            &Floor,
+            &mut floor(),
             &mut m,
             &mut x_apex,
             &[1.0],
@@ -476,11 +492,10 @@ mod tests {
 
     #[test]
     fn a_step_without_crossings_equals_the_sampled_linear_step() {
-        let mut modes = floor_modes();
+        let mut modes = floor();
         let (mut mode, mut x) = (0, vec![10.0, 0.0]);
         let report = step(
             &mut modes,
-            &Floor,
             &mut mode,
             &mut x,
             &[1.0],
@@ -497,7 +512,7 @@ mod tests {
     fn a_dip_between_sub_points_is_found() {
         // Flying upward past the floor would not be seen; a mass thrown down and caught
         // by a strong upward input within one sub-interval dips below y = 0 and back.
-        let mut modes = floor_modes();
+        let mut modes = floor();
         let (mut mode, mut x) = (0, vec![1e-6, -0.1]);
         // u = 1 is gravity; with u = -30 the "gravity" pushes up at 30 g.
         let limits = EventLimits {
@@ -506,7 +521,6 @@ mod tests {
         };
         let report = step(
             &mut modes,
-            &Floor,
             &mut mode,
             &mut x,
             &[-30.0],
@@ -529,17 +543,10 @@ mod tests {
     fn chattering_ends_in_a_clear_error() {
         // A floor that flips the mode without changing anything: the mass resting on it
         // with a rule that always switches both ways at once.
-        struct Flip;
-        impl Switching for Flip {
-            fn next_mode(&self, mode: usize, _: usize, _: &mut [f64], _: &[f64]) -> usize {
-                mode
-            }
-        }
-        let mut modes = floor_modes();
+        let mut modes = Floor(floor_modes(), true);
         let (mut mode, mut x) = (0, vec![-1e-3, -1.0]);
         let error = step(
             &mut modes,
-            &Flip,
             &mut mode,
             &mut x,
             &[1.0],

@@ -1,0 +1,564 @@
+//! Piecewise-linear elements of a mechanical plant (DESIGN.md, "Piecewise-linear
+//! physics"): a tire that can lift off, a damper with one rate in compression and
+//! another in rebound, end stops. Each element has a few states; one state per element
+//! makes a mode, and each mode is a linear mechanism stepped exactly by
+//! [`crate::solver::events`], which locates the switches. Owns:
+//! - the constant input: every mode's mechanism has one input more than the table,
+//!   fixed at 1, through which constant forces (a static load, a stop's preload) enter;
+//! - the guards of each element state, as physical quantities turned into rows over
+//!   (x, u, u');
+//! - the switching rule, and the state's change of variable at a switch: the velocity
+//!   state is w = q' - beta u, and beta changes when a tire damper leaves the road, so
+//!   a switch keeps q' and recomputes w.
+//!
+//! Modes are built when first entered, so an element that never switches costs
+//! nothing beyond its guard.
+
+#![forbid(unsafe_code)]
+
+use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
+use super::ModelError;
+use crate::solver::events::{Guard, Mode, Switched};
+use crate::solver::SolverError;
+
+/// A switched element of a mechanism. Coordinates are displacements from the static
+/// equilibrium of the plant with every element in its first state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Element {
+    /// A tire on `wheel` (its contact point) over the road input `road`, stiffness `k`
+    /// and damping `c`, carrying `load` at rest. States: on the ground (the tire as a
+    /// linear spring and damper) and in the air (no tire; the static load it carried
+    /// is missing). It lifts off when its total force `load + dynamic force` would pull,
+    /// and lands when the wheel comes back down to where that force is zero.
+    Contact {
+        wheel: Coordinate,
+        road: usize,
+        k: f64,
+        c: f64,
+        load: f64,
+    },
+    /// A damper on `compression` (positive when the suspension compresses) with rate
+    /// `compression_rate` while compressing and `rebound_rate` while extending.
+    TwoRateDamper {
+        compression: Coordinate,
+        compression_rate: f64,
+        rebound_rate: f64,
+    },
+    /// Elastic end stops on `compression`: free while -`rebound` <= g <= `bump`; beyond
+    /// either clearance a spring `k` and damper `c` push back.
+    Stops {
+        compression: Coordinate,
+        bump: f64,
+        rebound: f64,
+        k: f64,
+        c: f64,
+    },
+}
+
+impl Element {
+    /// How many states the element has.
+    pub fn states(&self) -> usize {
+        match self {
+            Element::Contact { .. } | Element::TwoRateDamper { .. } => 2,
+            Element::Stops { .. } => 3,
+        }
+    }
+
+    /// Add the element, in `state`, to the mechanism; `unity` is the constant input.
+    fn attach(&self, state: usize, mechanism: &mut Mechanism, unity: usize) {
+        match self {
+            Element::Contact {
+                wheel,
+                road,
+                k,
+                c,
+                load,
+            } => {
+                if state == GROUND {
+                    mechanism.spring_to_input(wheel, *road, *k);
+                    mechanism.damper_to_input(wheel, *road, *c);
+                } else {
+                    // In the air the static load the tire carried is missing.
+                    mechanism.force(&wheel.scaled(-load), unity);
+                }
+            }
+            Element::TwoRateDamper {
+                compression,
+                compression_rate,
+                rebound_rate,
+            } => {
+                let rate = if state == COMPRESSING {
+                    compression_rate
+                } else {
+                    rebound_rate
+                };
+                mechanism.damper(compression, *rate);
+            }
+            Element::Stops {
+                compression,
+                bump,
+                rebound,
+                k,
+                c,
+            } => {
+                // Engaged: a spring on the travel beyond the clearance, k (g - bump) or
+                // k (g + rebound), pushing back, and a damper.
+                let preload = match state {
+                    BUMP => k * bump,
+                    REBOUND => -k * rebound,
+                    _ => return,
+                };
+                mechanism.spring(compression, *k);
+                mechanism.damper(compression, *c);
+                mechanism.force(&compression.scaled(preload), unity);
+            }
+        }
+    }
+
+    /// The guards of `state`, in the mode's first-order form: the mode holds while each
+    /// is at or above zero. The unity input's column carries the constants.
+    fn guards(&self, state: usize, first_order: &FirstOrder, unity: usize) -> Vec<Guard> {
+        let row = |terms: &dyn Fn(&mut OutputRow)| {
+            let mut r = first_order.row();
+            terms(&mut r);
+            guard_of(r)
+        };
+        match self {
+            Element::Contact {
+                wheel,
+                road,
+                k,
+                c,
+                load,
+            } => {
+                if state == GROUND {
+                    // load + k (u - g q) + c (u' - g q') >= 0
+                    vec![row(&|r| {
+                        first_order.input(r, unity, *load);
+                        first_order.input(r, *road, *k);
+                        first_order.position(r, wheel, -k);
+                        first_order.input_rate(r, *road, *c);
+                        first_order.velocity(r, wheel, -c);
+                    })]
+                } else {
+                    // Flying while g q - u - load / k >= 0: above where the tire touches.
+                    vec![row(&|r| {
+                        first_order.position(r, wheel, 1.0);
+                        first_order.input(r, *road, -1.0);
+                        first_order.input(r, unity, -load / k);
+                    })]
+                }
+            }
+            Element::TwoRateDamper { compression, .. } => {
+                let sign = if state == COMPRESSING { 1.0 } else { -1.0 };
+                vec![row(&|r| first_order.velocity(r, compression, sign))]
+            }
+            Element::Stops {
+                compression,
+                bump,
+                rebound,
+                ..
+            } => match state {
+                BUMP => vec![row(&|r| {
+                    first_order.position(r, compression, 1.0);
+                    first_order.input(r, unity, -bump);
+                })],
+                REBOUND => vec![row(&|r| {
+                    first_order.position(r, compression, -1.0);
+                    first_order.input(r, unity, -rebound);
+                })],
+                _ => vec![
+                    row(&|r| {
+                        first_order.position(r, compression, -1.0);
+                        first_order.input(r, unity, *bump);
+                    }),
+                    row(&|r| {
+                        first_order.position(r, compression, 1.0);
+                        first_order.input(r, unity, *rebound);
+                    }),
+                ],
+            },
+        }
+    }
+
+    /// The state after guard `guard` of `state` was crossed.
+    fn next(&self, state: usize, guard: usize) -> usize {
+        match self {
+            Element::Contact { .. } | Element::TwoRateDamper { .. } => 1 - state,
+            Element::Stops { .. } => match (state, guard) {
+                (FREE, 0) => BUMP,
+                (FREE, _) => REBOUND,
+                _ => FREE,
+            },
+        }
+    }
+}
+
+/// Element states: Contact.
+pub const GROUND: usize = 0;
+pub const AIR: usize = 1;
+/// Element states: TwoRateDamper.
+pub const COMPRESSING: usize = 0;
+pub const REBOUNDING: usize = 1;
+/// Element states: Stops.
+pub const FREE: usize = 0;
+pub const BUMP: usize = 1;
+pub const REBOUND: usize = 2;
+
+fn guard_of(row: OutputRow) -> Guard {
+    Guard {
+        state: row.c,
+        input: row.d,
+        rate: row.e,
+        offset: 0.0,
+    }
+}
+
+/// A mechanism with switched elements: the fixed part, built by `base`, and the
+/// elements; each mode is realised when first entered.
+pub struct Piecewise {
+    base: Mechanism,
+    elements: Vec<Element>,
+    /// The constant input's column: the last one.
+    unity: usize,
+    modes: Vec<Option<Built>>,
+}
+
+/// A realised mode: its system and guards, and the first-order form behind them.
+struct Built {
+    mode: Mode,
+    first_order: FirstOrder,
+    /// For each guard, which element it belongs to and its index there.
+    owners: Vec<(usize, usize)>,
+}
+
+impl Piecewise {
+    /// `base` must have the constant input as its last input.
+    pub fn new(base: Mechanism, elements: Vec<Element>) -> Result<Self, ModelError> {
+        let unity = base
+            .inputs()
+            .checked_sub(1)
+            .ok_or_else(|| ModelError::new("the mechanism has no constant input"))?;
+        let count = elements.iter().map(Element::states).product();
+        let mut plant = Piecewise {
+            base,
+            elements,
+            unity,
+            modes: Vec::new(),
+        };
+        plant.modes.resize_with(count, || None);
+        plant.build(0)?;
+        Ok(plant)
+    }
+
+    /// The element states of a mode number (mixed radix, first element fastest).
+    pub fn states_of(&self, mut mode: usize) -> Vec<usize> {
+        self.elements
+            .iter()
+            .map(|e| {
+                let state = mode % e.states();
+                mode /= e.states();
+                state
+            })
+            .collect()
+    }
+
+    pub fn mode_of(&self, states: &[usize]) -> usize {
+        let mut mode = 0;
+        for (element, &state) in self.elements.iter().zip(states).rev() {
+            mode = mode * element.states() + state;
+        }
+        mode
+    }
+
+    fn build(&mut self, mode: usize) -> Result<(), ModelError> {
+        if self.modes.get(mode).is_some_and(Option::is_some) {
+            return Ok(());
+        }
+        let states = self.states_of(mode);
+        let mut mechanism = self.base.clone();
+        for (element, &state) in self.elements.iter().zip(&states) {
+            element.attach(state, &mut mechanism, self.unity);
+        }
+        let first_order = mechanism.realise()?;
+        let mut guards = Vec::new();
+        let mut owners = Vec::new();
+        for (index, (element, &state)) in self.elements.iter().zip(&states).enumerate() {
+            for (k, guard) in element
+                .guards(state, &first_order, self.unity)
+                .into_iter()
+                .enumerate()
+            {
+                guards.push(guard);
+                owners.push((index, k));
+            }
+        }
+        let built = Built {
+            mode: Mode::new(first_order.a.clone(), first_order.b.clone(), guards),
+            first_order,
+            owners,
+        };
+        if let Some(slot) = self.modes.get_mut(mode) {
+            *slot = Some(built);
+        }
+        Ok(())
+    }
+
+    /// The first-order form of a realised mode.
+    pub fn first_order(&self, mode: usize) -> Option<&FirstOrder> {
+        self.modes.get(mode)?.as_ref().map(|b| &b.first_order)
+    }
+
+    /// The mode whose element states hold at (x, u, u'): each element's first state
+    /// whose guards are all at or above zero there (its last state otherwise).
+    pub fn consistent_mode(
+        &mut self,
+        x: &[f64],
+        u: &[f64],
+        slope: &[f64],
+    ) -> Result<usize, ModelError> {
+        let mut states = vec![0; self.elements.len()];
+        for index in 0..self.elements.len() {
+            let last = self.elements[index].states() - 1;
+            for state in 0..=last {
+                states[index] = state;
+                let mode = self.mode_of(&states);
+                self.build(mode)?;
+                let holds = self.modes[mode].as_ref().is_some_and(|built| {
+                    built
+                        .owners
+                        .iter()
+                        .zip(&built.mode.guards)
+                        .filter(|((owner, _), _)| *owner == index)
+                        .all(|(_, guard)| guard.value(x, u, slope) >= 0.0)
+                });
+                if holds {
+                    break;
+                }
+            }
+        }
+        Ok(self.mode_of(&states))
+    }
+}
+
+impl Switched for Piecewise {
+    fn mode(&mut self, index: usize) -> Result<&mut Mode, SolverError> {
+        self.build(index)
+            .map_err(|e| SolverError::System(e.to_string()))?;
+        self.modes
+            .get_mut(index)
+            .and_then(Option::as_mut)
+            .map(|built| &mut built.mode)
+            .ok_or(SolverError::Shape)
+    }
+
+    fn next_mode(&mut self, mode: usize, guard: usize, x: &mut [f64], u: &[f64]) -> usize {
+        let Some(&(element, k)) = self
+            .modes
+            .get(mode)
+            .and_then(Option::as_ref)
+            .and_then(|built| built.owners.get(guard))
+        else {
+            return mode;
+        };
+        let mut states = self.states_of(mode);
+        states[element] = self.elements[element].next(states[element], k);
+        let next = self.mode_of(&states);
+        if self.build(next).is_err() {
+            return mode;
+        }
+        if let (Some(Some(from)), Some(Some(to))) = (self.modes.get(mode), self.modes.get(next)) {
+            // Keep q' = w + beta u across the switch.
+            let (from, to) = (&from.first_order.beta, &to.first_order.beta);
+            for dof in 0..from.nrows() {
+                let shift: f64 = (0..from.ncols())
+                    .map(|j| (from[(dof, j)] - to[(dof, j)]) * u.get(j).copied().unwrap_or(0.0))
+                    .sum();
+                x[2 * dof + 1] += shift;
+            }
+        }
+        next
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::events::{step, DEFAULT_LIMITS};
+
+    const MS: f64 = 250.0;
+    const MU: f64 = 35.0;
+    const KS: f64 = 16000.0;
+    const BS: f64 = 1500.0;
+    const KT: f64 = 160000.0;
+    const G: f64 = 9.81;
+
+    /// The quarter car with inputs (zr, Fa, 1) and a tire that can lift off.
+    fn lifting_quarter_car(elements: Vec<Element>) -> Piecewise {
+        let mut base = Mechanism::new(&[("zs", "vs", MS), ("zu", "vu", MU)], 3);
+        let (body, wheel) = (Coordinate::dof(0), Coordinate::dof(1));
+        let travel = body.minus(&wheel);
+        base.spring(&travel, KS);
+        base.force(&travel, 1);
+        let mut all = vec![Element::Contact {
+            wheel,
+            road: 0,
+            k: KT,
+            c: 0.0,
+            load: (MS + MU) * G,
+        }];
+        all.extend(elements);
+        Piecewise::new(base, all).expect("valid masses")
+    }
+
+    /// The same plant written as one nonlinear ODE, tire force max(0, load + Kt (zr - zu))
+    /// and the damper's rate by the sign of the compression rate, integrated by RK4.
+    fn reference(
+        zr: f64,
+        rebound_rate: f64,
+        stops: Option<(f64, f64, f64, f64)>,
+        t_end: f64,
+        dt: f64,
+    ) -> Vec<[f64; 4]> {
+        let load = (MS + MU) * G;
+        let f = |s: [f64; 4]| {
+            let [zs, vs, zu, vu] = s;
+            let tire = (load + KT * (zr - zu)).max(0.0) - load;
+            let compression_rate = vu - vs;
+            let rate = if compression_rate >= 0.0 {
+                BS
+            } else {
+                rebound_rate
+            };
+            let compression = zu - zs;
+            let stop = match stops {
+                Some((bump, _, k, c)) if compression > bump => {
+                    k * (compression - bump) + c * compression_rate
+                }
+                Some((_, rebound, k, c)) if compression < -rebound => {
+                    k * (compression + rebound) + c * compression_rate
+                }
+                _ => 0.0,
+            };
+            let suspension = KS * compression + rate * compression_rate + stop;
+            [vs, suspension / MS, vu, (tire - suspension) / MU]
+        };
+        let mut s = [0.0; 4];
+        let mut out = vec![s];
+        let steps = (t_end / dt).round() as usize;
+        for _ in 0..steps {
+            let add = |a: [f64; 4], b: [f64; 4], k: f64| std::array::from_fn(|i| a[i] + k * b[i]);
+            let k1 = f(s);
+            let k2 = f(add(s, k1, dt / 2.0));
+            let k3 = f(add(s, k2, dt / 2.0));
+            let k4 = f(add(s, k3, dt));
+            s = std::array::from_fn(|i| {
+                s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            });
+            out.push(s);
+        }
+        out
+    }
+
+    #[test]
+    fn a_road_that_drops_away_lifts_the_wheel_and_it_lands_again() {
+        let travel = Coordinate::dof(1).minus(&Coordinate::dof(0));
+        let mut plant = lifting_quarter_car(vec![Element::TwoRateDamper {
+            compression: travel,
+            compression_rate: BS,
+            rebound_rate: 3.0 * BS,
+        }]);
+        let zr = -0.05;
+        let u = [zr, 0.0, 1.0];
+        let mut x = vec![0.0; 4];
+        let mut mode = plant.consistent_mode(&x, &u, &[0.0; 3]).expect("modes");
+        assert_eq!(
+            plant.states_of(mode)[0],
+            AIR,
+            "the tire would pull: the wheel flies"
+        );
+        let (h, steps) = (1e-3, 400);
+        let dt = 1e-6;
+        let expected = reference(zr, 3.0 * BS, None, h * steps as f64, dt);
+        let mut events = 0;
+        let mut landed = false;
+        let mut worst: f64 = 0.0;
+        for k in 1..=steps {
+            let report = step(
+                &mut plant,
+                &mut mode,
+                &mut x,
+                &u,
+                &[0.0; 3],
+                h,
+                &DEFAULT_LIMITS,
+            )
+            .expect("step");
+            events += report.event_times.len();
+            landed |= plant.states_of(mode)[0] == GROUND;
+            let want = expected[k * (h / dt).round() as usize];
+            // x = (zs, w_s, zu, w_u) with w = q' (Bt = 0).
+            for (got, want) in x.iter().zip(want) {
+                worst = worst.max((got - want).abs());
+            }
+        }
+        assert!(landed && events >= 2, "{events} events, landed {landed}");
+        let peak = expected.iter().map(|s| s[2].abs()).fold(0.0, f64::max);
+        assert!(peak > 0.04);
+        // RK4 at 1 us gives 1e-11 here: the switches fall on the located times.
+        assert!(worst <= 1e-9, "worst {worst:e} against peak {peak}");
+    }
+
+    #[test]
+    fn a_road_step_up_hits_the_bump_stop_and_the_rebound_stop() {
+        let compression = Coordinate::dof(1).minus(&Coordinate::dof(0));
+        // Undamped stops: a damped one engages with a force jump, which a fixed-step RK4
+        // reference smears over its step (the FMU tests compare those with scipy's events).
+        let stops = (0.02, 0.01, 2e5, 0.0);
+        let mut plant = lifting_quarter_car(vec![
+            Element::TwoRateDamper {
+                compression: compression.clone(),
+                compression_rate: BS,
+                rebound_rate: BS,
+            },
+            Element::Stops {
+                compression,
+                bump: stops.0,
+                rebound: stops.1,
+                k: stops.2,
+                c: stops.3,
+            },
+        ]);
+        let zr = 0.06;
+        let u = [zr, 0.0, 1.0];
+        let mut x = vec![0.0; 4];
+        let mut mode = plant.consistent_mode(&x, &u, &[0.0; 3]).expect("modes");
+        let (h, steps, dt) = (2e-3, 400, 1e-6);
+        let expected = reference(zr, BS, Some(stops), h * steps as f64, dt);
+        let mut seen = [false; 3];
+        let mut worst: f64 = 0.0;
+        for k in 1..=steps {
+            step(
+                &mut plant,
+                &mut mode,
+                &mut x,
+                &u,
+                &[0.0; 3],
+                h,
+                &DEFAULT_LIMITS,
+            )
+            .expect("step");
+            seen[plant.states_of(mode)[2]] = true;
+            let want = expected[k * (h / dt).round() as usize];
+            for (got, want) in x.iter().zip(want) {
+                worst = worst.max((got - want).abs());
+            }
+        }
+        assert_eq!(
+            seen,
+            [true, true, true],
+            "free, bump and rebound all reached"
+        );
+        assert!(worst <= 1e-9, "worst {worst:e}");
+    }
+}
