@@ -20,6 +20,7 @@ use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
 use super::ModelError;
 use crate::solver::events::{Guard, Mode, Switched};
 use crate::solver::SolverError;
+use nalgebra::DMatrix;
 
 /// A switched element of a mechanism. Coordinates are displacements from the static
 /// equilibrium of the plant with every element in its first state.
@@ -53,6 +54,14 @@ pub enum Element {
         k: f64,
         c: f64,
     },
+    /// Dry (Coulomb) friction of magnitude `force` on the coordinate `sliding` (between
+    /// two masses, or a mass against the fixed frame). States: stuck (g' = 0; the
+    /// friction holds whatever force keeps g'' = 0, while that stays within `force`),
+    /// sliding up (g' > 0, friction -`force`) and sliding down (g' < 0, +`force`).
+    /// The rule: a sliding pair whose g' reaches zero sticks if the force needed to
+    /// hold it is within `force`, else slides the other way; a stuck pair slides when
+    /// the holding force would pass `force`, in the direction the other forces push.
+    Friction { sliding: Coordinate, force: f64 },
 }
 
 impl Element {
@@ -60,7 +69,7 @@ impl Element {
     pub fn states(&self) -> usize {
         match self {
             Element::Contact { .. } | Element::TwoRateDamper { .. } => 2,
-            Element::Stops { .. } => 3,
+            Element::Stops { .. } | Element::Friction { .. } => 3,
         }
     }
 
@@ -112,12 +121,23 @@ impl Element {
                 mechanism.damper(compression, *c);
                 mechanism.force(&compression.scaled(preload), unity);
             }
+            Element::Friction { sliding, force } => match state {
+                SLIDING_UP => mechanism.force(&sliding.scaled(-force), unity),
+                SLIDING_DOWN => mechanism.force(&sliding.scaled(*force), unity),
+                _ => {} // stuck: a constraint on the first-order form (`hold`)
+            },
         }
     }
 
     /// The guards of `state`, in the mode's first-order form: the mode holds while each
     /// is at or above zero. The unity input's column carries the constants.
-    fn guards(&self, state: usize, first_order: &FirstOrder, unity: usize) -> Vec<Guard> {
+    fn guards(
+        &self,
+        state: usize,
+        first_order: &FirstOrder,
+        unity: usize,
+        holding: Option<&Guard>,
+    ) -> Vec<Guard> {
         let row = |terms: &dyn Fn(&mut OutputRow)| {
             let mut r = first_order.row();
             terms(&mut r);
@@ -178,10 +198,21 @@ impl Element {
                     }),
                 ],
             },
+            Element::Friction { sliding, force } => match (state, holding) {
+                (SLIDING_UP, _) => vec![row(&|r| first_order.velocity(r, sliding, 1.0))],
+                (SLIDING_DOWN, _) => vec![row(&|r| first_order.velocity(r, sliding, -1.0))],
+                // Stuck while -force <= lambda <= force.
+                (_, Some(lambda)) => vec![
+                    shifted(&scaled(lambda, -1.0), *force),
+                    shifted(lambda, *force),
+                ],
+                (_, None) => Vec::new(),
+            },
         }
     }
 
-    /// The state after guard `guard` of `state` was crossed.
+    /// The state after guard `guard` of `state` was crossed. A sliding pair that comes
+    /// to rest is tried stuck first ([`Piecewise::next_mode`] checks the holding force).
     fn next(&self, state: usize, guard: usize) -> usize {
         match self {
             Element::Contact { .. } | Element::TwoRateDamper { .. } => 1 - state,
@@ -190,8 +221,115 @@ impl Element {
                 (FREE, _) => REBOUND,
                 _ => FREE,
             },
+            Element::Friction { .. } => match (state, guard) {
+                // lambda would pass +force: the other forces push g down.
+                (STUCK, 0) => SLIDING_DOWN,
+                (STUCK, _) => SLIDING_UP,
+                _ => STUCK,
+            },
         }
     }
+
+    /// The opposite sliding state, for a pair at rest that cannot stick.
+    fn reverse(&self, state: usize) -> usize {
+        match state {
+            SLIDING_UP => SLIDING_DOWN,
+            _ => SLIDING_UP,
+        }
+    }
+}
+
+fn scaled(guard: &Guard, factor: f64) -> Guard {
+    let times = |v: &[f64]| v.iter().map(|x| x * factor).collect();
+    Guard {
+        state: times(&guard.state),
+        input: times(&guard.input),
+        rate: times(&guard.rate),
+        offset: guard.offset * factor,
+    }
+}
+
+fn shifted(guard: &Guard, by: f64) -> Guard {
+    Guard {
+        offset: guard.offset + by,
+        ..guard.clone()
+    }
+}
+
+/// Remove the velocities along the constrained coordinates: w -= M^-1 G^T W^+ G w.
+fn project_velocities(x: &mut [f64], masses: &[f64], constraints: &[Vec<f64>]) {
+    let (n, k) = (masses.len(), constraints.len());
+    let g = DMatrix::from_fn(k, n, |r, i| constraints[r][i]);
+    let m_inv = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 / masses[i] } else { 0.0 });
+    let weight = &g * &m_inv * g.transpose();
+    let scale = weight.norm().max(f64::MIN_POSITIVE);
+    let Ok(inverse) = weight.pseudo_inverse(1e-12 * scale) else {
+        return;
+    };
+    let w = nalgebra::DVector::from_fn(n, |i, _| x[2 * i + 1]);
+    let correction = &m_inv * g.transpose() * (&inverse * (&g * &w));
+    for i in 0..n {
+        x[2 * i + 1] -= correction[i];
+    }
+}
+
+/// Impose g'' = 0 for every stuck pair's coordinate g (the rows of `constraints`) on
+/// the first-order form: q'' = q''_free + M^-1 G^T lambda with
+/// lambda = -(G M^-1 G^T)^+ G q''_free. Returns each constraint's lambda as a row over
+/// (x, u). Refused where a tire damper's road-rate feedthrough reaches a stuck pair.
+fn constrain(
+    first_order: &mut FirstOrder,
+    masses: &[f64],
+    constraints: &[Vec<f64>],
+) -> Result<Vec<Guard>, ModelError> {
+    let (n, k) = (masses.len(), constraints.len());
+    let inputs = first_order.inputs();
+    for g in constraints {
+        for input in 0..inputs {
+            let feedthrough: f64 = (0..n).map(|i| g[i] * first_order.beta[(i, input)]).sum();
+            if feedthrough != 0.0 {
+                return Err(ModelError::new(
+                    "dry friction cannot stick where the tire damper Bt feeds the road's rate through (set Bt = 0)",
+                ));
+            }
+        }
+    }
+    let columns = first_order.a.ncols() + inputs;
+    // The free accelerations as rows over z = (x, u): q''_i = w'_i (no road rate here).
+    let free = DMatrix::from_fn(n, columns, |i, j| {
+        if j < first_order.a.ncols() {
+            first_order.a[(2 * i + 1, j)]
+        } else {
+            first_order.b[(2 * i + 1, j - first_order.a.ncols())]
+        }
+    });
+    let g = DMatrix::from_fn(k, n, |r, i| constraints[r][i]);
+    let m_inv = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 / masses[i] } else { 0.0 });
+    let weight = &g * &m_inv * g.transpose();
+    let scale = weight.norm().max(f64::MIN_POSITIVE);
+    let inverse = weight
+        .pseudo_inverse(1e-12 * scale)
+        .map_err(|e| ModelError::new(format!("cannot hold the stuck pairs: {e}")))?;
+    let lambda = -(&inverse * (&g * &free));
+    let held = &free + &m_inv * g.transpose() * &lambda;
+    for i in 0..n {
+        for j in 0..columns {
+            if j < first_order.a.ncols() {
+                first_order.a[(2 * i + 1, j)] = held[(i, j)];
+            } else {
+                first_order.b[(2 * i + 1, j - first_order.a.ncols())] = held[(i, j)];
+            }
+        }
+    }
+    let nx = first_order.a.ncols();
+    Ok((0..k)
+        .map(|r| Guard {
+            state: (0..nx).map(|j| lambda[(r, j)]).collect(),
+            input: (0..inputs).map(|j| lambda[(r, nx + j)]).collect(),
+            rate: vec![0.0; inputs],
+            offset: 0.0,
+        })
+        .collect())
 }
 
 /// Element states: Contact.
@@ -204,6 +342,10 @@ pub const REBOUNDING: usize = 1;
 pub const FREE: usize = 0;
 pub const BUMP: usize = 1;
 pub const REBOUND: usize = 2;
+/// Element states: Friction.
+pub const STUCK: usize = 0;
+pub const SLIDING_UP: usize = 1;
+pub const SLIDING_DOWN: usize = 2;
 
 fn guard_of(row: OutputRow) -> Guard {
     Guard {
@@ -230,6 +372,8 @@ struct Built {
     first_order: FirstOrder,
     /// For each guard, which element it belongs to and its index there.
     owners: Vec<(usize, usize)>,
+    /// The coordinates held at g' = 0 (stuck friction pairs).
+    constraints: Vec<Vec<f64>>,
 }
 
 impl Piecewise {
@@ -280,12 +424,35 @@ impl Piecewise {
         for (element, &state) in self.elements.iter().zip(&states) {
             element.attach(state, &mut mechanism, self.unity);
         }
-        let first_order = mechanism.realise()?;
+        let mut first_order = mechanism.realise()?;
+        let stuck: Vec<(usize, Vec<f64>)> = self
+            .elements
+            .iter()
+            .zip(&states)
+            .enumerate()
+            .filter_map(|(index, (element, &state))| match element {
+                Element::Friction { sliding, .. } if state == STUCK => {
+                    Some((index, sliding.dense(self.base.dofs())))
+                }
+                _ => None,
+            })
+            .collect();
+        let holding = if stuck.is_empty() {
+            Vec::new()
+        } else {
+            let rows: Vec<Vec<f64>> = stuck.iter().map(|(_, g)| g.clone()).collect();
+            constrain(&mut first_order, &self.base.masses, &rows)?
+        };
+        let constraints: Vec<Vec<f64>> = stuck.iter().map(|(_, g)| g.clone()).collect();
         let mut guards = Vec::new();
         let mut owners = Vec::new();
         for (index, (element, &state)) in self.elements.iter().zip(&states).enumerate() {
+            let lambda = stuck
+                .iter()
+                .position(|(owner, _)| *owner == index)
+                .and_then(|k| holding.get(k));
             for (k, guard) in element
-                .guards(state, &first_order, self.unity)
+                .guards(state, &first_order, self.unity, lambda)
                 .into_iter()
                 .enumerate()
             {
@@ -297,11 +464,25 @@ impl Piecewise {
             mode: Mode::new(first_order.a.clone(), first_order.b.clone(), guards),
             first_order,
             owners,
+            constraints,
         };
         if let Some(slot) = self.modes.get_mut(mode) {
             *slot = Some(built);
         }
         Ok(())
+    }
+
+    /// Whether element `element`'s guards hold in realised mode `mode` at (x, u).
+    fn holds(&self, mode: usize, element: usize, x: &[f64], u: &[f64]) -> bool {
+        self.modes[mode].as_ref().is_some_and(|built| {
+            let slope = vec![0.0; u.len()];
+            built
+                .owners
+                .iter()
+                .zip(&built.mode.guards)
+                .filter(|((owner, _), _)| *owner == element)
+                .all(|(_, guard)| guard.value(x, u, &slope) >= 0.0)
+        })
     }
 
     /// The first-order form of a realised mode.
@@ -319,6 +500,38 @@ impl Piecewise {
     ) -> Result<usize, ModelError> {
         let mut states = vec![0; self.elements.len()];
         for index in 0..self.elements.len() {
+            if let Element::Friction { sliding, .. } = self.elements[index].clone() {
+                // By the sliding velocity; at rest stuck if the friction holds.
+                states[index] = STUCK;
+                let mode = self.mode_of(&states);
+                self.build(mode)?;
+                let velocity = self.modes[mode].as_ref().map_or(0.0, |built| {
+                    let mut row = built.first_order.row();
+                    built.first_order.velocity(&mut row, &sliding, 1.0);
+                    guard_of(row).value(x, u, slope)
+                });
+                states[index] = if velocity > 0.0 {
+                    SLIDING_UP
+                } else if velocity < 0.0 || !self.holds(mode, index, x, u) {
+                    // At rest and not held: slide where lambda says (guard 0: down).
+                    let built = self.modes[mode].as_ref();
+                    let pushed_down = built.is_some_and(|b| {
+                        b.owners
+                            .iter()
+                            .zip(&b.mode.guards)
+                            .find(|((owner, k), _)| *owner == index && *k == 0)
+                            .is_some_and(|(_, g)| g.value(x, u, slope) < 0.0)
+                    });
+                    if velocity < 0.0 || pushed_down {
+                        SLIDING_DOWN
+                    } else {
+                        SLIDING_UP
+                    }
+                } else {
+                    STUCK
+                };
+                continue;
+            }
             let last = self.elements[index].states() - 1;
             for state in 0..=last {
                 states[index] = state;
@@ -362,19 +575,35 @@ impl Switched for Piecewise {
             return mode;
         };
         let mut states = self.states_of(mode);
-        states[element] = self.elements[element].next(states[element], k);
-        let next = self.mode_of(&states);
+        let before = states[element];
+        states[element] = self.elements[element].next(before, k);
+        let mut next = self.mode_of(&states);
         if self.build(next).is_err() {
             return mode;
         }
+        if states[element] == STUCK && !self.holds(next, element, x, u) {
+            // At rest but the friction cannot hold it: it slides back the other way.
+            states[element] = self.elements[element].reverse(before);
+            next = self.mode_of(&states);
+            if self.build(next).is_err() {
+                return mode;
+            }
+        }
         if let (Some(Some(from)), Some(Some(to))) = (self.modes.get(mode), self.modes.get(next)) {
             // Keep q' = w + beta u across the switch.
-            let (from, to) = (&from.first_order.beta, &to.first_order.beta);
-            for dof in 0..from.nrows() {
-                let shift: f64 = (0..from.ncols())
-                    .map(|j| (from[(dof, j)] - to[(dof, j)]) * u.get(j).copied().unwrap_or(0.0))
+            let (from_beta, to_beta) = (&from.first_order.beta, &to.first_order.beta);
+            for dof in 0..from_beta.nrows() {
+                let shift: f64 = (0..from_beta.ncols())
+                    .map(|j| {
+                        (from_beta[(dof, j)] - to_beta[(dof, j)]) * u.get(j).copied().unwrap_or(0.0)
+                    })
                     .sum();
                 x[2 * dof + 1] += shift;
+            }
+            // Stuck pairs move together from here: take out their relative velocity,
+            // conserving momentum (w = q' on them: no tire-damper share).
+            if !to.constraints.is_empty() {
+                project_velocities(x, &self.base.masses, &to.constraints);
             }
         }
         next
@@ -560,5 +789,101 @@ mod tests {
             "free, bump and rebound all reached"
         );
         assert!(worst <= 1e-9, "worst {worst:e}");
+    }
+
+    /// A mass on a spring with dry friction against the frame (seed 2's rig): each
+    /// half cycle is a cosine about +-F/k, the turning points fall by 2F/k, and it
+    /// sticks at the first turning point within F/k of the spring's rest.
+    #[test]
+    fn coulomb_oscillator_turns_and_sticks_where_the_closed_form_says() {
+        let (m, k, f, start): (f64, f64, f64, f64) = (1.0, 100.0, 7.0, 0.5);
+        let omega = (k / m).sqrt();
+        let mut base = Mechanism::new(&[("z", "v", m)], 1);
+        base.spring(&Coordinate::dof(0), k);
+        let mut plant = Piecewise::new(
+            base,
+            vec![Element::Friction {
+                sliding: Coordinate::dof(0),
+                force: f,
+            }],
+        )
+        .expect("valid mass");
+        let mut x = vec![start, 0.0];
+        let u = [1.0];
+        let mut mode = plant.consistent_mode(&x, &u, &[0.0]).expect("modes");
+        assert_eq!(plant.states_of(mode), vec![SLIDING_DOWN]);
+        let (h, steps) = (0.01, 200);
+        let mut times = Vec::new();
+        for n in 0..steps {
+            let report = step(
+                &mut plant,
+                &mut mode,
+                &mut x,
+                &u,
+                &[0.0],
+                h,
+                &DEFAULT_LIMITS,
+            )
+            .expect("step");
+            times.extend(report.event_times.iter().map(|s| n as f64 * h + s));
+        }
+        // Turning points 0.5, -0.36, 0.22, -0.08, -0.06: it sticks at the fourth.
+        let half = std::f64::consts::PI / omega;
+        assert_eq!(times.len(), 4, "{times:?}");
+        for (i, t) in times.iter().enumerate() {
+            assert!(
+                (t - (i + 1) as f64 * half).abs() < 1e-11,
+                "{t} against {}",
+                (i + 1) as f64 * half
+            );
+        }
+        assert_eq!(plant.states_of(mode), vec![STUCK]);
+        assert!((x[0] + 0.06).abs() < 1e-12 && x[1] == 0.0, "{x:?}");
+    }
+
+    /// Strut friction too large to slip: the body and the wheel move as one mass on
+    /// the tire, (Ms + Mu) z'' = Kt (zr - z).
+    #[test]
+    fn a_strut_that_never_slips_is_one_rigid_mass_on_the_tire() {
+        let mut base = Mechanism::new(&[("zs", "vs", MS), ("zu", "vu", MU)], 3);
+        let (body, wheel) = (Coordinate::dof(0), Coordinate::dof(1));
+        let travel = body.minus(&wheel);
+        base.spring(&travel, KS);
+        base.damper(&travel, BS);
+        base.spring_to_input(&wheel, 0, KT);
+        let mut plant = Piecewise::new(
+            base,
+            vec![Element::Friction {
+                sliding: travel,
+                force: 1e7,
+            }],
+        )
+        .expect("valid masses");
+        let a = 0.03;
+        let u = [a, 0.0, 1.0];
+        let mut x = vec![0.0; 4];
+        let mut mode = plant.consistent_mode(&x, &u, &[0.0; 3]).expect("modes");
+        assert_eq!(plant.states_of(mode), vec![STUCK]);
+        let omega = (KT / (MS + MU)).sqrt();
+        let h = 1e-3;
+        for n in 1..=500 {
+            let report = step(
+                &mut plant,
+                &mut mode,
+                &mut x,
+                &u,
+                &[0.0; 3],
+                h,
+                &DEFAULT_LIMITS,
+            )
+            .expect("step");
+            assert!(report.event_times.is_empty());
+            let t = n as f64 * h;
+            let z = a * (1.0 - (omega * t).cos());
+            assert!(
+                (x[0] - z).abs() < 1e-12 && (x[2] - z).abs() < 1e-12,
+                "t {t}: {x:?} against {z}"
+            );
+        }
     }
 }
