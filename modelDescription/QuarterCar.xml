@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{d246bcdb-7fa9-572e-a048-1568254c8e2a}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{585832ba-2143-5947-b487-88057bc8beff}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -145,6 +145,48 @@
     <ScalarVariable name="der(x_vu)" valueReference="34" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="31"/>
     </ScalarVariable>
+    <ScalarVariable name="tire_lift_off" valueReference="35" description="the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="36" description="gravitational acceleration g: the static loads (Ms + Mu) g on the tire and Ms g on the spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="two_rate_damper" valueReference="37" description="the damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_rebound" valueReference="38" description="damping coefficient in rebound, with two_rate_damper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="end_stops" valueReference="39" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_clearance" valueReference="40" description="compression Z_u - Z_s from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_clearance" valueReference="41" description="extension Z_s - Z_u from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_stop" valueReference="42" description="stiffness of each stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_stop" valueReference="43" description="damping of each stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_strut" valueReference="44" description="dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_body" valueReference="45" description="dry friction of the body against the fixed frame (seed 2's rig bearings); 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_wheel" valueReference="46" description="dry friction of the wheel against the fixed frame; 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact" valueReference="47" description="1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total" valueReference="48" description="total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -158,6 +200,8 @@
       <Unknown index="20" dependencies="11 30"/>
       <Unknown index="21" dependencies="11 28 29 30 31"/>
       <Unknown index="22" dependencies="11 30 31"/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies="11 30 31"/>
     </Outputs>
     <Derivatives>
       <Unknown index="32" dependencies="29"/>
@@ -188,6 +232,8 @@
       <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -110,7 +110,11 @@ def test_model_exchange_jacobians_are_the_analysis_matrices(model):
         states, derivatives = state_names(d), derivative_names(d)
         inputs, outputs = names(d, "input"), names(d, "output")
         report = analysis(model)
-        assert report["inputs"] == inputs and report["outputs"] == outputs
+        # The analysis covers the linear outputs; the quarter car's contact flag and
+        # total tire force (tire_force plus the static load) are outside it.
+        assert report["inputs"] == inputs
+        assert set(outputs) - set(report["outputs"]) <= {"contact", "tire_force_total"}
+        outputs = report["outputs"]
         A, B, C, D = (np.array(report[k]) for k in ("A", "B", "C", "D"))
         for got, want in ((jacobian(fmu, slave, derivatives, states), A),
                           (jacobian(fmu, slave, derivatives, inputs), B),

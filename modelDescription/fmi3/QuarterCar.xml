@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{d246bcdb-7fa9-572e-a048-1568254c8e2a}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{585832ba-2143-5947-b487-88057bc8beff}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -40,7 +40,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="35" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="49" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (body corner)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="250.0"/>
     <Float64 name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
@@ -76,6 +76,20 @@
     <Float64 name="der(x_vs)" valueReference="32" description="time derivative of x_vs" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="28"/>
     <Float64 name="der(x_zu)" valueReference="33" description="time derivative of x_zu" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="29"/>
     <Float64 name="der(x_vu)" valueReference="34" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="30"/>
+    <Boolean name="tire_lift_off" valueReference="35" description="the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="gravity" valueReference="36" description="gravitational acceleration g: the static loads (Ms + Mu) g on the tire and Ms g on the spring" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
+    <Boolean name="two_rate_damper" valueReference="37" description="the damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_rebound" valueReference="38" description="damping coefficient in rebound, with two_rate_damper" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="3000.0"/>
+    <Boolean name="end_stops" valueReference="39" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="bump_clearance" valueReference="40" description="compression Z_u - Z_s from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="rebound_clearance" valueReference="41" description="extension Z_s - Z_u from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="K_stop" valueReference="42" description="stiffness of each stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="200000.0"/>
+    <Float64 name="B_stop" valueReference="43" description="damping of each stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="500.0"/>
+    <Float64 name="F_strut" valueReference="44" description="dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="F_body" valueReference="45" description="dry friction of the body against the fixed frame (seed 2's rig bearings); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="F_wheel" valueReference="46" description="dry friction of the wheel against the fixed frame; 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="contact" valueReference="47" description="1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total" valueReference="48" description="total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="27"/>
@@ -88,6 +102,8 @@
     <Output valueReference="19" dependencies="10 29"/>
     <Output valueReference="20" dependencies="10 27 28 29 30"/>
     <Output valueReference="21" dependencies="10 29 30"/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies="10 29 30"/>
     <ContinuousStateDerivative valueReference="31" dependencies="28"/>
     <ContinuousStateDerivative valueReference="32" dependencies="10 11 27 28 29 30"/>
     <ContinuousStateDerivative valueReference="33" dependencies="10 30"/>
@@ -114,5 +130,7 @@
     <InitialUnknown valueReference="32"/>
     <InitialUnknown valueReference="33"/>
     <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -232,6 +232,15 @@ impl Variable {
         }
     }
 
+    /// A dimensionless output (a 0/1 flag such as `contact`): no unit.
+    pub const fn flag_output(name: &'static str, description: &'static str) -> Self {
+        Variable {
+            unit: None,
+            variability: Variability::Discrete,
+            ..Variable::output(name, "", description)
+        }
+    }
+
     /// A continuous state for Model Exchange (x in x' = A x + B u), computed at
     /// initialization from the parameters and set by the integrator afterwards.
     pub const fn state(name: &'static str, unit: &'static str, description: &'static str) -> Self {

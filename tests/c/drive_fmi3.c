@@ -21,7 +21,7 @@
 #define VR_MS 0
 #define VR_ZR 10
 #define VR_ZS 12
-#define VR_TIME 35 /* the independent variable: one past the table */
+#define VR_TIME 49 /* the independent variable: one past the table */
 
 static int failures = 0;
 static int log_lines = 0;

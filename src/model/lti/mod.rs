@@ -12,6 +12,7 @@
 #![forbid(unsafe_code)]
 
 pub mod structure;
+pub mod switched;
 
 use super::mechanical::modes::{modes, Motion};
 use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
@@ -29,8 +30,13 @@ pub struct Realisation {
     pub c: DMatrix<f64>,
     pub d: DMatrix<f64>,
     pub e: DMatrix<f64>,
+    /// Constant parts of the outputs, in output order (zero for most).
+    pub output_constants: Vec<f64>,
     /// x(t0) for the parameters and the inputs at the start.
     pub initial_state: Vec<f64>,
+    /// With switched effects on: the plant as modes; `a` to `e` stay the plant with
+    /// every element in its first state, for the analyses.
+    pub switched: Option<switched::SwitchedPlant>,
     /// What a mechanical plant adds: masses, motions, which coordinates are vertical.
     pub mechanics: Option<Mechanics>,
 }
@@ -135,6 +141,40 @@ pub enum Term<'a> {
     Input(usize, f64),
     /// factor times the rate of the input with this value reference.
     InputRate(usize, f64),
+    /// a constant.
+    Constant(f64),
+    /// factor times the force of switched element `index` ([`crate::model::piecewise`]).
+    ElementForce(usize, f64),
+    /// the constant factor while switched element `index` is in state `state`, else 0.
+    InState(usize, usize, f64),
+}
+
+/// A [`Term`] kept for evaluation in every mode of a switched plant.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OwnedTerm {
+    Position(Coordinate, f64),
+    Velocity(Coordinate, f64),
+    Acceleration(Coordinate, f64),
+    Input(usize, f64),
+    InputRate(usize, f64),
+    Constant(f64),
+    ElementForce(usize, f64),
+    InState(usize, usize, f64),
+}
+
+impl OwnedTerm {
+    fn of(term: &Term) -> Self {
+        match *term {
+            Term::Position(g, f) => OwnedTerm::Position(g.clone(), f),
+            Term::Velocity(g, f) => OwnedTerm::Velocity(g.clone(), f),
+            Term::Acceleration(g, f) => OwnedTerm::Acceleration(g.clone(), f),
+            Term::Input(vr, f) => OwnedTerm::Input(vr, f),
+            Term::InputRate(vr, f) => OwnedTerm::InputRate(vr, f),
+            Term::Constant(f) => OwnedTerm::Constant(f),
+            Term::ElementForce(e, f) => OwnedTerm::ElementForce(e, f),
+            Term::InState(e, state, f) => OwnedTerm::InState(e, state, f),
+        }
+    }
 }
 
 /// Builds the [`Realisation`] of a [`Mechanism`], output by output.
@@ -142,6 +182,12 @@ pub struct MechanicalOutputs {
     first_order: FirstOrder,
     ports: Ports,
     rows: Vec<Option<OutputRow>>,
+    /// Each output's constant part (terms `Constant` in the linear plant).
+    constants: Vec<f64>,
+    /// Each output's terms, for the modes of a switched plant.
+    definitions: Vec<Vec<OwnedTerm>>,
+    /// Whether this only records terms (a switched plant's base).
+    recording: bool,
     masses: Vec<f64>,
     vertical: Vec<bool>,
     dof_names: Vec<(&'static str, &'static str)>,
@@ -149,9 +195,22 @@ pub struct MechanicalOutputs {
 
 impl MechanicalOutputs {
     pub fn new(mechanism: &Mechanism, ports: Ports) -> Result<Self, ModelError> {
+        Self::build(mechanism, ports, false)
+    }
+
+    /// Outputs of a switched plant's base mechanism: the terms are kept for its modes
+    /// (element forces allowed), the rows here are not used.
+    pub fn recording(mechanism: &Mechanism, ports: Ports) -> Result<Self, ModelError> {
+        Self::build(mechanism, ports, true)
+    }
+
+    fn build(mechanism: &Mechanism, ports: Ports, recording: bool) -> Result<Self, ModelError> {
         let first_order = mechanism.realise()?;
         Ok(MechanicalOutputs {
+            recording,
             rows: vec![None; ports.outputs.len()],
+            constants: vec![0.0; ports.outputs.len()],
+            definitions: vec![Vec::new(); ports.outputs.len()],
             first_order,
             ports,
             masses: mechanism.masses.clone(),
@@ -164,10 +223,12 @@ impl MechanicalOutputs {
         &self.first_order
     }
 
-    /// Output `vr` is the sum of these terms.
+    /// Output `vr` is the sum of these terms. In the linear plant a switched element's
+    /// force or state counts as its first state's (a tire on the ground, a free stop).
     pub fn define(&mut self, vr: usize, terms: &[Term]) -> Result<(), ModelError> {
         let fo = &self.first_order;
         let mut row = fo.row();
+        let mut constant = 0.0;
         for term in terms {
             match *term {
                 Term::Position(g, f) => fo.position(&mut row, g, f),
@@ -175,11 +236,26 @@ impl MechanicalOutputs {
                 Term::Acceleration(g, f) => fo.acceleration(&mut row, g, f),
                 Term::Input(input, f) => fo.input(&mut row, self.ports.input(input)?, f),
                 Term::InputRate(input, f) => fo.input_rate(&mut row, self.ports.input(input)?, f),
+                Term::Constant(f) | Term::InState(_, 0, f) => constant += f,
+                Term::InState(..) => {}
+                Term::ElementForce(..) if self.recording => {}
+                Term::ElementForce(..) => {
+                    return Err(ModelError::new(format!(
+                        "output {vr}: an element's force is defined only in a switched plant"
+                    )))
+                }
             }
         }
         let index = self.ports.output(vr)?;
         self.rows[index] = Some(row);
+        self.constants[index] = constant;
+        self.definitions[index] = terms.iter().map(OwnedTerm::of).collect();
         Ok(())
+    }
+
+    /// Each output's terms, in output order, for a switched plant's modes.
+    pub fn definitions(&self) -> &[Vec<OwnedTerm>] {
+        &self.definitions
     }
 
     /// The realisation, starting at the physical positions `q0` and velocities `v0`
@@ -195,9 +271,11 @@ impl MechanicalOutputs {
             first_order,
             ports,
             rows,
+            constants,
             masses,
             vertical,
             dof_names,
+            ..
         } = self;
         let rows: Vec<OutputRow> = match rows.iter().position(|r| r.is_none()) {
             Some(index) => {
@@ -236,7 +314,9 @@ impl MechanicalOutputs {
             c,
             d,
             e,
+            output_constants: constants,
             initial_state,
+            switched: None,
             mechanics: Some(Mechanics {
                 masses,
                 motions,
@@ -310,7 +390,11 @@ struct Prepared {
     rows: SparseRows,
     /// The value reference each of `rows` writes.
     targets: Vec<usize>,
+    /// Outputs with a constant part: (row, constant).
+    constants: Vec<(usize, f64)>,
     cache: StepCache,
+    /// With switched effects on: the modes, and the mode the plant is in.
+    switched: Option<switched::Running>,
 }
 
 impl Prepared {
@@ -343,9 +427,22 @@ impl Prepared {
         let mut targets = ports.outputs.clone();
         targets.extend(continuous.iter().map(|&(state, _)| state));
         targets.extend(continuous.iter().map(|&(_, derivative)| derivative));
+        let constants = realisation
+            .output_constants
+            .iter()
+            .enumerate()
+            .filter(|(_, &k)| k != 0.0)
+            .map(|(i, &k)| (i, k))
+            .collect();
+        let switched = realisation
+            .switched
+            .clone()
+            .map(|plant| switched::Running::new(plant, n, m));
         Prepared {
             rows: SparseRows::new(&[&c, &d, &e]),
             targets,
+            constants,
+            switched,
             a: realisation.a.clone(),
             b: realisation.b.clone(),
             ports,
@@ -354,6 +451,11 @@ impl Prepared {
             next: vec![0.0; n],
             cache: StepCache::default(),
         }
+    }
+
+    /// The number of continuous states the rows hold (the table's).
+    fn continuous(&self) -> usize {
+        (self.targets.len() - self.ports.outputs.len()) / 2
     }
 
     /// Put the inputs and their slopes into z; whether any slope is nonzero.
@@ -482,6 +584,10 @@ impl<P: LinearPlant> Model for Linear<P> {
             let x = equilibrium(&realisation, &prepared.ports, values)?;
             prepared.z[..prepared.states].copy_from_slice(x.as_slice());
         }
+        if let Some(running) = prepared.switched.as_mut() {
+            let n = prepared.states;
+            running.start(&mut prepared.z[..n], &prepared.ports, values)?;
+        }
         if let Some(i) = realisation
             .initial_state
             .iter()
@@ -505,6 +611,17 @@ impl<P: LinearPlant> Model for Linear<P> {
         h: f64,
     ) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        if let Some(running) = prepared.switched.as_mut() {
+            let n = prepared.states;
+            running.step(
+                &mut prepared.z[..n],
+                &prepared.ports,
+                values,
+                input_slopes,
+                h,
+            )?;
+            return Ok(());
+        }
         let ramped = prepared.load_inputs(values, input_slopes);
         let Prepared {
             z,
@@ -527,15 +644,47 @@ impl<P: LinearPlant> Model for Linear<P> {
         let Some(prepared) = self.prepared.as_mut() else {
             return;
         };
+        if let Some(running) = prepared.switched.as_mut() {
+            let x = prepared.z[..prepared.states].to_vec();
+            let continuous = (prepared.targets.len() - prepared.ports.outputs.len()) / 2;
+            let targets = &prepared.targets;
+            let mut written = Vec::with_capacity(targets.len());
+            let result = running.outputs(
+                &x,
+                &prepared.ports,
+                values,
+                input_slopes,
+                continuous,
+                |i, y| {
+                    written.push((i, y));
+                },
+            );
+            let fill = if result.is_ok() { None } else { Some(f64::NAN) };
+            for (i, y) in written {
+                if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
+                    *slot = fill.unwrap_or(y);
+                }
+            }
+            return;
+        }
         prepared.load_inputs(values, input_slopes);
         let Prepared {
-            z, rows, targets, ..
+            z,
+            rows,
+            targets,
+            constants,
+            ..
         } = prepared;
         rows.apply(z, |i, y| {
             if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
                 *slot = y;
             }
         });
+        for &(i, k) in constants.iter() {
+            if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
+                *slot += k;
+            }
+        }
     }
 
     fn output_derivatives(
@@ -544,6 +693,26 @@ impl<P: LinearPlant> Model for Linear<P> {
         input_slopes: &[f64],
         out: &mut [f64],
     ) -> Result<(), ModelError> {
+        if let Some(prepared) = self.prepared.as_ref() {
+            if let Some(running) = prepared.switched.as_ref() {
+                let mut running = running.clone();
+                let x = prepared.state().to_vec();
+                let continuous = prepared.continuous();
+                return running.derivatives(
+                    &x,
+                    &prepared.ports,
+                    values,
+                    input_slopes,
+                    continuous,
+                    |i, y| {
+                        if let Some(slot) = prepared.targets.get(i).and_then(|&vr| out.get_mut(vr))
+                        {
+                            *slot = y;
+                        }
+                    },
+                );
+            }
+        }
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
         // y is linear in z = (x, u, u'): y' is the same map at (x', u', u'' = 0), with
         // x' = A x + B u.
@@ -569,6 +738,7 @@ impl<P: LinearPlant> Model for Linear<P> {
         match &self.prepared {
             Some(p) => std::iter::once(SAVED_PREPARED)
                 .chain(p.state().iter().copied())
+                .chain(p.switched.as_ref().map(|r| r.mode as f64))
                 .collect(),
             None => vec![0.0],
         }
@@ -588,11 +758,28 @@ impl<P: LinearPlant> Model for Linear<P> {
             self.prepared = None;
             return Ok(());
         }
-        let (prepared, realisation) = Self::prepare(values, Some(x)).map_err(|e| {
+        // A switched plant saves its mode after the state.
+        let switched = P::realise(values)
+            .map(|r| r.switched.is_some())
+            .unwrap_or(false);
+        let (x, mode) = match (switched, x.split_last()) {
+            (true, Some((&mode, x))) => (x, Some(mode)),
+            _ => (x, None),
+        };
+        let (mut prepared, realisation) = Self::prepare(values, Some(x)).map_err(|e| {
             ModelError::new(format!("the saved model state does not fit: {}", e.message))
         })?;
         let names: Vec<&str> = realisation.state_names.iter().map(|s| s.as_str()).collect();
         check_saved_finite(&names, x)?;
+        if let (Some(running), Some(mode)) = (prepared.switched.as_mut(), mode) {
+            let count = running.plant.piecewise.mode_count();
+            if !(mode.fract() == 0.0 && mode >= 0.0 && (mode as usize) < count) {
+                return Err(ModelError::new(format!(
+                    "the saved mode {mode} is not one of the plant's {count} modes"
+                )));
+            }
+            running.mode = mode as usize;
+        }
         self.prepared = Some(prepared);
         Ok(())
     }
@@ -607,6 +794,11 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        if prepared.switched.is_some() {
+            return Err(ModelError::new(
+                "Model Exchange is not offered with switched effects on (lift-off, stops, two-rate damper, friction): use Co-Simulation, whose steps locate the switches",
+            ));
+        }
         if x.len() != prepared.states {
             return Err(ModelError::new(format!(
                 "{} continuous states given, the plant has {}",
@@ -627,19 +819,24 @@ impl<P: LinearPlant> Model for Linear<P> {
     ) -> Result<(), ModelError> {
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
         // The unknowns are linear in z = (x, u, u'): seed the known columns of z (u'
-        // is no known) and apply each unknown's row.
+        // is no known) and apply each unknown's row (the current mode's when switched).
         let n = prepared.states;
-        let mut z_seed = vec![0.0; prepared.z.len()];
+        let mut running = prepared.switched.clone();
+        let length = running.as_ref().map_or(prepared.z.len(), |r| r.z_len());
+        let mut z_seed = vec![0.0; length];
         let continuous = P::spec().continuous_states();
         for (&known, &s) in knowns.iter().zip(seed) {
             let column = match continuous.iter().position(|&(state, _)| state == known) {
                 Some(i) => i,
-                None => n + prepared.ports.input(known)?,
+                None => {
+                    let k = prepared.ports.input(known)?;
+                    running.as_ref().map_or(n + k, |r| r.input_column(k))
+                }
             };
             z_seed[column] += s;
         }
         let mut by_target = vec![0.0; P::spec().variables.len()];
-        prepared.rows.apply(&z_seed, |i, y| {
+        let mut write = |i: usize, y: f64| {
             if let Some(slot) = prepared
                 .targets
                 .get(i)
@@ -647,7 +844,11 @@ impl<P: LinearPlant> Model for Linear<P> {
             {
                 *slot = y;
             }
-        });
+        };
+        match running.as_mut() {
+            Some(r) => r.apply_seed(&z_seed, &prepared.ports, prepared.continuous(), &mut write)?,
+            None => prepared.rows.apply(&z_seed, &mut write),
+        }
         for (slot, &unknown) in out.iter_mut().zip(unknowns) {
             *slot = by_target.get(unknown).copied().unwrap_or(0.0);
         }
@@ -655,6 +856,21 @@ impl<P: LinearPlant> Model for Linear<P> {
     }
 
     fn retune(&mut self, current: &[f64], tuned: &mut [f64]) -> Result<(), ModelError> {
+        let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        if let Some(running) = prepared.switched.as_mut() {
+            let after = P::realise(tuned)?;
+            let plant = after
+                .switched
+                .clone()
+                .ok_or_else(|| ModelError::new("a retune cannot switch the effects off"))?;
+            let mut x = prepared.z[..prepared.states].to_vec();
+            let next_running = running.retuned(plant, &mut x, &prepared.ports, current)?;
+            let (mut next, after) = Self::prepare(tuned, Some(&x))?;
+            Self::write_modes(&after, tuned)?;
+            next.switched = Some(next_running);
+            self.prepared = Some(next);
+            return Ok(());
+        }
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
         let before = P::realise(current)?;
         let (mut next, after) = Self::prepare(tuned, Some(prepared.state()))?;

@@ -230,6 +230,83 @@ impl Element {
         }
     }
 
+    /// The element's force in `state` as a row over (x, u, u'), the unity input carrying
+    /// constants; `holding` is a stuck friction pair's lambda. What it means per element:
+    /// - Contact: the dynamic tire force k (u - g q) + c (u' - g q'); -load in the air;
+    /// - TwoRateDamper: rate g' (the damper's push on the mount while compressing);
+    /// - Stops: k (g - bump) + c g' or k (g + rebound) + c g' when engaged, else 0;
+    /// - Friction: the force resisting sliding along +g: +force sliding up, -force
+    ///   sliding down, and when stuck -lambda.
+    fn force(
+        &self,
+        state: usize,
+        fo: &FirstOrder,
+        unity: usize,
+        holding: Option<&Guard>,
+    ) -> OutputRow {
+        let mut r = fo.row();
+        match self {
+            Element::Contact {
+                wheel,
+                road,
+                k,
+                c,
+                load,
+            } => {
+                if state == GROUND {
+                    fo.input(&mut r, *road, *k);
+                    fo.position(&mut r, wheel, -k);
+                    fo.input_rate(&mut r, *road, *c);
+                    fo.velocity(&mut r, wheel, -c);
+                } else {
+                    fo.input(&mut r, unity, -load);
+                }
+            }
+            Element::TwoRateDamper {
+                compression,
+                compression_rate,
+                rebound_rate,
+            } => {
+                let rate = if state == COMPRESSING {
+                    compression_rate
+                } else {
+                    rebound_rate
+                };
+                fo.velocity(&mut r, compression, *rate);
+            }
+            Element::Stops {
+                compression,
+                bump,
+                rebound,
+                k,
+                c,
+            } => {
+                let clearance = match state {
+                    BUMP => -bump,
+                    REBOUND => *rebound,
+                    _ => return r,
+                };
+                fo.position(&mut r, compression, *k);
+                fo.velocity(&mut r, compression, *c);
+                fo.input(&mut r, unity, k * clearance);
+            }
+            Element::Friction { force, .. } => match (state, holding) {
+                (SLIDING_UP, _) => fo.input(&mut r, unity, *force),
+                (SLIDING_DOWN, _) => fo.input(&mut r, unity, -force),
+                (_, Some(lambda)) => {
+                    for (slot, v) in r.c.iter_mut().zip(&lambda.state) {
+                        *slot = -v;
+                    }
+                    for (slot, v) in r.d.iter_mut().zip(&lambda.input) {
+                        *slot = -v;
+                    }
+                }
+                (_, None) => {}
+            },
+        }
+        r
+    }
+
     /// The opposite sliding state, for a pair at rest that cannot stick.
     fn reverse(&self, state: usize) -> usize {
         match state {
@@ -358,6 +435,7 @@ fn guard_of(row: OutputRow) -> Guard {
 
 /// A mechanism with switched elements: the fixed part, built by `base`, and the
 /// elements; each mode is realised when first entered.
+#[derive(Debug, Clone)]
 pub struct Piecewise {
     base: Mechanism,
     elements: Vec<Element>,
@@ -367,6 +445,7 @@ pub struct Piecewise {
 }
 
 /// A realised mode: its system and guards, and the first-order form behind them.
+#[derive(Debug, Clone)]
 struct Built {
     mode: Mode,
     first_order: FirstOrder,
@@ -374,6 +453,8 @@ struct Built {
     owners: Vec<(usize, usize)>,
     /// The coordinates held at g' = 0 (stuck friction pairs).
     constraints: Vec<Vec<f64>>,
+    /// Each element's force in this mode ([`Element::force`]).
+    forces: Vec<OutputRow>,
 }
 
 impl Piecewise {
@@ -391,7 +472,6 @@ impl Piecewise {
             modes: Vec::new(),
         };
         plant.modes.resize_with(count, || None);
-        plant.build(0)?;
         Ok(plant)
     }
 
@@ -460,11 +540,25 @@ impl Piecewise {
                 owners.push((index, k));
             }
         }
+        let forces = self
+            .elements
+            .iter()
+            .zip(&states)
+            .enumerate()
+            .map(|(index, (element, &state))| {
+                let lambda = stuck
+                    .iter()
+                    .position(|(owner, _)| *owner == index)
+                    .and_then(|k| holding.get(k));
+                element.force(state, &first_order, self.unity, lambda)
+            })
+            .collect();
         let built = Built {
             mode: Mode::new(first_order.a.clone(), first_order.b.clone(), guards),
             first_order,
             owners,
             constraints,
+            forces,
         };
         if let Some(slot) = self.modes.get_mut(mode) {
             *slot = Some(built);
@@ -485,9 +579,39 @@ impl Piecewise {
         })
     }
 
-    /// The first-order form of a realised mode.
-    pub fn first_order(&self, mode: usize) -> Option<&FirstOrder> {
-        self.modes.get(mode)?.as_ref().map(|b| &b.first_order)
+    /// The first-order form of a mode, realised if it was not yet.
+    pub fn first_order(&mut self, mode: usize) -> Result<&FirstOrder, ModelError> {
+        self.build(mode)?;
+        self.modes
+            .get(mode)
+            .and_then(Option::as_ref)
+            .map(|b| &b.first_order)
+            .ok_or_else(|| ModelError::new(format!("no mode {mode}")))
+    }
+
+    /// Element `element`'s force in a mode, realised if it was not yet.
+    pub fn force(&mut self, mode: usize, element: usize) -> Result<&OutputRow, ModelError> {
+        self.build(mode)?;
+        self.modes
+            .get(mode)
+            .and_then(Option::as_ref)
+            .and_then(|b| b.forces.get(element))
+            .ok_or_else(|| ModelError::new(format!("no element {element} in mode {mode}")))
+    }
+
+    /// How many modes there are.
+    pub fn mode_count(&self) -> usize {
+        self.modes.len()
+    }
+
+    /// How many elements there are.
+    pub fn element_count(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// The constant input's column.
+    pub fn unity(&self) -> usize {
+        self.unity
     }
 
     /// The mode whose element states hold at (x, u, u'): each element's first state

@@ -5,9 +5,12 @@
 
 pub mod equations;
 
+use super::lti::switched::SwitchedPlant;
 use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
 use super::mechanical::modes::Motion;
 use super::mechanical::{Coordinate, Mechanism};
+use super::piecewise::{Element, GROUND};
+use super::vehicle::require;
 use super::vehicle::{CornerOutputs, Placement};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
@@ -48,6 +51,20 @@ crate::variable_table! {
     der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
     der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
     der_x_vu: derivative(vr::x_vu, "m/s2", "time derivative of x_vu").named("der(x_vu)"),
+    tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down"),
+    gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static loads (Ms + Mu) g on the tire and Ms g on the spring"),
+    two_rate_damper: boolean_parameter(false, "the damper has rate Bs in compression and Bs_rebound in rebound (extension)"),
+    Bs_rebound: parameter(3000.0, "N.s/m", "damping coefficient in rebound, with two_rate_damper"),
+    end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances"),
+    bump_clearance: parameter(0.05, "m", "compression Z_u - Z_s from static equilibrium to the bump stop, with end_stops"),
+    rebound_clearance: parameter(0.05, "m", "extension Z_s - Z_u from static equilibrium to the rebound stop, with end_stops"),
+    K_stop: parameter(200000.0, "N/m", "stiffness of each stop, with end_stops"),
+    B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
+    F_strut: parameter(0.0, "N", "dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none"),
+    F_body: parameter(0.0, "N", "dry friction of the body against the fixed frame (seed 2's rig bearings); 0 for none"),
+    F_wheel: parameter(0.0, "N", "dry friction of the wheel against the fixed frame; 0 for none"),
+    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total: output("N", "total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero") <- [zr],
 }
 
 static UNITS: [UnitDef; 9] = [
@@ -130,6 +147,12 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;
     out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])?;
     corner.define_outputs(&mut out, &placement)?;
+    let load = (p.ms + p.mu) * values[vr::gravity];
+    out.define(vr::contact, &[Term::Constant(1.0)])?;
+    out.define(
+        vr::tire_force_total,
+        &tire_force_terms(p, &wheel, Some(load)),
+    )?;
     let motions = vec![
         Motion {
             name: "body",
@@ -142,6 +165,217 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     ];
     let [zs0, vs0, zu0, vu0] = start;
     out.finish(&[zs0, zu0], &[vs0, vu0], values, motions)
+}
+
+/// The dynamic tire force Kt (zr - zu) + Bt (zr' - zu'), plus the static load if given.
+fn tire_force_terms<'a>(p: &Parameters, wheel: &'a Coordinate, load: Option<f64>) -> Vec<Term<'a>> {
+    let mut terms = vec![
+        Term::Input(vr::zr, p.kt),
+        Term::Position(wheel, -p.kt),
+        Term::InputRate(vr::zr, p.bt),
+        Term::Velocity(wheel, -p.bt),
+    ];
+    terms.extend(load.map(Term::Constant));
+    terms
+}
+
+/// The switched effects, read from the parameters and checked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Effects {
+    pub lift_off: bool,
+    pub gravity: f64,
+    pub rebound_rate: Option<f64>,
+    /// (bump clearance, rebound clearance, stiffness, damping).
+    pub stops: Option<(f64, f64, f64, f64)>,
+    pub strut_friction: f64,
+    pub body_friction: f64,
+    pub wheel_friction: f64,
+}
+
+impl Effects {
+    pub fn read(values: &[f64]) -> Result<Self, ModelError> {
+        let flag = |vr: usize| values[vr] != 0.0;
+        let effects = Effects {
+            lift_off: flag(vr::tire_lift_off),
+            gravity: values[vr::gravity],
+            rebound_rate: flag(vr::two_rate_damper).then_some(values[vr::Bs_rebound]),
+            stops: flag(vr::end_stops).then_some((
+                values[vr::bump_clearance],
+                values[vr::rebound_clearance],
+                values[vr::K_stop],
+                values[vr::B_stop],
+            )),
+            strut_friction: values[vr::F_strut],
+            body_friction: values[vr::F_body],
+            wheel_friction: values[vr::F_wheel],
+        };
+        require(
+            "gravity",
+            effects.gravity,
+            effects.gravity >= 0.0,
+            "g must be >= 0 m/s2",
+        )?;
+        if let Some(rate) = effects.rebound_rate {
+            require(
+                "Bs_rebound",
+                rate,
+                rate >= 0.0,
+                "the rebound damping must be >= 0 N.s/m",
+            )?;
+        }
+        if let Some((bump, rebound, k, c)) = effects.stops {
+            require(
+                "bump_clearance",
+                bump,
+                bump > 0.0,
+                "the clearance must be > 0 m",
+            )?;
+            require(
+                "rebound_clearance",
+                rebound,
+                rebound > 0.0,
+                "the clearance must be > 0 m",
+            )?;
+            require("K_stop", k, k > 0.0, "the stop stiffness must be > 0 N/m")?;
+            require("B_stop", c, c >= 0.0, "the stop damping must be >= 0 N.s/m")?;
+        }
+        for (name, f) in [
+            ("F_strut", effects.strut_friction),
+            ("F_body", effects.body_friction),
+            ("F_wheel", effects.wheel_friction),
+        ] {
+            require(name, f, f >= 0.0, "a friction force must be >= 0 N")?;
+        }
+        Ok(effects)
+    }
+
+    /// Whether any effect is on: otherwise the plant is the linear one, bit for bit.
+    pub fn any(&self) -> bool {
+        self.lift_off
+            || self.rebound_rate.is_some()
+            || self.stops.is_some()
+            || self.strut_friction > 0.0
+            || self.body_friction > 0.0
+            || self.wheel_friction > 0.0
+    }
+}
+
+/// The quarter car with its effects as switched elements: the base mechanism has the
+/// constant input after zr and Fa.
+pub fn realise_switched(p: &Parameters, effects: &Effects) -> Result<SwitchedPlant, ModelError> {
+    let (body, wheel) = (Coordinate::dof(BODY), Coordinate::dof(WHEEL));
+    let travel = body.minus(&wheel);
+    let compression = wheel.minus(&body);
+    let (zr, fa) = (0, 1);
+    let mut base = Mechanism::new(&[("zs", "vs", p.ms), ("zu", "vu", p.mu)], 3);
+    base.spring(&travel, p.ks);
+    base.force(&travel, fa);
+    let mut elements = Vec::new();
+    let index = |element: Element, elements: &mut Vec<Element>| {
+        elements.push(element);
+        elements.len() - 1
+    };
+    let contact = if effects.lift_off {
+        Some(index(
+            Element::Contact {
+                wheel: wheel.clone(),
+                road: zr,
+                k: p.kt,
+                c: p.bt,
+                load: (p.ms + p.mu) * effects.gravity,
+            },
+            &mut elements,
+        ))
+    } else {
+        base.spring_to_input(&wheel, zr, p.kt);
+        base.damper_to_input(&wheel, zr, p.bt);
+        None
+    };
+    let damper = match effects.rebound_rate {
+        Some(rebound_rate) => Some(index(
+            Element::TwoRateDamper {
+                compression: compression.clone(),
+                compression_rate: p.bs,
+                rebound_rate,
+            },
+            &mut elements,
+        )),
+        None => {
+            base.damper(&travel, p.bs);
+            None
+        }
+    };
+    let stops = effects.stops.map(|(bump, rebound, k, c)| {
+        index(
+            Element::Stops {
+                compression: compression.clone(),
+                bump,
+                rebound,
+                k,
+                c,
+            },
+            &mut elements,
+        )
+    });
+    let mut friction = Vec::new();
+    for (sliding, force) in [
+        (&compression, effects.strut_friction),
+        (&body, effects.body_friction),
+        (&wheel, effects.wheel_friction),
+    ] {
+        if force > 0.0 {
+            friction.push(index(
+                Element::Friction {
+                    sliding: sliding.clone(),
+                    force,
+                },
+                &mut elements,
+            ));
+        }
+    }
+    // Outputs: the suspension force on the body is the spring's and every element
+    // between the masses; the tire's force is the contact's when it can lift off.
+    let ports = Ports::of(&SPEC);
+    let mut out = MechanicalOutputs::recording(&base, ports)?;
+    use Term::*;
+    out.define(vr::zs, &[Position(&body, 1.0)])?;
+    out.define(vr::vs, &[Velocity(&body, 1.0)])?;
+    out.define(vr::acc_s, &[Acceleration(&body, 1.0)])?;
+    out.define(vr::zu, &[Position(&wheel, 1.0)])?;
+    out.define(vr::vu, &[Velocity(&wheel, 1.0)])?;
+    out.define(vr::acc_u, &[Acceleration(&wheel, 1.0)])?;
+    out.define(vr::susp_defl, &[Position(&travel, 1.0)])?;
+    out.define(vr::tire_defl, &[Position(&wheel, 1.0), Input(vr::zr, -1.0)])?;
+    let mut suspension = vec![Position(&compression, p.ks)];
+    match damper {
+        Some(e) => suspension.push(ElementForce(e, 1.0)),
+        None => suspension.push(Velocity(&compression, p.bs)),
+    }
+    suspension.extend(stops.map(|e| ElementForce(e, 1.0)));
+    if effects.strut_friction > 0.0 {
+        suspension.push(ElementForce(friction[0], 1.0));
+    }
+    out.define(vr::susp_force, &suspension)?;
+    let load = (p.ms + p.mu) * effects.gravity;
+    match contact {
+        Some(e) => {
+            out.define(vr::tire_force, &[ElementForce(e, 1.0)])?;
+            out.define(
+                vr::tire_force_total,
+                &[ElementForce(e, 1.0), Constant(load)],
+            )?;
+            out.define(vr::contact, &[InState(e, GROUND, 1.0)])?;
+        }
+        None => {
+            out.define(vr::tire_force, &tire_force_terms(p, &wheel, None))?;
+            out.define(
+                vr::tire_force_total,
+                &tire_force_terms(p, &wheel, Some(load)),
+            )?;
+            out.define(vr::contact, &[Constant(1.0)])?;
+        }
+    }
+    SwitchedPlant::new(base, elements, out.definitions().to_vec())
 }
 
 static MODAL: [ModalParameter; 2] = [
@@ -178,7 +412,12 @@ impl LinearPlant for QuarterCar {
                 "the initial state is not finite",
             ));
         }
-        realise(&p, start, values)
+        let effects = Effects::read(values)?;
+        let mut realisation = realise(&p, start, values)?;
+        if effects.any() {
+            realisation.switched = Some(realise_switched(&p, &effects)?);
+        }
+        Ok(realisation)
     }
 
     fn modal_parameters() -> &'static [ModalParameter] {
