@@ -8,8 +8,9 @@
 //! Rules that keep it bounded and free of chattering:
 //! - a guard seen between sub-points is found by its sign, and one that dips below
 //!   zero and returns between two sub-points by the minimum its rate brackets;
-//! - a guard that starts a segment at or below zero while rising (the wheel has just
-//!   left the road) counts as touched, not crossed; one that starts below zero and
+//! - a guard that starts a segment at or just below zero (within 1e-12 of the size
+//!   of its terms) while rising (the wheel has just left the road) counts as touched,
+//!   not crossed; one that starts clearly below zero (an input jumped across it) or
 //!   falls switches at once;
 //! - at most `max_events` switches per step: past that the step fails with
 //!   [`EventError::TooManyEvents`], never a hang.
@@ -34,6 +35,12 @@ pub struct Guard {
 impl Guard {
     pub fn value(&self, x: &[f64], u: &[f64], slope: &[f64]) -> f64 {
         dot(&self.state, x) + dot(&self.input, u) + dot(&self.rate, slope) + self.offset
+    }
+
+    /// The size of g's terms, against which a negative g counts as rounding or not.
+    pub fn scale(&self, x: &[f64], u: &[f64], slope: &[f64]) -> f64 {
+        let size = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| (p * q).abs()).sum::<f64>();
+        size(&self.state, x) + size(&self.input, u) + size(&self.rate, slope) + self.offset.abs()
     }
 
     /// dg/dt from x' and u' (u'' = 0 within a step).
@@ -242,7 +249,8 @@ fn arm(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64]) -> (Vec<bool>, Option<u
             let g = guard.value(x, u, slope);
             if g > 0.0 {
                 true
-            } else if guard.change(&rate, slope) < 0.0 {
+            } else if g < -1e-12 * guard.scale(x, u, slope) || guard.change(&rate, slope) < 0.0 {
+                // Clearly violated (an input jumped across it) or falling: switch now.
                 immediate.get_or_insert(index);
                 false
             } else {
