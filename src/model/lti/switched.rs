@@ -12,6 +12,7 @@ use crate::model::piecewise::{Element, Piecewise};
 use crate::model::ModelError;
 use crate::solver::events::{step, EventLimits, DEFAULT_LIMITS};
 use nalgebra::DMatrix;
+use std::collections::BTreeMap;
 
 /// The switched description a plant adds to its realisation.
 #[derive(Debug, Clone)]
@@ -79,7 +80,8 @@ fn add_term(
 pub(super) struct Running {
     pub plant: SwitchedPlant,
     pub mode: usize,
-    rows: Vec<Option<SparseRows>>,
+    /// The rows of each mode entered so far.
+    rows: BTreeMap<usize, SparseRows>,
     /// z = (x, u, 1, u', 0).
     z: Vec<f64>,
     states: usize,
@@ -88,11 +90,10 @@ pub(super) struct Running {
 
 impl Running {
     pub fn new(plant: SwitchedPlant, states: usize, inputs: usize) -> Self {
-        let count = plant.piecewise.mode_count();
         Running {
             plant,
             mode: 0,
-            rows: vec![None; count],
+            rows: BTreeMap::new(),
             z: vec![0.0; states + 2 * (inputs + 1)],
             states,
             limits: DEFAULT_LIMITS,
@@ -169,13 +170,12 @@ impl Running {
         continuous: usize,
     ) -> Result<&SparseRows, ModelError> {
         let mode = self.mode;
-        if self.rows.get(mode).is_some_and(Option::is_none) {
+        if !self.rows.contains_key(&mode) {
             let rows = self.build_rows(mode, ports, continuous)?;
-            self.rows[mode] = Some(rows);
+            self.rows.insert(mode, rows);
         }
         self.rows
-            .get(mode)
-            .and_then(Option::as_ref)
+            .get(&mode)
             .ok_or_else(|| ModelError::new(format!("no mode {mode}")))
     }
 

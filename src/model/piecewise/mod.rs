@@ -21,6 +21,7 @@ use super::ModelError;
 use crate::solver::events::{Guard, Mode, Switched};
 use crate::solver::SolverError;
 use nalgebra::DMatrix;
+use std::collections::BTreeMap;
 
 /// A switched element of a mechanism. Coordinates are displacements from the static
 /// equilibrium of the plant with every element in its first state.
@@ -441,7 +442,11 @@ pub struct Piecewise {
     elements: Vec<Element>,
     /// The constant input's column: the last one.
     unity: usize,
-    modes: Vec<Option<Built>>,
+    /// The modes realised so far, by number (a full car has millions of modes; a run
+    /// enters a few).
+    modes: BTreeMap<usize, Built>,
+    /// How many modes there are: the product of the elements' state counts.
+    count: usize,
 }
 
 /// A realised mode: its system and guards, and the first-order form behind them.
@@ -465,14 +470,13 @@ impl Piecewise {
             .checked_sub(1)
             .ok_or_else(|| ModelError::new("the mechanism has no constant input"))?;
         let count = elements.iter().map(Element::states).product();
-        let mut plant = Piecewise {
+        Ok(Piecewise {
             base,
             elements,
             unity,
-            modes: Vec::new(),
-        };
-        plant.modes.resize_with(count, || None);
-        Ok(plant)
+            modes: BTreeMap::new(),
+            count,
+        })
     }
 
     /// The element states of a mode number (mixed radix, first element fastest).
@@ -496,7 +500,13 @@ impl Piecewise {
     }
 
     fn build(&mut self, mode: usize) -> Result<(), ModelError> {
-        if self.modes.get(mode).is_some_and(Option::is_some) {
+        if mode >= self.count {
+            return Err(ModelError::new(format!(
+                "no mode {mode} (the plant has {})",
+                self.count
+            )));
+        }
+        if self.modes.contains_key(&mode) {
             return Ok(());
         }
         let states = self.states_of(mode);
@@ -560,15 +570,13 @@ impl Piecewise {
             constraints,
             forces,
         };
-        if let Some(slot) = self.modes.get_mut(mode) {
-            *slot = Some(built);
-        }
+        self.modes.insert(mode, built);
         Ok(())
     }
 
     /// Whether element `element`'s guards hold in realised mode `mode` at (x, u).
     fn holds(&self, mode: usize, element: usize, x: &[f64], u: &[f64]) -> bool {
-        self.modes[mode].as_ref().is_some_and(|built| {
+        self.modes.get(&mode).is_some_and(|built| {
             let slope = vec![0.0; u.len()];
             built
                 .owners
@@ -583,8 +591,7 @@ impl Piecewise {
     pub fn first_order(&mut self, mode: usize) -> Result<&FirstOrder, ModelError> {
         self.build(mode)?;
         self.modes
-            .get(mode)
-            .and_then(Option::as_ref)
+            .get(&mode)
             .map(|b| &b.first_order)
             .ok_or_else(|| ModelError::new(format!("no mode {mode}")))
     }
@@ -593,15 +600,14 @@ impl Piecewise {
     pub fn force(&mut self, mode: usize, element: usize) -> Result<&OutputRow, ModelError> {
         self.build(mode)?;
         self.modes
-            .get(mode)
-            .and_then(Option::as_ref)
+            .get(&mode)
             .and_then(|b| b.forces.get(element))
             .ok_or_else(|| ModelError::new(format!("no element {element} in mode {mode}")))
     }
 
     /// How many modes there are.
     pub fn mode_count(&self) -> usize {
-        self.modes.len()
+        self.count
     }
 
     /// How many elements there are.
@@ -629,7 +635,7 @@ impl Piecewise {
                 states[index] = STUCK;
                 let mode = self.mode_of(&states);
                 self.build(mode)?;
-                let velocity = self.modes[mode].as_ref().map_or(0.0, |built| {
+                let velocity = self.modes.get(&mode).map_or(0.0, |built| {
                     let mut row = built.first_order.row();
                     built.first_order.velocity(&mut row, &sliding, 1.0);
                     guard_of(row).value(x, u, slope)
@@ -638,7 +644,7 @@ impl Piecewise {
                     SLIDING_UP
                 } else if velocity < 0.0 || !self.holds(mode, index, x, u) {
                     // At rest and not held: slide where lambda says (guard 0: down).
-                    let built = self.modes[mode].as_ref();
+                    let built = self.modes.get(&mode);
                     let pushed_down = built.is_some_and(|b| {
                         b.owners
                             .iter()
@@ -661,7 +667,7 @@ impl Piecewise {
                 states[index] = state;
                 let mode = self.mode_of(&states);
                 self.build(mode)?;
-                let holds = self.modes[mode].as_ref().is_some_and(|built| {
+                let holds = self.modes.get(&mode).is_some_and(|built| {
                     built
                         .owners
                         .iter()
@@ -683,8 +689,7 @@ impl Switched for Piecewise {
         self.build(index)
             .map_err(|e| SolverError::System(e.to_string()))?;
         self.modes
-            .get_mut(index)
-            .and_then(Option::as_mut)
+            .get_mut(&index)
             .map(|built| &mut built.mode)
             .ok_or(SolverError::Shape)
     }
@@ -692,8 +697,7 @@ impl Switched for Piecewise {
     fn next_mode(&mut self, mode: usize, guard: usize, x: &mut [f64], u: &[f64]) -> usize {
         let Some(&(element, k)) = self
             .modes
-            .get(mode)
-            .and_then(Option::as_ref)
+            .get(&mode)
             .and_then(|built| built.owners.get(guard))
         else {
             return mode;
@@ -713,7 +717,7 @@ impl Switched for Piecewise {
                 return mode;
             }
         }
-        if let (Some(Some(from)), Some(Some(to))) = (self.modes.get(mode), self.modes.get(next)) {
+        if let (Some(from), Some(to)) = (self.modes.get(&mode), self.modes.get(&next)) {
             // Keep q' = w + beta u across the switch.
             let (from_beta, to_beta) = (&from.first_order.beta, &to.first_order.beta);
             for dof in 0..from_beta.nrows() {
