@@ -4,6 +4,11 @@ Mu = 1.48 kg. Writes one CSV per run and one PNG per experiment (body displaceme
 in seed 2's Fig. 4, tire displacement as in its Fig. 5), and prints peak and
 undershoot per run.
 
+With --friction F (N) the strut has dry friction F (seed 2 blames friction for the
+gap between its rig and its simulation), with --frame-friction F each plate has dry
+friction F against the rig's frame (its bearings); experiment A is then also plotted
+linear against friction (experiment_A_friction.png).
+
 The paper gives no spring or damper constants, only that kt is stiffer than ks; the
 laboratory-scale set and the road below are assumptions (see the README)."""
 
@@ -26,10 +31,10 @@ STOP, STEP = 4.0, 1e-3
 COLOURS = {4.29: "black", 4.59: "goldenrod", 4.79: "deeppink"}  # as seed 2's figures
 
 
-def run(experiment, ms):
+def run(experiment, ms, friction=None):
     width, period = EXPERIMENTS[experiment]
     road = dict(ROAD, pulse_width=width, pulse_period=period)
-    rows = cosim.run_fmpy(road, dict(RIG, Ms=ms), STOP, STEP, derivatives=True)
+    rows = cosim.run_fmpy(road, dict(RIG, Ms=ms, **(friction or {})), STOP, STEP, derivatives=True)
     return {name: rows[:, i] for i, name in enumerate(["time", "zr"] + cosim.CAR_OUTPUTS)}
 
 
@@ -37,7 +42,23 @@ def main():
     parser = argparse.ArgumentParser(prog="seed2-experiments", description=__doc__)
     parser.add_argument("--out", default=str(cosim.ROOT / "target" / "seed2"),
                         help="folder for CSVs and PNGs (default: target/seed2)")
+    parser.add_argument("--friction", type=str, default="0", metavar="F",
+                        help="dry friction in the strut [N] (default 0: none)")
+    parser.add_argument("--frame-friction", type=str, default="0", metavar="F",
+                        help="dry friction of each plate against the frame [N] (default 0: none)")
     args = parser.parse_args()
+    forces = {}
+    for option, text in (("--friction", args.friction), ("--frame-friction", args.frame_friction)):
+        try:
+            value = float(text)
+        except ValueError:
+            value = float("nan")
+        if not (np.isfinite(value) and value >= 0.0):
+            sys.exit(f"seed2-experiments: {option} {text}: a friction force must be a finite number >= 0 N")
+        forces[option] = value
+    friction = {"F_strut": forces["--friction"], "F_body": forces["--frame-friction"],
+                "F_wheel": forces["--frame-friction"]}
+    with_friction = any(v > 0 for v in friction.values())
     for name in ("Road.fmu", "QuarterCar.fmu"):
         if not (cosim.FMU_DIR / name).is_file():
             sys.exit(f"seed2-experiments: {cosim.FMU_DIR / name} is missing: run scripts/build-fmu")
@@ -57,7 +78,7 @@ def main():
     for experiment, (width, period) in EXPERIMENTS.items():
         fig, (body, tire) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
         for ms in BODY_MASSES:
-            r = run(experiment, ms)
+            r = run(experiment, ms, friction if with_friction else None)
             path = out / f"experiment_{experiment}_Ms_{ms:.2f}.csv"
             with open(path, "w", newline="") as f:
                 writer = csv.writer(f)
@@ -79,7 +100,26 @@ def main():
         png = out / f"experiment_{experiment}.png"
         fig.savefig(png, dpi=100)
         plt.close(fig)
-    print(f"wrote 12 CSVs and 4 PNGs to {out}")
+    pngs = 4
+    if with_friction:
+        fig, (body, tire) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
+        ms = BODY_MASSES[0]
+        for label, r, style in (("linear", run("A", ms), "--"), ("with friction", run("A", ms, friction), "-")):
+            body.plot(r["time"], 1e3 * r["zs"], style, color="black", label=f"{label}")
+            tire.plot(r["time"], 1e3 * r["zu"], style, color="black", label=f"{label}")
+        for ax in (body, tire):
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8, loc="upper right")
+        body.set_ylabel("body displacement zs [mm]")
+        tire.set_ylabel("tire displacement zu [mm]")
+        tire.set_xlabel("time [s]")
+        body.set_title(f"Seed 2 experiment A, Ms = {ms} kg: linear against strut friction "
+                       f"{friction['F_strut']:g} N, frame friction {friction['F_body']:g} N")
+        fig.tight_layout()
+        fig.savefig(out / "experiment_A_friction.png", dpi=100)
+        plt.close(fig)
+        pngs += 1
+    print(f"wrote 12 CSVs and {pngs} PNGs to {out}")
 
 
 if __name__ == "__main__":

@@ -290,3 +290,31 @@ def test_readme_commands_write_under_target_only():
     for line in commands.splitlines():
         if line.startswith("scripts/plot-bode"):
             assert line.split()[3].startswith("target/"), line
+
+
+def test_seed2_with_strut_friction_oscillates_less_and_plots_linear_against_it(tmp_path):
+    script = str(ROOT / "scripts" / "seed2-experiments")
+    linear = subprocess.run([script, "--out", str(tmp_path / "linear")], capture_output=True, text=True,
+                            timeout=300)
+    rubbing = subprocess.run([script, "--friction", "0.3", "--out", str(tmp_path / "friction")],
+                             capture_output=True, text=True, timeout=300)
+    assert linear.returncode == 0 and rubbing.returncode == 0, rubbing.stderr
+    assert (tmp_path / "friction" / "experiment_A_friction.png").read_bytes()[:4] == b"\x89PNG"
+
+    def peaks(run):
+        rows = [line.split() for line in run.stdout.splitlines()[1:13]]
+        return np.array([[float(v) for v in row[2:]] for row in rows])
+
+    # Seed 2's rig oscillates less than its (frictionless) simulation: lower body peaks
+    # in every run.
+    lin, fr = peaks(linear), peaks(rubbing)
+    assert np.all(fr[:, 0] < lin[:, 0])
+
+
+@pytest.mark.parametrize("value", ["-1", "nan", "lots"])
+def test_seed2_refuses_a_bad_friction_in_one_line(tmp_path, value):
+    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--friction", value,
+                          "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
+    assert run.returncode != 0
+    assert run.stderr.startswith("seed2-experiments: --friction") and len(run.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
