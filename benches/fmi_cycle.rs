@@ -28,6 +28,7 @@ type Unary = unsafe extern "C" fn(Component) -> c_int;
 type Free = unsafe extern "C" fn(Component);
 type GetSetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_int;
 type DoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
+type SetInteger = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_int;
 type InputDerivatives =
     unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> c_int;
 
@@ -41,6 +42,7 @@ struct Fmu {
     set_real: GetSetReal,
     do_step: DoStep,
     input_derivatives: InputDerivatives,
+    set_boolean: SetInteger,
     guid: CString,
 }
 
@@ -80,6 +82,7 @@ fn load() -> Fmu {
             input_derivatives: std::mem::transmute::<*mut c_void, InputDerivatives>(sym(
                 "fmi2SetRealInputDerivatives",
             )),
+            set_boolean: std::mem::transmute::<*mut c_void, SetInteger>(sym("fmi2SetBoolean")),
             guid: CString::new(cached_guid(&ENTRY).expect("guid")).expect("guid"),
         }
     }
@@ -458,6 +461,8 @@ fn main() {
         }),
     );
 
+    let (smooth, events, switches) = effects_figures(&fmu, h);
+
     let others: Vec<(String, f64, f64, f64)> = ["HalfCar", "FullCar"]
         .iter()
         .map(|id| model_figures(&fmu, id, h))
@@ -489,6 +494,11 @@ fn main() {
         "  N = 100,000 / N = 1 per instance-step {:>7.2}   (target <= 3)",
         per_instance[3] / per_instance[0]
     );
+    println!(
+        "  effects on, no switch / linear cycle {:>8.1};  a step with switches / one without {:.1} ({switches:.1} switches per such step)",
+        smooth / cycle,
+        events / smooth
+    );
     for (id, cycle, floor, change) in others {
         println!(
             "  {id:<10} cycle / floor             {:>8.2};  step-size change {:.2} us",
@@ -499,6 +509,91 @@ fn main() {
 }
 
 /// The value references of a model's inputs and outputs.
+/// The quarter car with tire lift-off, a two-rate damper and end stops: a cycle that
+/// switches nothing (the road at rest), and one over a road that throws the wheel
+/// off and hits the stops (switches in a third of the steps). Returns (ns per
+/// cycle without switches, ns per step that switches, switches per such step).
+fn effects_figures(fmu: &Fmu, h: f64) -> (f64, f64, f64) {
+    use suspension_fmu::model::quarter_car::vr;
+    let flags: [c_uint; 3] = [
+        vr::tire_lift_off as c_uint,
+        vr::two_rate_damper as c_uint,
+        vr::end_stops as c_uint,
+    ];
+    let ready = || {
+        // SAFETY: a fresh instance, the flags set in initialization mode.
+        unsafe {
+            let c = (fmu.instantiate)(
+                c"bench".as_ptr(),
+                1,
+                fmu.guid.as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            (fmu.setup)(c, 0, 0.0, 0.0, 0, 0.0);
+            (fmu.enter_init)(c);
+            (fmu.set_boolean)(c, flags.as_ptr(), 3, [1, 1, 1].as_ptr());
+            (fmu.exit_init)(c);
+            c
+        }
+    };
+    println!();
+    let c = ready();
+    let mut out = [0.0; 10];
+    let mut t = 0.0;
+    let smooth = report(
+        "QuarterCar with lift-off, two-rate damper, stops: no switch",
+        measure(2_000, |n| {
+            for _ in 0..n {
+                fmu.cycle(c, t, h, 0.0, &mut out);
+                t += h;
+            }
+            black_box(&out);
+        }),
+    );
+    // SAFETY: c is live.
+    unsafe { (fmu.free)(c) };
+    // A road of 6 cm steps every 40 ms: lift-off, landing, the stops, the damper turning.
+    let c = ready();
+    let contact = [vr::contact as c_uint];
+    let mut t = 0.0;
+    let mut switching_steps = 0usize;
+    let mut total = 0.0;
+    let mut count = 0usize;
+    let mut last = 1.0;
+    for k in 0..4_000 {
+        let zr = if (k / 40) % 2 == 0 { 0.06 } else { 0.0 };
+        let start = Instant::now();
+        fmu.cycle(c, t, h, zr, &mut out);
+        let spent = start.elapsed().as_nanos() as f64;
+        t += h;
+        let mut now = [0.0];
+        // SAFETY: c is live; one output.
+        unsafe { (fmu.get_real)(c, contact.as_ptr(), 1, now.as_mut_ptr()) };
+        if now[0] != last {
+            switching_steps += 1;
+            total += spent;
+            count += 1;
+        }
+        last = now[0];
+    }
+    // SAFETY: c is live.
+    unsafe { (fmu.free)(c) };
+    let per_switching_step = if count > 0 {
+        total / count as f64
+    } else {
+        f64::NAN
+    };
+    println!(
+        "{:<58} {per_switching_step:>10.1} ns   ({switching_steps} steps where contact changed, of 4000)",
+        "  a step in which the wheel lifts off or lands"
+    );
+    (smooth, per_switching_step, 1.0)
+}
+
 fn ports(entry: &ModelEntry) -> (Vec<c_uint>, Vec<c_uint>) {
     let with = |causality| {
         (0..entry.spec.variables.len() as c_uint)

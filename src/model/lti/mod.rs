@@ -393,8 +393,9 @@ struct Prepared {
     /// Outputs with a constant part: (row, constant).
     constants: Vec<(usize, f64)>,
     cache: StepCache,
-    /// With switched effects on: the modes, and the mode the plant is in.
-    switched: Option<switched::Running>,
+    /// With switched effects on: the modes, and the mode the plant is in (boxed: a
+    /// linear instance pays one pointer for it).
+    switched: Option<Box<switched::Running>>,
 }
 
 impl Prepared {
@@ -437,7 +438,7 @@ impl Prepared {
         let switched = realisation
             .switched
             .clone()
-            .map(|plant| switched::Running::new(plant, n, m));
+            .map(|plant| Box::new(switched::Running::new(plant, n, m)));
         Prepared {
             rows: SparseRows::new(&[&c, &d, &e]),
             targets,
@@ -867,7 +868,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             let next_running = running.retuned(plant, &mut x, &prepared.ports, current)?;
             let (mut next, after) = Self::prepare(tuned, Some(&x))?;
             Self::write_modes(&after, tuned)?;
-            next.switched = Some(next_running);
+            next.switched = Some(Box::new(next_running));
             self.prepared = Some(next);
             return Ok(());
         }
