@@ -459,4 +459,91 @@ mod tests {
             "{zs} {zu}"
         );
     }
+
+    /// Every effect on, a road that jumps at random (many seeds): every step ends
+    /// finite or with the bound's clear error, never a hang; and the most switches
+    /// seen in one step, for the record.
+    #[test]
+    fn random_rough_roads_switch_often_and_stay_finite() {
+        use crate::solver::events::{step, EventError, EventLimits, DEFAULT_LIMITS};
+        let effects = Effects {
+            lift_off: true,
+            gravity: 9.81,
+            rebound_rate: Some(3000.0),
+            stops: Some((0.03, 0.03, 2e5, 500.0)),
+            strut_friction: 40.0,
+            body_friction: 0.0,
+            wheel_friction: 0.0,
+        };
+        let p = Parameters::default();
+        let mut most = 0;
+        let mut switches = 0;
+        for seed in 1..=20u64 {
+            let mut plant = realise_switched(&p, &effects).expect("plant");
+            let mut x = vec![0.0; 4];
+            let mut state = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+            let mut random = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let u0 = [0.0, 0.0, 1.0];
+            let mut mode = plant
+                .piecewise
+                .consistent_mode(&x, &u0, &[0.0; 3])
+                .expect("mode");
+            for _ in 0..1000 {
+                let zr = 0.12 * (random() - 0.5);
+                let slope = 5.0 * (random() - 0.5);
+                let u = [zr, 0.0, 1.0];
+                let report = step(
+                    &mut plant.piecewise,
+                    &mut mode,
+                    &mut x,
+                    &u,
+                    &[slope, 0.0, 0.0],
+                    2e-3,
+                    &DEFAULT_LIMITS,
+                )
+                .expect("a rough road is no reason to fail");
+                assert!(x.iter().all(|v| v.is_finite()), "{x:?}");
+                most = most.max(report.event_times.len());
+                switches += report.event_times.len();
+            }
+        }
+        println!("most switches in one step: {most}; {switches} in 20,000 steps");
+        assert!(most >= 3 && switches > 1000, "{most} {switches}");
+        // The bound: two switches allowed, a step that needs more fails with a message.
+        let mut plant = realise_switched(&p, &effects).expect("plant");
+        let mut x = vec![0.0; 4];
+        let mut mode = 0;
+        let tight = EventLimits {
+            max_events: 1,
+            ..DEFAULT_LIMITS
+        };
+        let mut failed = None;
+        for k in 0..2000 {
+            let zr = if k % 2 == 0 { 0.06 } else { -0.06 };
+            match step(
+                &mut plant.piecewise,
+                &mut mode,
+                &mut x,
+                &[zr, 0.0, 1.0],
+                &[0.0; 3],
+                0.05,
+                &tight,
+            ) {
+                Ok(_) => {}
+                Err(e) => {
+                    failed = Some(e);
+                    break;
+                }
+            }
+        }
+        match failed {
+            Some(EventError::TooManyEvents { events, .. }) => assert_eq!(events, 2),
+            other => panic!("expected the bound to end a step, got {other:?}"),
+        }
+    }
 }
