@@ -91,3 +91,43 @@ def test_libcosim_runs_the_full_car_like_fmpy():
         assert peak > 0
         error = np.max(np.abs(samples[:, i] - expected[name][1:])) / peak
         assert error <= 1e-12, (name, error)
+
+
+def test_libcosim_runs_the_nonlinear_effects_like_fmpy(quarter_car_fmu):
+    """Issue 13: with lift-off, a two-rate damper and stops the switches stay inside
+    the step, and libcosim sees normal steps that agree with fmpy's."""
+    log_output_level(CosimLogLevel.WARNING)
+    grid = np.arange(STEPS + 1) * (STEP_NS * 1e-9)
+    zr = 0.07 * ((grid >= 0.3 - 1e-12) & (grid < 0.8))
+    execution = CosimExecution.from_step_size(step_size=STEP_NS)
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=quarter_car_fmu, instance_name="quarter_car"))
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    flags = ["tire_lift_off", "two_rate_damper", "end_stops"]
+    for name in flags:
+        assert execution.boolean_initial_value(index, refs[name], True)
+    manipulator = CosimManipulator.create_override()
+    observer = CosimObserver.create_last_value()
+    assert execution.add_manipulator(manipulator) and execution.add_observer(observer)
+    names = ["zs", "zu", "contact", "tire_force_total"]
+    samples = np.empty((STEPS, len(names)))
+    for k in range(STEPS):
+        assert manipulator.slave_real_values(index, [refs["zr"]], [float(zr[k])])
+        assert execution.step(), f"libcosim step {k} failed"
+        samples[k] = observer.last_real_values(index, [refs[n] for n in names])
+    theirs = drive.Slave(quarter_car_fmu)
+    try:
+        fmu = theirs.fmu
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        drive.set_parameters(theirs, {name: True for name in flags})
+        fmu.exitInitializationMode()
+        ours = []
+        for k in range(STEPS):
+            fmu.setReal(theirs.refs(["zr"]), [float(zr[k])])
+            fmu.doStep(currentCommunicationPoint=grid[k], communicationStepSize=grid[1])
+            ours.append(fmu.getReal(theirs.refs(names)))
+    finally:
+        theirs.close()
+    ours = np.array(ours)
+    assert samples[:, 2].min() == 0.0, "the wheel flies"
+    assert np.max(np.abs(samples - ours)) <= 1e-12 * np.max(np.abs(ours))
