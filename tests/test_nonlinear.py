@@ -185,3 +185,35 @@ def test_model_exchange_refuses_the_effects_with_a_reason():
         fmu.freeInstance()
     finally:
         shutil.rmtree(directory, ignore_errors=True)
+
+
+def road_from_fmu(params, grid):
+    """Road.fmu's profile sampled on the grid (the value a master passes at each step)."""
+    import fmpy
+    from conftest import FMU_DIR
+
+    result = fmpy.simulate_fmu(str(FMU_DIR / "Road.fmu"), stop_time=grid[-1], output_interval=grid[1] - grid[0],
+                               start_values=params, output=["zr"])
+    assert np.allclose(result["time"], grid)
+    return np.array(result["zr"])
+
+
+@pytest.mark.parametrize("name, road, params, plant", [
+    # Seed 2's pulse train, 6 cm: the wheel lifts off at each falling edge.
+    ("pulse", {"profile": 1, "pulse_amplitude": 0.06, "pulse_time_constant": 0.01},
+     {"tire_lift_off": True, "end_stops": True, "bump_clearance": 0.03, "rebound_clearance": 0.03},
+     dict(lift_off=True, stops=(0.03, 0.03, 2e5, 500.0))),
+    # An ISO 8608 class F road at 20 m/s: lift-off, both stops, strut stick-slip.
+    ("iso", {"profile": 5, "iso_class": 6, "speed": 20.0},
+     {"tire_lift_off": True, "end_stops": True, "bump_clearance": 0.03, "rebound_clearance": 0.03,
+      "F_strut": 60.0},
+     dict(lift_off=True, stops=(0.03, 0.03, 2e5, 500.0), F_strut=60.0)),
+])
+def test_pulse_and_iso_roads_like_the_reference(name, road, params, plant):
+    grid = np.arange(0, 1501) * 1e-3
+    zr = road_from_fmu(road, grid)
+    ours, switches = compare(params, ref.Quarter(**plant), grid, zr)
+    assert ours["contact"].min() == 0.0, f"{name}: the wheel never flies"
+    compression = ours["zu"] - ours["zs"]
+    assert compression.max() > 0.03 and compression.min() < -0.03, f"{name}: a stop is never reached"
+    assert len(switches) >= 10, switches
