@@ -217,3 +217,38 @@ def test_pulse_and_iso_roads_like_the_reference(name, road, params, plant):
     compression = ours["zu"] - ours["zs"]
     assert compression.max() > 0.03 and compression.min() < -0.03, f"{name}: a stop is never reached"
     assert len(switches) >= 10, switches
+
+
+@pytest.mark.parametrize("flying", [True, False])
+def test_output_derivatives_are_right_in_the_air_and_on_the_ground(flying):
+    """fmi2GetRealOutputDerivatives in a mode with switched elements: against the
+    central difference of the outputs over a short stretch without a switch."""
+    slave = drive.Slave(FMU)
+    try:
+        fmu = slave.fmu
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        drive.set_parameters(slave, {"tire_lift_off": True, "two_rate_damper": True, "end_stops": True})
+        fmu.exitInitializationMode()
+        road = slave.refs(["zr"])
+        fmu.setReal(road, [-0.05 if flying else 0.01])
+        names = ["zs", "zu", "vs", "vu", "susp_force", "tire_force_total"]
+        refs = slave.refs(names)
+        t = 0.0
+        for _ in range(3):
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
+            t += 1e-3
+        assert fmu.getReal(slave.refs(["contact"]))[0] == (0.0 if flying else 1.0)
+        derivative = np.array(fmu.getRealOutputDerivatives(refs, [1] * len(refs)))
+        state = fmu.getFMUstate()
+        delta = 1e-6
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=delta)
+        ahead = np.array(fmu.getReal(refs))
+        fmu.setFMUstate(state)
+        before = np.array(fmu.getReal(refs))
+        difference = (ahead - before) / delta
+        scale = np.maximum(np.abs(derivative), 1e-3)
+        assert np.all(np.abs(difference - derivative) <= 1e-3 * scale + 1e-6), (names, difference, derivative)
+        fmu.freeFMUstate(state)
+    finally:
+        slave.close()
