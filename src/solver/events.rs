@@ -106,7 +106,7 @@ pub struct EventLimits {
 pub const DEFAULT_LIMITS: EventLimits = EventLimits {
     max_events: 1000,
     time_tolerance: 1e-13,
-    sub_steps: 16,
+    sub_steps: 4,
 };
 
 /// Why a step with events failed.
