@@ -32,9 +32,15 @@ COLOURS = {4.29: "black", 4.59: "goldenrod", 4.79: "deeppink"}  # as seed 2's fi
 
 
 def run(experiment, ms, friction=None):
+    from fmpy.fmi1 import FMICallException
+
     width, period = EXPERIMENTS[experiment]
     road = dict(ROAD, pulse_width=width, pulse_period=period)
-    rows = cosim.run_fmpy(road, dict(RIG, Ms=ms, **(friction or {})), STOP, STEP, derivatives=True)
+    try:
+        rows = cosim.run_fmpy(road, dict(RIG, Ms=ms, **(friction or {})), STOP, STEP, derivatives=True)
+    except FMICallException:
+        reason = cosim.ERRORS[-1][1] if cosim.ERRORS else "refused without a message"
+        sys.exit(f"seed2-experiments: experiment {experiment}, Ms = {ms} kg: {reason}")
     return {name: rows[:, i] for i, name in enumerate(["time", "zr"] + cosim.CAR_OUTPUTS)}
 
 
