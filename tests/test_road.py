@@ -318,3 +318,12 @@ def test_seed2_refuses_a_bad_friction_in_one_line(tmp_path, value):
     assert run.returncode != 0
     assert run.stderr.startswith("seed2-experiments: --friction") and len(run.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_seed2_with_frame_friction_on_both_plates_runs_through(tmp_path):
+    # Stick and slip of two plates against the frame once chattered past the switch
+    # limit in experiment B at 4.79 kg: a pair that just slid free accelerates from rest.
+    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--frame-friction", "0.3",
+                          "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert len(list(tmp_path.glob("*.csv"))) == 12

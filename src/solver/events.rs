@@ -9,9 +9,10 @@
 //! - a guard seen between sub-points is found by its sign, and one that dips below
 //!   zero and returns between two sub-points by the minimum its rate brackets;
 //! - a guard that starts a segment at or just below zero (within 1e-12 of the size
-//!   of its terms) while rising (the wheel has just left the road) counts as touched,
-//!   not crossed; one that starts clearly below zero (an input jumped across it) or
-//!   falls switches at once;
+//!   of its terms) counts as touched: it crosses at once if the trajectory is below
+//!   zero at the first sub-point, else it is watched from there (the wheel has just
+//!   left the road; a pair that just slid free accelerates from rest); one that
+//!   starts clearly below zero (an input jumped across it) switches at once;
 //! - at most `max_events` switches per step: past that the step fails with
 //!   [`EventError::TooManyEvents`], never a hang.
 
@@ -239,7 +240,6 @@ fn first_crossing(
 /// Which guards of `mode` may cross from (x, u): those above zero, and those at or
 /// below zero that are falling (they cross at once: reported as `Some`).
 fn arm(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64]) -> (Vec<bool>, Option<usize>) {
-    let rate = mode.derivative(x, u);
     let mut immediate = None;
     let armed = mode
         .guards
@@ -249,12 +249,16 @@ fn arm(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64]) -> (Vec<bool>, Option<u
             let g = guard.value(x, u, slope);
             if g > 0.0 {
                 true
-            } else if g < -1e-12 * guard.scale(x, u, slope) || guard.change(&rate, slope) < 0.0 {
-                // Clearly violated (an input jumped across it) or falling: switch now.
+            } else if g < -1e-12 * guard.scale(x, u, slope) {
+                // Clearly violated (an input jumped across it): switch now.
                 immediate.get_or_insert(index);
                 false
             } else {
-                false // touched while rising: watched once it is above zero
+                // Touched: the trajectory decides at the first sub-point (below zero
+                // there: it was crossing; above: it is watched from then on). The
+                // rate alone cannot tell where it is zero (a pair that just slid
+                // free accelerates from rest).
+                false
             }
         })
         .collect();
@@ -327,8 +331,22 @@ pub fn step(
                 found = Some((guard, s, time, at.clone()));
                 break;
             }
-            // Guards that were touched at the start arm once they are above zero.
             let u_next = input_at(u0, slope, s + width);
+            if k == 0 {
+                // A touched guard below zero at the first sub-point was crossing.
+                let falling = current
+                    .guards
+                    .iter()
+                    .enumerate()
+                    .position(|(index, guard)| {
+                        !armed[index] && guard.value(&next, &u_next, slope) < 0.0
+                    });
+                if let Some(guard) = falling {
+                    found = Some((guard, s, 0.0, at.clone()));
+                    break;
+                }
+            }
+            // Guards that were touched at the start arm once they are above zero.
             for (flag, guard) in armed.iter_mut().zip(&current.guards) {
                 *flag |= guard.value(&next, &u_next, slope) > 0.0;
             }
