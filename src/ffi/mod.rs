@@ -156,3 +156,23 @@ pub unsafe fn set_debug_logging(
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     inst.set_debug_logging(logging_on, &names)
 }
+
+/// An export that fills one state-sized array (states, derivatives, nominals, event
+/// indicators): NULL with a nonzero size is refused, naming the function.
+pub unsafe fn state_array(
+    c: *mut c_void,
+    function: &'static str,
+    allowed: StateMask,
+    out: *mut f64,
+    n: usize,
+    fill: impl FnOnce(&mut Instance, &mut [f64]) -> Status,
+) -> c_int {
+    unsafe {
+        with_instance(c, function, allowed, |inst| match slice_mut(out, n) {
+            Some(out) => fill(inst, out),
+            None => inst.fail(format!(
+                "{function}: the array is NULL while its size is {n}"
+            )),
+        })
+    }
+}

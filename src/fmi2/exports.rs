@@ -9,7 +9,7 @@ use super::logger::Logger;
 use super::types::*;
 use crate::ffi::{
     c_string, fmu_state, free_instance, model_for_token, null_array, set_debug_logging, slice,
-    slice_mut, with_instance,
+    slice_mut, state_array, with_instance,
 };
 use crate::interface::logging::Category;
 use crate::model::VarType;
@@ -598,24 +598,6 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 }
 
 /// The body of the four exports that fill a state-sized array.
-unsafe fn state_array(
-    c: Fmi2Component,
-    function: &'static str,
-    allowed: StateMask,
-    out: *mut Fmi2Real,
-    n: usize,
-    fill: impl FnOnce(&mut Instance, &mut [f64]) -> Status,
-) -> Fmi2Status {
-    unsafe {
-        with_instance(c, function, allowed, |inst| match slice_mut(out, n) {
-            Some(out) => fill(inst, out),
-            None => inst.fail(format!(
-                "{function}: the array is NULL while its size is {n}"
-            )),
-        })
-    }
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDerivatives(
     c: Fmi2Component,

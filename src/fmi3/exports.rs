@@ -13,7 +13,7 @@ use super::state;
 use super::types::*;
 use crate::ffi::{
     c_string, fmu_state, free_instance, model_for_token, null_array, set_debug_logging, slice,
-    slice_mut, with_instance,
+    slice_mut, state_array, with_instance,
 };
 use crate::interface::logging::Category;
 use crate::model::VarType;
@@ -948,24 +948,6 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
                     "{F}: continuousStates is NULL while nContinuousStates = {nx}"
                 )),
             }
-        })
-    }
-}
-
-unsafe fn state_array(
-    c: Fmi3Instance,
-    function: &'static str,
-    allowed: StateMask,
-    out: *mut Fmi3Float64,
-    n: usize,
-    fill: impl FnOnce(&mut Instance, &mut [f64]) -> Status,
-) -> Fmi3Status {
-    unsafe {
-        with_instance(c, function, allowed, |inst| match slice_mut(out, n) {
-            Some(out) => fill(inst, out),
-            None => inst.fail(format!(
-                "{function}: the array is NULL while its size is {n}"
-            )),
         })
     }
 }
