@@ -585,9 +585,11 @@ impl<P: LinearPlant> Model for Linear<P> {
             let x = equilibrium(&realisation, &prepared.ports, values)?;
             prepared.z[..prepared.states].copy_from_slice(x.as_slice());
         }
+        let continuous = prepared.continuous();
         if let Some(running) = prepared.switched.as_mut() {
             let n = prepared.states;
             running.start(&mut prepared.z[..n], &prepared.ports, values)?;
+            running.prepare_current(&prepared.ports, continuous)?;
         }
         if let Some(i) = realisation
             .initial_state
@@ -612,6 +614,7 @@ impl<P: LinearPlant> Model for Linear<P> {
         h: f64,
     ) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        let continuous = prepared.continuous();
         if let Some(running) = prepared.switched.as_mut() {
             let n = prepared.states;
             running.step(
@@ -621,6 +624,7 @@ impl<P: LinearPlant> Model for Linear<P> {
                 input_slopes,
                 h,
             )?;
+            running.prepare_current(&prepared.ports, continuous)?;
             return Ok(());
         }
         let ramped = prepared.load_inputs(values, input_slopes);
@@ -696,15 +700,11 @@ impl<P: LinearPlant> Model for Linear<P> {
     ) -> Result<(), ModelError> {
         if let Some(prepared) = self.prepared.as_ref() {
             if let Some(running) = prepared.switched.as_ref() {
-                let mut running = running.clone();
-                let x = prepared.state().to_vec();
-                let continuous = prepared.continuous();
                 return running.derivatives(
-                    &x,
+                    prepared.state(),
                     &prepared.ports,
                     values,
                     input_slopes,
-                    continuous,
                     |i, y| {
                         if let Some(slot) = prepared.targets.get(i).and_then(|&vr| out.get_mut(vr))
                         {
@@ -772,6 +772,7 @@ impl<P: LinearPlant> Model for Linear<P> {
         })?;
         let names: Vec<&str> = realisation.state_names.iter().map(|s| s.as_str()).collect();
         check_saved_finite(&names, x)?;
+        let continuous = prepared.continuous();
         if let (Some(running), Some(mode)) = (prepared.switched.as_mut(), mode) {
             let count = running.plant.piecewise.mode_count();
             if !(mode.fract() == 0.0 && mode >= 0.0 && (mode as usize) < count) {
@@ -780,6 +781,7 @@ impl<P: LinearPlant> Model for Linear<P> {
                 )));
             }
             running.mode = mode as usize;
+            running.prepare_current(&prepared.ports, continuous)?;
         }
         self.prepared = Some(prepared);
         Ok(())
@@ -822,7 +824,7 @@ impl<P: LinearPlant> Model for Linear<P> {
         // The unknowns are linear in z = (x, u, u'): seed the known columns of z (u'
         // is no known) and apply each unknown's row (the current mode's when switched).
         let n = prepared.states;
-        let mut running = prepared.switched.clone();
+        let running = prepared.switched.as_deref();
         let length = running.as_ref().map_or(prepared.z.len(), |r| r.z_len());
         let mut z_seed = vec![0.0; length];
         let continuous = P::spec().continuous_states();
@@ -846,8 +848,8 @@ impl<P: LinearPlant> Model for Linear<P> {
                 *slot = y;
             }
         };
-        match running.as_mut() {
-            Some(r) => r.apply_seed(&z_seed, &prepared.ports, prepared.continuous(), &mut write)?,
+        match running {
+            Some(r) => r.apply_seed(&z_seed, &mut write)?,
             None => prepared.rows.apply(&z_seed, &mut write),
         }
         for (slot, &unknown) in out.iter_mut().zip(unknowns) {
@@ -868,7 +870,9 @@ impl<P: LinearPlant> Model for Linear<P> {
             let next_running = running.retuned(plant, &mut x, &prepared.ports, current)?;
             let (mut next, after) = Self::prepare(tuned, Some(&x))?;
             Self::write_modes(&after, tuned)?;
-            next.switched = Some(Box::new(next_running));
+            let mut next_running = Box::new(next_running);
+            next_running.prepare_current(&next.ports, next.continuous())?;
+            next.switched = Some(next_running);
             self.prepared = Some(next);
             return Ok(());
         }

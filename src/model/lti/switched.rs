@@ -163,20 +163,33 @@ impl Running {
         Ok(report.event_times.len())
     }
 
+    /// Realise the current mode and its rows, so that the read-only queries
+    /// (derivatives, directional derivatives) find them; called whenever the mode may
+    /// have changed.
+    pub fn prepare_current(&mut self, ports: &Ports, continuous: usize) -> Result<(), ModelError> {
+        let mode = self.mode;
+        self.plant.piecewise.first_order(mode)?;
+        if !self.rows.contains_key(&mode) {
+            let rows = self.build_rows(mode, ports, continuous)?;
+            self.rows.insert(mode, rows);
+        }
+        Ok(())
+    }
+
     /// The rows of the outputs, states and derivatives in the current mode.
     fn current_rows(
         &mut self,
         ports: &Ports,
         continuous: usize,
     ) -> Result<&SparseRows, ModelError> {
-        let mode = self.mode;
-        if !self.rows.contains_key(&mode) {
-            let rows = self.build_rows(mode, ports, continuous)?;
-            self.rows.insert(mode, rows);
-        }
+        self.prepare_current(ports, continuous)?;
+        self.prepared_rows()
+    }
+
+    fn prepared_rows(&self) -> Result<&SparseRows, ModelError> {
         self.rows
-            .get(&mode)
-            .ok_or_else(|| ModelError::new(format!("no mode {mode}")))
+            .get(&self.mode)
+            .ok_or_else(|| ModelError::new(format!("mode {} is not prepared", self.mode)))
     }
 
     fn build_rows(
@@ -238,39 +251,46 @@ impl Running {
         Ok(())
     }
 
-    /// The derivatives of the rows: the same map at (x', u', 0).
+    /// The derivatives of the rows: the same map at (x', u', 0). The current mode must
+    /// be prepared ([`Running::prepare_current`]).
     pub fn derivatives(
-        &mut self,
+        &self,
         x: &[f64],
         ports: &Ports,
         values: &[f64],
         slopes: &[f64],
-        continuous: usize,
         write: impl FnMut(usize, f64),
     ) -> Result<(), ModelError> {
-        self.load(x, ports, values, slopes);
-        let (u, slope) = self.inputs_of(ports);
-        let fo = self.plant.piecewise.first_order(self.mode)?;
-        let n = self.states;
+        let (n, m) = (self.states, ports.inputs.len());
+        let mut u = vec![1.0; m + 1];
+        let mut slope = vec![0.0; m + 1];
+        for (k, &vr) in ports.inputs.iter().enumerate() {
+            u[k] = values.get(vr).copied().unwrap_or(0.0);
+            slope[k] = slopes.get(vr).copied().unwrap_or(0.0);
+        }
+        let fo = self
+            .plant
+            .piecewise
+            .realised_first_order(self.mode)
+            .ok_or_else(|| ModelError::new(format!("mode {} is not prepared", self.mode)))?;
         let mut z_dot = vec![0.0; self.z.len()];
         for (i, slot) in z_dot.iter_mut().enumerate().take(n) {
             *slot = (0..n).map(|j| fo.a[(i, j)] * x[j]).sum::<f64>()
                 + (0..u.len()).map(|j| fo.b[(i, j)] * u[j]).sum::<f64>();
         }
         z_dot[n..n + slope.len()].copy_from_slice(&slope);
-        self.current_rows(ports, continuous)?.apply(&z_dot, write);
+        self.prepared_rows()?.apply(&z_dot, write);
         Ok(())
     }
 
-    /// The rows applied to a seed over z (directional derivatives).
+    /// The rows applied to a seed over z (directional derivatives); the current mode
+    /// must be prepared.
     pub fn apply_seed(
-        &mut self,
+        &self,
         seed: &[f64],
-        ports: &Ports,
-        continuous: usize,
         write: impl FnMut(usize, f64),
     ) -> Result<(), ModelError> {
-        self.current_rows(ports, continuous)?.apply(seed, write);
+        self.prepared_rows()?.apply(seed, write);
         Ok(())
     }
 

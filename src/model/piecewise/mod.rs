@@ -596,6 +596,11 @@ impl Piecewise {
             .ok_or_else(|| ModelError::new(format!("no mode {mode}")))
     }
 
+    /// The first-order form of a mode already realised.
+    pub fn realised_first_order(&self, mode: usize) -> Option<&FirstOrder> {
+        self.modes.get(&mode).map(|b| &b.first_order)
+    }
+
     /// Element `element`'s force in a mode, realised if it was not yet.
     pub fn force(&mut self, mode: usize, element: usize) -> Result<&OutputRow, ModelError> {
         self.build(mode)?;
