@@ -12,6 +12,50 @@ from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE
 from fmpy.logging import addLoggerProxy
 
 
+# fmpy's logger proxy (which formats the FMU's "%s" with its argument) keeps ONE
+# Python logger in a global of its native library: every addLoggerProxy call replaces
+# it, for every FMU instantiated with the proxy. A logger that belongs to one instance
+# would be called for all of them, and would crash the process once garbage-collected.
+# So one logger lives for the whole process and routes each message by the instance's
+# componentEnvironment to that instance's list (unknown environments are printed, as
+# fmpy's own logger does).
+_MESSAGES = {}
+_NEXT_ENVIRONMENT = [1]
+
+
+def _route(env, name, status, category, message):
+    entry = (status, category.decode(), message.decode())
+    messages = _MESSAGES.get(env)
+    if messages is None:
+        print(f"[{status}] {entry[2]}")
+    else:
+        messages.append(entry)
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_route)
+_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(lambda n, s: None)
+_FREE = fmi2CallbackFreeMemoryTYPE(lambda p: None)
+
+
+def logging_callbacks(messages):
+    """FMI 2.0 callbacks whose logged messages, as (status, category, message), are
+    appended to `messages`; release them with `forget_callbacks` when done."""
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = _LOGGER
+    callbacks.allocateMemory = _ALLOCATE
+    callbacks.freeMemory = _FREE
+    environment = _NEXT_ENVIRONMENT[0]
+    _NEXT_ENVIRONMENT[0] += 1
+    callbacks.componentEnvironment = environment
+    _MESSAGES[environment] = messages
+    addLoggerProxy(ctypes.byref(callbacks))
+    return callbacks
+
+
+def forget_callbacks(callbacks):
+    _MESSAGES.pop(callbacks.componentEnvironment, None)
+
+
 class Slave:
     """An extracted FMU instance that records every logged message."""
 
@@ -27,15 +71,8 @@ class Slave:
             modelIdentifier=self.description.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(lambda n, s: None)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(lambda p: None)
-        addLoggerProxy(ctypes.byref(self.callbacks))  # formats "%s" with its argument
+        self.callbacks = logging_callbacks(self.messages)
         self.fmu.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
-
-    def _log(self, env, name, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
 
     def refs(self, names):
         return [self.vr[n] for n in names]
@@ -44,6 +81,7 @@ class Slave:
         try:
             self.fmu.freeInstance()
         finally:
+            forget_callbacks(self.callbacks)
             shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
@@ -108,5 +146,31 @@ def run(fmu_path, params, grid, zr, zr_slope=None, fa=None, outputs=("zs", "zu",
             result[k + 1] = fmu.getReal(out_refs)
         fmu.terminate()
         return {name: result[:, i] for i, name in enumerate(outputs)}
+    finally:
+        slave.close()
+
+
+def run_held(fmu_path, params, grid, inputs, outputs):
+    """Step on the grid with each input (name -> array over the grid) held over each
+    step, after setting `params` in initialization mode; the outputs at the grid points
+    as name -> array."""
+    slave = Slave(fmu_path)
+    try:
+        fmu = slave.fmu
+        fmu.setupExperiment(startTime=grid[0], stopTime=grid[-1])
+        fmu.enterInitializationMode()
+        set_parameters(slave, params)
+        names = list(inputs)
+        refs = slave.refs(names)
+        fmu.setReal(refs, [inputs[n][0] for n in names])
+        fmu.exitInitializationMode()
+        out_refs = slave.refs(outputs)
+        rows = [fmu.getReal(out_refs)]
+        for k in range(len(grid) - 1):
+            fmu.setReal(refs, [inputs[n][k] for n in names])
+            fmu.doStep(currentCommunicationPoint=grid[k], communicationStepSize=grid[k + 1] - grid[k])
+            rows.append(fmu.getReal(out_refs))
+        rows = np.array(rows)
+        return {name: rows[:, i] for i, name in enumerate(outputs)}
     finally:
         slave.close()

@@ -9,9 +9,8 @@ import pytest
 import fmpy
 import fmpy.validation
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions
 from fmpy.fmi2 import fmi2DoStepStatus, fmi2LastSuccessfulTime, fmi2Terminated
-from fmpy.logging import addLoggerProxy
 
 import drive
 
@@ -265,19 +264,17 @@ def test_terminated_instance_refuses_steps(slave):
 def test_wrong_guid_and_unknown_interface_are_refused(quarter_car_fmu, tmp_path):
     md = fmpy.read_model_description(quarter_car_fmu)
     fmpy.extract(quarter_car_fmu, str(tmp_path))
-    messages = []
 
     def make(guid):
         return FMU2Slave(guid=guid, unzipDirectory=str(tmp_path), modelIdentifier="QuarterCar", instanceName="x")
 
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, st, cat, msg: messages.append(msg.decode()))
-    addLoggerProxy(ctypes.byref(callbacks))
+    logged = []
+    callbacks = drive.logging_callbacks(logged)
 
     wrong = make("{00000000-0000-0000-0000-000000000000}")
     with pytest.raises(Exception, match="Failed to instantiate"):
         wrong.instantiate(callbacks=callbacks)
-    assert "matches no model" in messages[-1] and md.guid in messages[-1]
+    assert "matches no model" in logged[-1][2] and md.guid in logged[-1][2]
     wrong.freeLibrary()
 
     fmu = make(md.guid)
@@ -286,7 +283,7 @@ def test_wrong_guid_and_unknown_interface_are_refused(quarter_car_fmu, tmp_path)
     instantiate.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p,
                             ctypes.c_void_p, ctypes.c_int, ctypes.c_int]
     assert instantiate(b"other", 2, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0) is None
-    assert "fmuType 2 is neither fmi2ModelExchange nor fmi2CoSimulation" in messages[-1]
+    assert "fmuType 2 is neither fmi2ModelExchange nor fmi2CoSimulation" in logged[-1][2]
     free = fmu.dll.fmi2FreeInstance
     free.argtypes = [ctypes.c_void_p]
     model_exchange = instantiate(b"me", 0, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0)
@@ -298,8 +295,9 @@ def test_wrong_guid_and_unknown_interface_are_refused(quarter_car_fmu, tmp_path)
     free(component)
     # A NULL instance name is refused.
     assert instantiate(None, 1, md.guid.encode(), None, ctypes.addressof(callbacks), 0, 0) is None
-    assert "instanceName is NULL" in messages[-1]
+    assert "instanceName is NULL" in logged[-1][2]
     fmu.freeLibrary()
+    drive.forget_callbacks(callbacks)
 
 
 def test_null_logger_is_tolerated(quarter_car_fmu, tmp_path):

@@ -24,25 +24,7 @@ def bump(grid, height=0.05, start=0.1, length=0.1):
 
 def run_fmu(params, grid, zr, outputs=tuple(STATES) + ("contact", "tire_force_total", "susp_force")):
     """Step on the grid with zr held over each step; the outputs at the grid points."""
-    slave = drive.Slave(FMU)
-    try:
-        fmu = slave.fmu
-        fmu.setupExperiment(startTime=grid[0], stopTime=grid[-1])
-        fmu.enterInitializationMode()
-        drive.set_parameters(slave, params)
-        road = slave.refs(["zr"])
-        fmu.setReal(road, [zr[0]])
-        fmu.exitInitializationMode()
-        refs = slave.refs(outputs)
-        rows = [fmu.getReal(refs)]
-        for k in range(len(grid) - 1):
-            fmu.setReal(road, [zr[k]])
-            fmu.doStep(currentCommunicationPoint=grid[k], communicationStepSize=grid[k + 1] - grid[k])
-            rows.append(fmu.getReal(refs))
-        rows = np.array(rows)
-        return {name: rows[:, i] for i, name in enumerate(outputs)}
-    finally:
-        slave.close()
+    return drive.run_held(FMU, params, grid, {"zr": zr}, list(outputs))
 
 
 def compare(params, plant, grid, zr, tolerance=1e-8):
