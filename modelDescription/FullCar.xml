@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{dd182fdb-ebb6-5967-97a5-c161a1072ba2}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{cf4a7de6-bba6-501a-bd4c-1838a0e82132}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -385,6 +385,78 @@
     <ScalarVariable name="der(x_vu_rr)" valueReference="109" description="time derivative of x_vu_rr" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="96"/>
     </ScalarVariable>
+    <ScalarVariable name="tire_lift_off" valueReference="110" description="the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="111" description="gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="two_rate_damper" valueReference="112" description="each damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_rebound_f" valueReference="113" description="front damping in rebound of one corner, with two_rate_damper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_rebound_r" valueReference="114" description="rear damping in rebound of one corner, with two_rate_damper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="end_stops" valueReference="115" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_clearance_f" valueReference="116" description="front compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_clearance_f" valueReference="117" description="front extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_stop_f" valueReference="118" description="stiffness of each front stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_stop_f" valueReference="119" description="damping of each front stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_clearance_r" valueReference="120" description="rear compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_clearance_r" valueReference="121" description="rear extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_stop_r" valueReference="122" description="stiffness of each rear stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_stop_r" valueReference="123" description="damping of each rear stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_strut_f" valueReference="124" description="dry (Coulomb) friction in each front strut; 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_strut_r" valueReference="125" description="dry (Coulomb) friction in each rear strut; 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_fl" valueReference="126" description="1 while the front left tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total_fl" valueReference="127" description="total front left tire force, its static load plus tire_force_fl; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_fr" valueReference="128" description="1 while the front right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total_fr" valueReference="129" description="total front right tire force, its static load plus tire_force_fr; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_rl" valueReference="130" description="1 while the rear left tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total_rl" valueReference="131" description="total rear left tire force, its static load plus tire_force_rl; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_rr" valueReference="132" description="1 while the rear right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total_rr" valueReference="133" description="total rear right tire force, its static load plus tire_force_rr; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -426,6 +498,14 @@
       <Unknown index="65" dependencies="25 83 84 85 86 87 88 95 96"/>
       <Unknown index="66" dependencies="25 95 96"/>
       <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96"/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies="22 89 90"/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies="23 91 92"/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies="24 93 94"/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies="25 95 96"/>
     </Outputs>
     <Derivatives>
       <Unknown index="97" dependencies="84"/>
@@ -524,6 +604,14 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

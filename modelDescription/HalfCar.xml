@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{fd4750b3-2a60-5939-a4a2-881e930c5291}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{ac5131f0-07e5-5dcc-98dd-b52dc8daae1d}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -247,6 +247,66 @@
     <ScalarVariable name="der(x_vu_r)" valueReference="64" description="time derivative of x_vu_r" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="57"/>
     </ScalarVariable>
+    <ScalarVariable name="tire_lift_off" valueReference="65" description="the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="66" description="gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="two_rate_damper" valueReference="67" description="each damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_rebound_f" valueReference="68" description="front damping in rebound (both sides), with two_rate_damper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="6000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_rebound_r" valueReference="69" description="rear damping in rebound (both sides), with two_rate_damper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="5600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="end_stops" valueReference="70" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_clearance_f" valueReference="71" description="front compression (zu_f minus the body at the front axle) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_clearance_f" valueReference="72" description="front extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_stop_f" valueReference="73" description="stiffness of each front stop (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="400000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_stop_f" valueReference="74" description="damping of each front stop while it is engaged (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_clearance_r" valueReference="75" description="rear compression (zu_r minus the body at the rear axle) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_clearance_r" valueReference="76" description="rear extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_stop_r" valueReference="77" description="stiffness of each rear stop (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="400000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_stop_r" valueReference="78" description="damping of each rear stop while it is engaged (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_strut_f" valueReference="79" description="dry (Coulomb) friction in the front struts (both sides); 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_strut_r" valueReference="80" description="dry (Coulomb) friction in the rear struts (both sides); 0 for none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_f" valueReference="81" description="1 while the front tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total_f" valueReference="82" description="total front tire force, its static load plus tire_force_f; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_r" valueReference="83" description="1 while the rear tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total_r" valueReference="84" description="total rear tire force, its static load plus tire_force_r; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -271,6 +331,10 @@
       <Unknown index="38" dependencies="17 50 51 52 53 56 57"/>
       <Unknown index="39" dependencies="17 56 57"/>
       <Unknown index="40" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies="16 54 55"/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies="17 56 57"/>
     </Outputs>
     <Derivatives>
       <Unknown index="58" dependencies="51"/>
@@ -328,6 +392,10 @@
       <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="65"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

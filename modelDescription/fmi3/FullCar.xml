@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{dd182fdb-ebb6-5967-97a5-c161a1072ba2}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{cf4a7de6-bba6-501a-bd4c-1838a0e82132}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -55,7 +55,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="110" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="134" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="450.0"/>
     <Float64 name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
@@ -166,6 +166,30 @@
     <Float64 name="der(x_vu_rl)" valueReference="107" description="time derivative of x_vu_rl" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="93"/>
     <Float64 name="der(x_zu_rr)" valueReference="108" description="time derivative of x_zu_rr" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="94"/>
     <Float64 name="der(x_vu_rr)" valueReference="109" description="time derivative of x_vu_rr" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="95"/>
+    <Boolean name="tire_lift_off" valueReference="110" description="the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="gravity" valueReference="111" description="gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
+    <Boolean name="two_rate_damper" valueReference="112" description="each damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_rebound_f" valueReference="113" description="front damping in rebound of one corner, with two_rate_damper" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="3000.0"/>
+    <Float64 name="Bs_rebound_r" valueReference="114" description="rear damping in rebound of one corner, with two_rate_damper" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="2800.0"/>
+    <Boolean name="end_stops" valueReference="115" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="bump_clearance_f" valueReference="116" description="front compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="rebound_clearance_f" valueReference="117" description="front extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="K_stop_f" valueReference="118" description="stiffness of each front stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="200000.0"/>
+    <Float64 name="B_stop_f" valueReference="119" description="damping of each front stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="500.0"/>
+    <Float64 name="bump_clearance_r" valueReference="120" description="rear compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="rebound_clearance_r" valueReference="121" description="rear extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="K_stop_r" valueReference="122" description="stiffness of each rear stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="200000.0"/>
+    <Float64 name="B_stop_r" valueReference="123" description="damping of each rear stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="500.0"/>
+    <Float64 name="F_strut_f" valueReference="124" description="dry (Coulomb) friction in each front strut; 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="F_strut_r" valueReference="125" description="dry (Coulomb) friction in each rear strut; 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="contact_fl" valueReference="126" description="1 while the front left tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total_fl" valueReference="127" description="total front left tire force, its static load plus tire_force_fl; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_fr" valueReference="128" description="1 while the front right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total_fr" valueReference="129" description="total front right tire force, its static load plus tire_force_fr; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_rl" valueReference="130" description="1 while the rear left tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total_rl" valueReference="131" description="total rear left tire force, its static load plus tire_force_rl; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_rr" valueReference="132" description="1 while the rear right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total_rr" valueReference="133" description="total rear right tire force, its static load plus tire_force_rr; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies="82"/>
@@ -206,6 +230,14 @@
     <Output valueReference="64" dependencies="24 82 83 84 85 86 87 94 95"/>
     <Output valueReference="65" dependencies="24 94 95"/>
     <Output valueReference="66" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95"/>
+    <Output valueReference="126" dependencies=""/>
+    <Output valueReference="127" dependencies="21 88 89"/>
+    <Output valueReference="128" dependencies=""/>
+    <Output valueReference="129" dependencies="22 90 91"/>
+    <Output valueReference="130" dependencies=""/>
+    <Output valueReference="131" dependencies="23 92 93"/>
+    <Output valueReference="132" dependencies=""/>
+    <Output valueReference="133" dependencies="24 94 95"/>
     <ContinuousStateDerivative valueReference="96" dependencies="83"/>
     <ContinuousStateDerivative valueReference="97" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95"/>
     <ContinuousStateDerivative valueReference="98" dependencies="85"/>
@@ -300,5 +332,13 @@
     <InitialUnknown valueReference="107"/>
     <InitialUnknown valueReference="108"/>
     <InitialUnknown valueReference="109"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
   </ModelStructure>
 </fmiModelDescription>

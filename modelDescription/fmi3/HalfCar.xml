@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{fd4750b3-2a60-5939-a4a2-881e930c5291}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{ac5131f0-07e5-5dcc-98dd-b52dc8daae1d}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -52,7 +52,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="65" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="85" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Iyy" valueReference="1" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
     <Float64 name="a" valueReference="2" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.2"/>
@@ -118,6 +118,26 @@
     <Float64 name="der(x_vu_f)" valueReference="62" description="time derivative of x_vu_f" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="54"/>
     <Float64 name="der(x_zu_r)" valueReference="63" description="time derivative of x_zu_r" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="55"/>
     <Float64 name="der(x_vu_r)" valueReference="64" description="time derivative of x_vu_r" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="56"/>
+    <Boolean name="tire_lift_off" valueReference="65" description="the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="gravity" valueReference="66" description="gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
+    <Boolean name="two_rate_damper" valueReference="67" description="each damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_rebound_f" valueReference="68" description="front damping in rebound (both sides), with two_rate_damper" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="6000.0"/>
+    <Float64 name="Bs_rebound_r" valueReference="69" description="rear damping in rebound (both sides), with two_rate_damper" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="5600.0"/>
+    <Boolean name="end_stops" valueReference="70" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="bump_clearance_f" valueReference="71" description="front compression (zu_f minus the body at the front axle) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="rebound_clearance_f" valueReference="72" description="front extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="K_stop_f" valueReference="73" description="stiffness of each front stop (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="400000.0"/>
+    <Float64 name="B_stop_f" valueReference="74" description="damping of each front stop while it is engaged (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="1000.0"/>
+    <Float64 name="bump_clearance_r" valueReference="75" description="rear compression (zu_r minus the body at the rear axle) from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="rebound_clearance_r" valueReference="76" description="rear extension from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="K_stop_r" valueReference="77" description="stiffness of each rear stop (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="400000.0"/>
+    <Float64 name="B_stop_r" valueReference="78" description="damping of each rear stop while it is engaged (both sides), with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="1000.0"/>
+    <Float64 name="F_strut_f" valueReference="79" description="dry (Coulomb) friction in the front struts (both sides); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="F_strut_r" valueReference="80" description="dry (Coulomb) friction in the rear struts (both sides); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="contact_f" valueReference="81" description="1 while the front tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total_f" valueReference="82" description="total front tire force, its static load plus tire_force_f; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="contact_r" valueReference="83" description="1 while the rear tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total_r" valueReference="84" description="total rear tire force, its static load plus tire_force_r; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="19" dependencies="49"/>
@@ -141,6 +161,10 @@
     <Output valueReference="37" dependencies="16 49 50 51 52 55 56"/>
     <Output valueReference="38" dependencies="16 55 56"/>
     <Output valueReference="39" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="81" dependencies=""/>
+    <Output valueReference="82" dependencies="15 53 54"/>
+    <Output valueReference="83" dependencies=""/>
+    <Output valueReference="84" dependencies="16 55 56"/>
     <ContinuousStateDerivative valueReference="57" dependencies="50"/>
     <ContinuousStateDerivative valueReference="58" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
     <ContinuousStateDerivative valueReference="59" dependencies="52"/>
@@ -194,5 +218,9 @@
     <InitialUnknown valueReference="62"/>
     <InitialUnknown valueReference="63"/>
     <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="81"/>
+    <InitialUnknown valueReference="82"/>
+    <InitialUnknown valueReference="83"/>
+    <InitialUnknown valueReference="84"/>
   </ModelStructure>
 </fmiModelDescription>

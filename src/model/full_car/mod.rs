@@ -4,9 +4,13 @@
 //! roll positive right side down; a body point at (x, y) moves by z - x pitch + y roll.
 //! Corners fl, fr, rl, rr: front at x = a, rear at x = -b, left at y = +tw/2.
 
-use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation};
 use super::mechanical::modes::Motion;
-use super::mechanical::{Coordinate, Mechanism};
+use super::mechanical::Coordinate;
+use super::vehicle::assembly::Vehicle;
+use super::vehicle::effects::{
+    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
+};
 use super::vehicle::{
     require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Placement, RigidBody,
     RollParameters, HEAVE, PITCH, ROLL,
@@ -124,6 +128,30 @@ crate::variable_table! {
     der_x_vu_rl: derivative(vr::x_vu_rl, "m/s2", "time derivative of x_vu_rl").named("der(x_vu_rl)"),
     der_x_zu_rr: derivative(vr::x_zu_rr, "m/s", "time derivative of x_zu_rr").named("der(x_zu_rr)"),
     der_x_vu_rr: derivative(vr::x_vu_rr, "m/s2", "time derivative of x_vu_rr").named("der(x_vu_rr)"),
+    tire_lift_off: boolean_parameter(false, "the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down"),
+    gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels"),
+    two_rate_damper: boolean_parameter(false, "each damper has rate Bs in compression and Bs_rebound in rebound (extension)"),
+    Bs_rebound_f: parameter(3000.0, "N.s/m", "front damping in rebound of one corner, with two_rate_damper"),
+    Bs_rebound_r: parameter(2800.0, "N.s/m", "rear damping in rebound of one corner, with two_rate_damper"),
+    end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances"),
+    bump_clearance_f: parameter(0.05, "m", "front compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops"),
+    rebound_clearance_f: parameter(0.05, "m", "front extension from static equilibrium to the rebound stop, with end_stops"),
+    K_stop_f: parameter(200000.0, "N/m", "stiffness of each front stop, with end_stops"),
+    B_stop_f: parameter(500.0, "N.s/m", "damping of each front stop while it is engaged, with end_stops"),
+    bump_clearance_r: parameter(0.05, "m", "rear compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops"),
+    rebound_clearance_r: parameter(0.05, "m", "rear extension from static equilibrium to the rebound stop, with end_stops"),
+    K_stop_r: parameter(200000.0, "N/m", "stiffness of each rear stop, with end_stops"),
+    B_stop_r: parameter(500.0, "N.s/m", "damping of each rear stop while it is engaged, with end_stops"),
+    F_strut_f: parameter(0.0, "N", "dry (Coulomb) friction in each front strut; 0 for none"),
+    F_strut_r: parameter(0.0, "N", "dry (Coulomb) friction in each rear strut; 0 for none"),
+    contact_fl: flag_output("1 while the front left tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total_fl: output("N", "total front left tire force, its static load plus tire_force_fl; with tire_lift_off never below zero") <- [zr_fl],
+    contact_fr: flag_output("1 while the front right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total_fr: output("N", "total front right tire force, its static load plus tire_force_fr; with tire_lift_off never below zero") <- [zr_fr],
+    contact_rl: flag_output("1 while the rear left tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total_rl: output("N", "total rear left tire force, its static load plus tire_force_rl; with tire_lift_off never below zero") <- [zr_rl],
+    contact_rr: flag_output("1 while the rear right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total_rr: output("N", "total rear right tire force, its static load plus tire_force_rr; with tire_lift_off never below zero") <- [zr_rr],
 }
 
 static UNITS: [UnitDef; 14] = [
@@ -195,6 +223,33 @@ fn names(vrs: [usize; 5]) -> [&'static str; 5] {
     vrs.map(|i| VARIABLES[i].name)
 }
 
+const SWITCHES: EffectSwitches = EffectSwitches {
+    tire_lift_off: vr::tire_lift_off,
+    gravity: vr::gravity,
+    two_rate_damper: vr::two_rate_damper,
+    end_stops: vr::end_stops,
+};
+
+const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters {
+    bs_rebound: vr::Bs_rebound_f,
+    bump_clearance: vr::bump_clearance_f,
+    rebound_clearance: vr::rebound_clearance_f,
+    k_stop: vr::K_stop_f,
+    b_stop: vr::B_stop_f,
+    f_strut: vr::F_strut_f,
+    f_wheel: None,
+};
+
+const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
+    bs_rebound: vr::Bs_rebound_r,
+    bump_clearance: vr::bump_clearance_r,
+    rebound_clearance: vr::rebound_clearance_r,
+    k_stop: vr::K_stop_r,
+    b_stop: vr::B_stop_r,
+    f_strut: vr::F_strut_r,
+    f_wheel: None,
+};
+
 impl LinearPlant for FullCar {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -220,7 +275,6 @@ impl LinearPlant for FullCar {
         rear.validate(names(REAR))?;
         let corners = [front, front, rear, rear];
 
-        let ports = Ports::of(&SPEC);
         let mut dofs = body.dofs();
         dofs.extend([
             ("zu_fl", "vu_fl", front.mu),
@@ -228,9 +282,14 @@ impl LinearPlant for FullCar {
             ("zu_rl", "vu_rl", rear.mu),
             ("zu_rr", "vu_rr", rear.mu),
         ]);
-        let mut mechanism =
-            Mechanism::new(&dofs, ports.inputs.len()).with_rotations(body.rotations());
+        let front_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &FRONT_EFFECTS)?;
+        let rear_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &REAR_EFFECTS)?;
+        let effects = [front_effects, front_effects, rear_effects, rear_effects];
         let [mount_fl, mount_fr, mount_rl, mount_rr] = body.corner_mounts();
+        // The centre of gravity is on the centreline: each axle's share of the body's
+        // weight is split equally between its wheels.
+        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+        let [front_weight, rear_weight] = body.axle_weights(gravity);
         let placements = [
             Placement {
                 wheel: WHEELS[0],
@@ -245,7 +304,10 @@ impl LinearPlant for FullCar {
                     tire_defl: vr::tire_defl_fl,
                     susp_force: vr::susp_force_fl,
                     tire_force: vr::tire_force_fl,
+                    contact: vr::contact_fl,
+                    tire_force_total: vr::tire_force_total_fl,
                 },
+                static_load: front_weight / 2.0 + front.mu * gravity,
             },
             Placement {
                 wheel: WHEELS[1],
@@ -260,7 +322,10 @@ impl LinearPlant for FullCar {
                     tire_defl: vr::tire_defl_fr,
                     susp_force: vr::susp_force_fr,
                     tire_force: vr::tire_force_fr,
+                    contact: vr::contact_fr,
+                    tire_force_total: vr::tire_force_total_fr,
                 },
+                static_load: front_weight / 2.0 + front.mu * gravity,
             },
             Placement {
                 wheel: WHEELS[2],
@@ -275,7 +340,10 @@ impl LinearPlant for FullCar {
                     tire_defl: vr::tire_defl_rl,
                     susp_force: vr::susp_force_rl,
                     tire_force: vr::tire_force_rl,
+                    contact: vr::contact_rl,
+                    tire_force_total: vr::tire_force_total_rl,
                 },
+                static_load: rear_weight / 2.0 + rear.mu * gravity,
             },
             Placement {
                 wheel: WHEELS[3],
@@ -290,30 +358,40 @@ impl LinearPlant for FullCar {
                     tire_defl: vr::tire_defl_rr,
                     susp_force: vr::susp_force_rr,
                     tire_force: vr::tire_force_rr,
+                    contact: vr::contact_rr,
+                    tire_force_total: vr::tire_force_total_rr,
                 },
+                static_load: rear_weight / 2.0 + rear.mu * gravity,
             },
         ];
-        for (corner, placement) in corners.iter().zip(&placements) {
-            corner.attach(&mut mechanism, &ports, placement)?;
-        }
         // The anti-roll bars: a torsion spring on body roll minus axle roll.
         let roll = Coordinate::dof(ROLL);
         let (tw_f, tw_r) = body.tracks();
-        for (karb, tw, left, right) in [
+        let springs = [
             (karb_f, tw_f, WHEELS[0], WHEELS[1]),
             (karb_r, tw_r, WHEELS[2], WHEELS[3]),
-        ] {
+        ]
+        .map(|(karb, tw, left, right)| {
             let axle_roll = Coordinate::dof(left)
                 .minus(&Coordinate::dof(right))
                 .scaled(1.0 / tw);
-            mechanism.spring(&roll.minus(&axle_roll), karb);
-        }
-
-        let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        body.define_outputs(&mut out, &BODY_OUTPUTS)?;
-        for (corner, placement) in corners.iter().zip(&placements) {
-            corner.define_outputs(&mut out, placement)?;
-        }
+            (roll.minus(&axle_roll), karb)
+        });
+        let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
+        let vehicle = Vehicle {
+            spec: &SPEC,
+            dofs,
+            rotations: body.rotations(),
+            corners: corners
+                .into_iter()
+                .zip(placements)
+                .zip(effects)
+                .map(|((c, p), e)| (c, p, e))
+                .collect(),
+            springs: springs.into(),
+            frame_friction: Vec::new(),
+            body_outputs: &body_outputs,
+        };
         let pair = |left: usize, right: usize, sign: f64| {
             Coordinate(vec![(left, 0.5), (right, 0.5 * sign)])
         };
@@ -347,7 +425,7 @@ impl LinearPlant for FullCar {
                 coordinate: pair(WHEELS[2], WHEELS[3], -1.0),
             },
         ];
-        out.finish(&[], &[], values, motions)
+        vehicle.realise(&[], &[], values, motions)
     }
 
     fn modal_parameters() -> &'static [ModalParameter] {

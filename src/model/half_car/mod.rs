@@ -4,9 +4,13 @@
 //! z up, pitch positive nose down; the front axle at x = a, the rear at x = -b, so the
 //! body at the front axle is zs - a pitch and at the rear zs + b pitch.
 
-use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation};
 use super::mechanical::modes::Motion;
-use super::mechanical::{Coordinate, Mechanism};
+use super::mechanical::Coordinate;
+use super::vehicle::assembly::Vehicle;
+use super::vehicle::effects::{
+    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
+};
 use super::vehicle::{
     BodyOutputs, BodyParameters, Corner, CornerOutputs, Placement, RigidBody, HEAVE, PITCH,
 };
@@ -78,6 +82,26 @@ crate::variable_table! {
     der_x_vu_f: derivative(vr::x_vu_f, "m/s2", "time derivative of x_vu_f").named("der(x_vu_f)"),
     der_x_zu_r: derivative(vr::x_zu_r, "m/s", "time derivative of x_zu_r").named("der(x_zu_r)"),
     der_x_vu_r: derivative(vr::x_vu_r, "m/s2", "time derivative of x_vu_r").named("der(x_vu_r)"),
+    tire_lift_off: boolean_parameter(false, "the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down"),
+    gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels"),
+    two_rate_damper: boolean_parameter(false, "each damper has rate Bs in compression and Bs_rebound in rebound (extension)"),
+    Bs_rebound_f: parameter(6000.0, "N.s/m", "front damping in rebound (both sides), with two_rate_damper"),
+    Bs_rebound_r: parameter(5600.0, "N.s/m", "rear damping in rebound (both sides), with two_rate_damper"),
+    end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances"),
+    bump_clearance_f: parameter(0.05, "m", "front compression (zu_f minus the body at the front axle) from static equilibrium to the bump stop, with end_stops"),
+    rebound_clearance_f: parameter(0.05, "m", "front extension from static equilibrium to the rebound stop, with end_stops"),
+    K_stop_f: parameter(400000.0, "N/m", "stiffness of each front stop (both sides), with end_stops"),
+    B_stop_f: parameter(1000.0, "N.s/m", "damping of each front stop while it is engaged (both sides), with end_stops"),
+    bump_clearance_r: parameter(0.05, "m", "rear compression (zu_r minus the body at the rear axle) from static equilibrium to the bump stop, with end_stops"),
+    rebound_clearance_r: parameter(0.05, "m", "rear extension from static equilibrium to the rebound stop, with end_stops"),
+    K_stop_r: parameter(400000.0, "N/m", "stiffness of each rear stop (both sides), with end_stops"),
+    B_stop_r: parameter(1000.0, "N.s/m", "damping of each rear stop while it is engaged (both sides), with end_stops"),
+    F_strut_f: parameter(0.0, "N", "dry (Coulomb) friction in the front struts (both sides); 0 for none"),
+    F_strut_r: parameter(0.0, "N", "dry (Coulomb) friction in the rear struts (both sides); 0 for none"),
+    contact_f: flag_output("1 while the front tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total_f: output("N", "total front tire force, its static load plus tire_force_f; with tire_lift_off never below zero") <- [zr_f],
+    contact_r: flag_output("1 while the rear tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total_r: output("N", "total rear tire force, its static load plus tire_force_r; with tire_lift_off never below zero") <- [zr_r],
 }
 
 static UNITS: [UnitDef; 13] = [
@@ -143,6 +167,33 @@ fn names(vrs: [usize; 5]) -> [&'static str; 5] {
     vrs.map(|i| VARIABLES[i].name)
 }
 
+const SWITCHES: EffectSwitches = EffectSwitches {
+    tire_lift_off: vr::tire_lift_off,
+    gravity: vr::gravity,
+    two_rate_damper: vr::two_rate_damper,
+    end_stops: vr::end_stops,
+};
+
+const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters {
+    bs_rebound: vr::Bs_rebound_f,
+    bump_clearance: vr::bump_clearance_f,
+    rebound_clearance: vr::rebound_clearance_f,
+    k_stop: vr::K_stop_f,
+    b_stop: vr::B_stop_f,
+    f_strut: vr::F_strut_f,
+    f_wheel: None,
+};
+
+const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
+    bs_rebound: vr::Bs_rebound_r,
+    bump_clearance: vr::bump_clearance_r,
+    rebound_clearance: vr::rebound_clearance_r,
+    k_stop: vr::K_stop_r,
+    b_stop: vr::B_stop_r,
+    f_strut: vr::F_strut_r,
+    f_wheel: None,
+};
+
 impl LinearPlant for HalfCar {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -153,13 +204,13 @@ impl LinearPlant for HalfCar {
         let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
         front.validate(names(FRONT))?;
         rear.validate(names(REAR))?;
-
-        let ports = Ports::of(&SPEC);
+        let front_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &FRONT_EFFECTS)?;
+        let rear_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &REAR_EFFECTS)?;
         let mut dofs = body.dofs();
         dofs.extend([("zu_f", "vu_f", front.mu), ("zu_r", "vu_r", rear.mu)]);
-        let mut mechanism =
-            Mechanism::new(&dofs, ports.inputs.len()).with_rotations(body.rotations());
         let [front_mount, rear_mount] = body.axle_mounts();
+        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+        let [front_weight, rear_weight] = body.axle_weights(gravity);
         let front_place = Placement {
             wheel: WHEEL_F,
             mount: front_mount,
@@ -173,7 +224,10 @@ impl LinearPlant for HalfCar {
                 tire_defl: vr::tire_defl_f,
                 susp_force: vr::susp_force_f,
                 tire_force: vr::tire_force_f,
+                contact: vr::contact_f,
+                tire_force_total: vr::tire_force_total_f,
             },
+            static_load: front_weight + front.mu * gravity,
         };
         let rear_place = Placement {
             wheel: WHEEL_R,
@@ -188,14 +242,24 @@ impl LinearPlant for HalfCar {
                 tire_defl: vr::tire_defl_r,
                 susp_force: vr::susp_force_r,
                 tire_force: vr::tire_force_r,
+                contact: vr::contact_r,
+                tire_force_total: vr::tire_force_total_r,
             },
+            static_load: rear_weight + rear.mu * gravity,
         };
-        front.attach(&mut mechanism, &ports, &front_place)?;
-        rear.attach(&mut mechanism, &ports, &rear_place)?;
-        let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        body.define_outputs(&mut out, &BODY_OUTPUTS)?;
-        front.define_outputs(&mut out, &front_place)?;
-        rear.define_outputs(&mut out, &rear_place)?;
+        let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
+        let vehicle = Vehicle {
+            spec: &SPEC,
+            dofs,
+            rotations: body.rotations(),
+            corners: vec![
+                (front, front_place, front_effects),
+                (rear, rear_place, rear_effects),
+            ],
+            springs: Vec::new(),
+            frame_friction: Vec::new(),
+            body_outputs: &body_outputs,
+        };
         let motions = vec![
             Motion {
                 name: "heave",
@@ -214,7 +278,7 @@ impl LinearPlant for HalfCar {
                 coordinate: Coordinate::dof(WHEEL_R),
             },
         ];
-        out.finish(&[], &[], values, motions)
+        vehicle.realise(&[], &[], values, motions)
     }
 
     fn modal_parameters() -> &'static [ModalParameter] {

@@ -5,13 +5,14 @@
 
 pub mod equations;
 
-use super::lti::switched::SwitchedPlant;
-use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Ports, Realisation, Term};
+use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation, Term};
 use super::mechanical::modes::Motion;
-use super::mechanical::{Coordinate, Mechanism};
-use super::piecewise::{Element, GROUND};
-use super::vehicle::require;
-use super::vehicle::{CornerOutputs, Placement};
+use super::mechanical::Coordinate;
+use super::vehicle::assembly::Vehicle;
+use super::vehicle::effects::{
+    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
+};
+use super::vehicle::{require, CornerOutputs, Placement};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
 
@@ -116,16 +117,37 @@ pub fn parameters(values: &[f64]) -> Parameters {
 const BODY: usize = 0;
 const WHEEL: usize = 1;
 
+const SWITCHES: EffectSwitches = EffectSwitches {
+    tire_lift_off: vr::tire_lift_off,
+    gravity: vr::gravity,
+    two_rate_damper: vr::two_rate_damper,
+    end_stops: vr::end_stops,
+};
+
+const EFFECTS: CornerEffectParameters = CornerEffectParameters {
+    bs_rebound: vr::Bs_rebound,
+    bump_clearance: vr::bump_clearance,
+    rebound_clearance: vr::rebound_clearance,
+    k_stop: vr::K_stop,
+    b_stop: vr::B_stop,
+    f_strut: vr::F_strut,
+    f_wheel: Some(vr::F_wheel),
+};
+
 /// The realisation of a (validated) parameter set, starting from the physical state
-/// (zs0, vs0, zu0, vu0) = `start` under the inputs in `values`.
+/// (zs0, vs0, zu0, vu0) = `start` under the inputs in `values`, with the effects the
+/// values switch on.
 pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realisation, ModelError> {
-    let ports = Ports::of(&SPEC);
-    let mut mechanism = Mechanism::new(
-        &[("zs", "vs", p.ms), ("zu", "vu", p.mu)],
-        ports.inputs.len(),
-    );
-    let (body, wheel) = (Coordinate::dof(BODY), Coordinate::dof(WHEEL));
-    let corner = p.corner();
+    let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
+    let body_friction = values[vr::F_body];
+    require(
+        "F_body",
+        body_friction,
+        body_friction >= 0.0,
+        "a friction force must be >= 0 N",
+    )?;
+    let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+    let body = Coordinate::dof(BODY);
     let placement = Placement {
         wheel: WHEEL,
         mount: body.clone(),
@@ -139,243 +161,37 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
             tire_defl: vr::tire_defl,
             susp_force: vr::susp_force,
             tire_force: vr::tire_force,
+            contact: vr::contact,
+            tire_force_total: vr::tire_force_total,
         },
+        static_load: (p.ms + p.mu) * gravity,
     };
-    corner.attach(&mut mechanism, &ports, &placement)?;
-    let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-    out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
-    out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;
-    out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])?;
-    corner.define_outputs(&mut out, &placement)?;
-    let load = (p.ms + p.mu) * values[vr::gravity];
-    out.define(vr::contact, &[Term::Constant(1.0)])?;
-    out.define(
-        vr::tire_force_total,
-        &tire_force_terms(p, &wheel, Some(load)),
-    )?;
+    let body_outputs = |out: &mut MechanicalOutputs| {
+        out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
+        out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;
+        out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])
+    };
+    let vehicle = Vehicle {
+        spec: &SPEC,
+        dofs: vec![("zs", "vs", p.ms), ("zu", "vu", p.mu)],
+        rotations: &[],
+        corners: vec![(p.corner(), placement, effects)],
+        springs: Vec::new(),
+        frame_friction: vec![(body.clone(), body_friction)],
+        body_outputs: &body_outputs,
+    };
     let motions = vec![
         Motion {
             name: "body",
-            coordinate: body,
+            coordinate: body.clone(),
         },
         Motion {
             name: "wheel",
-            coordinate: wheel,
+            coordinate: Coordinate::dof(WHEEL),
         },
     ];
     let [zs0, vs0, zu0, vu0] = start;
-    out.finish(&[zs0, zu0], &[vs0, vu0], values, motions)
-}
-
-/// The dynamic tire force Kt (zr - zu) + Bt (zr' - zu'), plus the static load if given.
-fn tire_force_terms<'a>(p: &Parameters, wheel: &'a Coordinate, load: Option<f64>) -> Vec<Term<'a>> {
-    let mut terms = vec![
-        Term::Input(vr::zr, p.kt),
-        Term::Position(wheel, -p.kt),
-        Term::InputRate(vr::zr, p.bt),
-        Term::Velocity(wheel, -p.bt),
-    ];
-    terms.extend(load.map(Term::Constant));
-    terms
-}
-
-/// The switched effects, read from the parameters and checked.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Effects {
-    pub lift_off: bool,
-    pub gravity: f64,
-    pub rebound_rate: Option<f64>,
-    /// (bump clearance, rebound clearance, stiffness, damping).
-    pub stops: Option<(f64, f64, f64, f64)>,
-    pub strut_friction: f64,
-    pub body_friction: f64,
-    pub wheel_friction: f64,
-}
-
-impl Effects {
-    pub fn read(values: &[f64]) -> Result<Self, ModelError> {
-        let flag = |vr: usize| values[vr] != 0.0;
-        let effects = Effects {
-            lift_off: flag(vr::tire_lift_off),
-            gravity: values[vr::gravity],
-            rebound_rate: flag(vr::two_rate_damper).then_some(values[vr::Bs_rebound]),
-            stops: flag(vr::end_stops).then_some((
-                values[vr::bump_clearance],
-                values[vr::rebound_clearance],
-                values[vr::K_stop],
-                values[vr::B_stop],
-            )),
-            strut_friction: values[vr::F_strut],
-            body_friction: values[vr::F_body],
-            wheel_friction: values[vr::F_wheel],
-        };
-        require(
-            "gravity",
-            effects.gravity,
-            effects.gravity >= 0.0,
-            "g must be >= 0 m/s2",
-        )?;
-        if let Some(rate) = effects.rebound_rate {
-            require(
-                "Bs_rebound",
-                rate,
-                rate >= 0.0,
-                "the rebound damping must be >= 0 N.s/m",
-            )?;
-        }
-        if let Some((bump, rebound, k, c)) = effects.stops {
-            require(
-                "bump_clearance",
-                bump,
-                bump > 0.0,
-                "the clearance must be > 0 m",
-            )?;
-            require(
-                "rebound_clearance",
-                rebound,
-                rebound > 0.0,
-                "the clearance must be > 0 m",
-            )?;
-            require("K_stop", k, k > 0.0, "the stop stiffness must be > 0 N/m")?;
-            require("B_stop", c, c >= 0.0, "the stop damping must be >= 0 N.s/m")?;
-        }
-        for (name, f) in [
-            ("F_strut", effects.strut_friction),
-            ("F_body", effects.body_friction),
-            ("F_wheel", effects.wheel_friction),
-        ] {
-            require(name, f, f >= 0.0, "a friction force must be >= 0 N")?;
-        }
-        Ok(effects)
-    }
-
-    /// Whether any effect is on: otherwise the plant is the linear one, bit for bit.
-    pub fn any(&self) -> bool {
-        self.lift_off
-            || self.rebound_rate.is_some()
-            || self.stops.is_some()
-            || self.strut_friction > 0.0
-            || self.body_friction > 0.0
-            || self.wheel_friction > 0.0
-    }
-}
-
-/// The quarter car with its effects as switched elements: the base mechanism has the
-/// constant input after zr and Fa.
-pub fn realise_switched(p: &Parameters, effects: &Effects) -> Result<SwitchedPlant, ModelError> {
-    let (body, wheel) = (Coordinate::dof(BODY), Coordinate::dof(WHEEL));
-    let travel = body.minus(&wheel);
-    let compression = wheel.minus(&body);
-    let (zr, fa) = (0, 1);
-    let mut base = Mechanism::new(&[("zs", "vs", p.ms), ("zu", "vu", p.mu)], 3);
-    base.spring(&travel, p.ks);
-    base.force(&travel, fa);
-    let mut elements = Vec::new();
-    let index = |element: Element, elements: &mut Vec<Element>| {
-        elements.push(element);
-        elements.len() - 1
-    };
-    let contact = if effects.lift_off {
-        Some(index(
-            Element::Contact {
-                wheel: wheel.clone(),
-                road: zr,
-                k: p.kt,
-                c: p.bt,
-                load: (p.ms + p.mu) * effects.gravity,
-            },
-            &mut elements,
-        ))
-    } else {
-        base.spring_to_input(&wheel, zr, p.kt);
-        base.damper_to_input(&wheel, zr, p.bt);
-        None
-    };
-    let damper = match effects.rebound_rate {
-        Some(rebound_rate) => Some(index(
-            Element::TwoRateDamper {
-                compression: compression.clone(),
-                compression_rate: p.bs,
-                rebound_rate,
-            },
-            &mut elements,
-        )),
-        None => {
-            base.damper(&travel, p.bs);
-            None
-        }
-    };
-    let stops = effects.stops.map(|(bump, rebound, k, c)| {
-        index(
-            Element::Stops {
-                compression: compression.clone(),
-                bump,
-                rebound,
-                k,
-                c,
-            },
-            &mut elements,
-        )
-    });
-    let mut friction = Vec::new();
-    for (sliding, force) in [
-        (&compression, effects.strut_friction),
-        (&body, effects.body_friction),
-        (&wheel, effects.wheel_friction),
-    ] {
-        if force > 0.0 {
-            friction.push(index(
-                Element::Friction {
-                    sliding: sliding.clone(),
-                    force,
-                },
-                &mut elements,
-            ));
-        }
-    }
-    // Outputs: the suspension force on the body is the spring's and every element
-    // between the masses; the tire's force is the contact's when it can lift off.
-    let ports = Ports::of(&SPEC);
-    let mut out = MechanicalOutputs::recording(&base, ports)?;
-    use Term::*;
-    out.define(vr::zs, &[Position(&body, 1.0)])?;
-    out.define(vr::vs, &[Velocity(&body, 1.0)])?;
-    out.define(vr::acc_s, &[Acceleration(&body, 1.0)])?;
-    out.define(vr::zu, &[Position(&wheel, 1.0)])?;
-    out.define(vr::vu, &[Velocity(&wheel, 1.0)])?;
-    out.define(vr::acc_u, &[Acceleration(&wheel, 1.0)])?;
-    out.define(vr::susp_defl, &[Position(&travel, 1.0)])?;
-    out.define(vr::tire_defl, &[Position(&wheel, 1.0), Input(vr::zr, -1.0)])?;
-    let mut suspension = vec![Position(&compression, p.ks)];
-    match damper {
-        Some(e) => suspension.push(ElementForce(e, 1.0)),
-        None => suspension.push(Velocity(&compression, p.bs)),
-    }
-    suspension.extend(stops.map(|e| ElementForce(e, 1.0)));
-    if effects.strut_friction > 0.0 {
-        suspension.push(ElementForce(friction[0], 1.0));
-    }
-    out.define(vr::susp_force, &suspension)?;
-    let load = (p.ms + p.mu) * effects.gravity;
-    match contact {
-        Some(e) => {
-            out.define(vr::tire_force, &[ElementForce(e, 1.0)])?;
-            out.define(
-                vr::tire_force_total,
-                &[ElementForce(e, 1.0), Constant(load)],
-            )?;
-            out.define(vr::contact, &[InState(e, GROUND, 1.0)])?;
-        }
-        None => {
-            out.define(vr::tire_force, &tire_force_terms(p, &wheel, None))?;
-            out.define(
-                vr::tire_force_total,
-                &tire_force_terms(p, &wheel, Some(load)),
-            )?;
-            out.define(vr::contact, &[Constant(1.0)])?;
-        }
-    }
-    SwitchedPlant::new(base, elements, out.definitions().to_vec())
+    vehicle.realise(&[zs0, zu0], &[vs0, vu0], values, motions)
 }
 
 static MODAL: [ModalParameter; 2] = [
@@ -412,12 +228,7 @@ impl LinearPlant for QuarterCar {
                 "the initial state is not finite",
             ));
         }
-        let effects = Effects::read(values)?;
-        let mut realisation = realise(&p, start, values)?;
-        if effects.any() {
-            realisation.switched = Some(realise_switched(&p, &effects)?);
-        }
-        Ok(realisation)
+        realise(&p, start, values)
     }
 
     fn modal_parameters() -> &'static [ModalParameter] {
@@ -466,20 +277,27 @@ mod tests {
     #[test]
     fn random_rough_roads_switch_often_and_stay_finite() {
         use crate::solver::events::{step, EventError, EventLimits, DEFAULT_LIMITS};
-        let effects = Effects {
-            lift_off: true,
-            gravity: 9.81,
-            rebound_rate: Some(3000.0),
-            stops: Some((0.03, 0.03, 2e5, 500.0)),
-            strut_friction: 40.0,
-            body_friction: 0.0,
-            wheel_friction: 0.0,
+        let mut values = SPEC.start_values();
+        for (vr, value) in [
+            (vr::tire_lift_off, 1.0),
+            (vr::two_rate_damper, 1.0),
+            (vr::end_stops, 1.0),
+            (vr::bump_clearance, 0.03),
+            (vr::rebound_clearance, 0.03),
+            (vr::F_strut, 40.0),
+        ] {
+            values[vr] = value;
+        }
+        let plant = || {
+            QuarterCar::realise(&values)
+                .expect("realise")
+                .switched
+                .expect("effects on")
         };
-        let p = Parameters::default();
         let mut most = 0;
         let mut switches = 0;
         for seed in 1..=20u64 {
-            let mut plant = realise_switched(&p, &effects).expect("plant");
+            let mut plant = plant();
             let mut x = vec![0.0; 4];
             let mut state = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
             let mut random = || {
@@ -515,7 +333,7 @@ mod tests {
         println!("most switches in one step: {most}; {switches} in 20,000 steps");
         assert!(most >= 3 && switches > 1000, "{most} {switches}");
         // The bound: two switches allowed, a step that needs more fails with a message.
-        let mut plant = realise_switched(&p, &effects).expect("plant");
+        let mut plant = plant();
         let mut x = vec![0.0; 4];
         let mut mode = 0;
         let tight = EventLimits {

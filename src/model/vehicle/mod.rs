@@ -6,6 +6,9 @@
 
 #![forbid(unsafe_code)]
 
+pub mod assembly;
+pub mod effects;
+
 use super::lti::{MechanicalOutputs, Ports, Term};
 use super::mechanical::{body_point, Coordinate, Mechanism};
 use super::ModelError;
@@ -105,6 +108,9 @@ pub struct Placement {
     pub force: usize,
     /// Value references of the corner's outputs.
     pub outputs: CornerOutputs,
+    /// The tire's static load [N]: the corner's share of the body's weight and the
+    /// wheel's own weight.
+    pub static_load: f64,
 }
 
 /// Value references of the outputs every corner has.
@@ -121,6 +127,10 @@ pub struct CornerOutputs {
     pub susp_force: usize,
     /// Kt (Z_r - Z_u) + Bt (Z_r' - Z_u'): the dynamic tire force.
     pub tire_force: usize,
+    /// 1 on the ground, 0 in the air.
+    pub contact: usize,
+    /// The static load plus the dynamic tire force.
+    pub tire_force_total: usize,
 }
 
 impl Corner {
@@ -142,38 +152,13 @@ impl Corner {
         Ok(())
     }
 
-    /// Define the corner's outputs.
+    /// Define the corner's outputs in the linear plant: its parts are all linear.
     pub fn define_outputs(
         &self,
         out: &mut MechanicalOutputs,
         at: &Placement,
     ) -> Result<(), ModelError> {
-        use Term::*;
-        let wheel = Coordinate::dof(at.wheel);
-        let travel = at.mount.minus(&wheel);
-        let compression = wheel.minus(&at.mount);
-        let o = &at.outputs;
-        out.define(o.zu, &[Position(&wheel, 1.0)])?;
-        out.define(o.vu, &[Velocity(&wheel, 1.0)])?;
-        out.define(o.acc_u, &[Acceleration(&wheel, 1.0)])?;
-        out.define(o.susp_defl, &[Position(&travel, 1.0)])?;
-        out.define(o.tire_defl, &[Position(&wheel, 1.0), Input(at.road, -1.0)])?;
-        out.define(
-            o.susp_force,
-            &[
-                Position(&compression, self.ks),
-                Velocity(&compression, self.bs),
-            ],
-        )?;
-        out.define(
-            o.tire_force,
-            &[
-                Input(at.road, self.kt),
-                Position(&wheel, -self.kt),
-                InputRate(at.road, self.bt),
-                Velocity(&wheel, -self.bt),
-            ],
-        )
+        self.define_switched_outputs(out, at, &effects::CornerElements::default())
     }
 }
 
@@ -312,6 +297,14 @@ impl RigidBody {
     /// The body at the front and the rear axle (the half car's mounts).
     pub fn axle_mounts(&self) -> [Coordinate; 2] {
         [self.point(self.a, 0.0), self.point(-self.b, 0.0)]
+    }
+
+    /// The body's weight carried by the front and by the rear axle (the lever rule:
+    /// the centre of gravity is b from the rear axle and a from the front).
+    pub fn axle_weights(&self, g: f64) -> [f64; 2] {
+        let weight = self.ms * g;
+        let wheelbase = self.a + self.b;
+        [weight * self.b / wheelbase, weight * self.a / wheelbase]
     }
 
     /// The front and rear track widths (0 without roll).
