@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{8c132690-3c70-5885-b4ac-e51d2aac0418}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{9b3dc177-0914-56bd-9ec2-c0b3fb0b46bb}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -100,6 +100,42 @@
     <ScalarVariable name="der(x_vu)" valueReference="21" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="20"/>
     </ScalarVariable>
+    <ScalarVariable name="tire_lift_off" valueReference="22" description="the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load body_load + Mu g plus tire_force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="23" description="gravitational acceleration g, for the wheel's own weight Mu g on the tire" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_load" valueReference="24" description="the static force the mount carries: the corner's share of the body's weight (Ms g for a quarter car's body); the tire's static load is body_load + Mu g" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="2452.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="two_rate_damper" valueReference="25" description="the damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_rebound" valueReference="26" description="damping coefficient in rebound, with two_rate_damper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="end_stops" valueReference="27" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_clearance" valueReference="28" description="compression Z_u - z_mount from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rebound_clearance" valueReference="29" description="extension z_mount - Z_u from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_stop" valueReference="30" description="stiffness of each stop, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_stop" valueReference="31" description="damping of each stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact" valueReference="32" description="1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="tire_force_total" valueReference="33" description="total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -111,6 +147,8 @@
       <Unknown index="15" dependencies="8 19"/>
       <Unknown index="16" dependencies="6 7 8 19 20"/>
       <Unknown index="17" dependencies="8 19 20"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies="8 19 20"/>
     </Outputs>
     <Derivatives>
       <Unknown index="21" dependencies="8 20"/>
@@ -129,6 +167,8 @@
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

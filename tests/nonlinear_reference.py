@@ -29,8 +29,16 @@ class Quarter:
         self.lift_off, self.Bs_rebound, self.stops, self.F = lift_off, Bs_rebound, stops, F_strut
         # mode: [ground?, compressing?, stop (0 free, 1 bump, 2 rebound), friction (0 stuck, 1 up, -1 down)]
 
-    def forces(self, y, zr, mode):
-        zs, vs, zu, vu = y
+    def body(self, y, road):
+        """The body's (zs, vs): the state's here; the held mount's for a corner."""
+        return y[0], y[1]
+
+    def height(self, road):
+        """The road height from what is held over a step."""
+        return road
+
+    def forces(self, y, road, mode):
+        zr, (zs, vs), (zu, vu) = self.height(road), self.body(y, road), y[2:]
         ground, compressing, stop, friction = mode
         c, v = zu - zs, vu - vs
         rate = self.Bs if (compressing or self.Bs_rebound is None) else self.Bs_rebound
@@ -60,9 +68,9 @@ class Quarter:
             s += self.holding(y, zr, mode)
         return [y[1], s / self.Ms, y[3], (tire - self.load - s) / self.Mu]
 
-    def guards(self, y, zr, mode):
+    def guards(self, y, road, mode):
         """Functions that the mode keeps >= 0; the first to cross ends it."""
-        zs, vs, zu, vu = y
+        zr, (zs, vs), (zu, vu) = self.height(road), self.body(y, road), y[2:]
         ground, compressing, stop, friction = mode
         c, v = zu - zs, vu - vs
         out = []
@@ -75,7 +83,7 @@ class Quarter:
             out.extend({0: [bump - c, c + rebound], 1: [c - bump], 2: [-c - rebound]}[stop])
         if self.F > 0:
             if friction == 0:
-                lam = self.holding(y, zr, mode)
+                lam = self.holding(y, road, mode)
                 out.extend([self.F - lam, self.F + lam])
             else:
                 out.append(friction * v)
@@ -104,8 +112,8 @@ class Quarter:
         lam = self.holding(y, zr, stuck)
         return stuck if abs(lam) <= self.F else [ground, compressing, stop, -friction]
 
-    def start_mode(self, y, zr):
-        zs, vs, zu, vu = y
+    def start_mode(self, y, road):
+        zr, (zs, vs), (zu, vu) = self.height(road), self.body(y, road), y[2:]
         c, v = zu - zs, vu - vs
         ground = not self.lift_off or self.load + self.Kt * (zr - zu) >= 0
         stop = 0
@@ -116,9 +124,29 @@ class Quarter:
         if self.F > 0:
             if v != 0:
                 mode[3] = 1 if v > 0 else -1
-            elif abs(self.holding(y, zr, mode)) > self.F:
-                mode[3] = -1 if self.holding(y, zr, mode) > 0 else 1
+            elif abs(self.holding(y, road, mode)) > self.F:
+                mode[3] = -1 if self.holding(y, road, mode) > 0 else 1
         return mode
+
+
+class Corner(Quarter):
+    """The corner cut at its mount: the body side is the mount, whose displacement and
+    velocity are held over each step with the road (road = (zr, z_mount, v_mount));
+    the tire's static load is body_load + Mu g. No strut friction."""
+
+    def __init__(self, body_load=2452.5, Mu=35.0, g=9.81, **kw):
+        super().__init__(Mu=Mu, g=g, **kw)
+        self.load = body_load + Mu * g
+
+    def body(self, y, road):
+        return road[1], road[2]
+
+    def height(self, road):
+        return road[0]
+
+    def rhs(self, y, road, mode):
+        s, tire = self.forces(y, road, mode)
+        return [0.0, 0.0, y[3], (tire - self.load - s) / self.Mu]
 
 
 def simulate(plant, grid, zr, y0=(0.0, 0.0, 0.0, 0.0)):

@@ -1,5 +1,5 @@
-"""Issue 13 for the half car and the full car: the same effects, each against a simpler
-model it reduces to.
+"""Issue 13 for the half car, the full car and the corner: the same effects, each
+against a simpler model it reduces to or an independent reference.
 - A half car whose pitch inertia is Iyy = Ms a b has decoupled axles: each is a quarter
   car with the sprung mass Ms b / (a + b) at the front and Ms a / (a + b) at the rear.
   Its front corner is checked against the independent scipy reference of the quarter
@@ -7,6 +7,8 @@ model it reduces to.
   strut friction.
 - A full car on a road that is the same under both wheels of an axle moves like the
   half car with every corner parameter doubled (both sides lumped).
+- The corner cut at its mount, its mount moved from outside, against the scipy
+  reference with the mount's motion held over each step as the FMU holds it.
 And the refusals name the per-axle parameters."""
 
 import numpy as np
@@ -18,6 +20,7 @@ from conftest import FMU_DIR
 from test_nonlinear import bump
 
 HALF_CAR, FULL_CAR = str(FMU_DIR / "HalfCar.fmu"), str(FMU_DIR / "FullCar.fmu")
+CORNER = str(FMU_DIR / "Corner.fmu")
 MS, A, B = 1200.0, 1.2, 1.4
 DECOUPLED = {"Iyy": MS * A * B}
 
@@ -89,7 +92,38 @@ def test_a_full_car_on_an_even_road_is_the_half_car_with_both_sides_lumped():
     assert np.max(np.abs(full["roll"])) < 1e-12
 
 
+CORNER_CASES = {
+    "lift-off": ({"tire_lift_off": True, "body_load": 2000.0}, {"lift_off": True, "body_load": 2000.0}),
+    "stops and two-rate damper": (
+        {"tire_lift_off": True, "two_rate_damper": True, "Bs_rebound": 4000.0, "end_stops": True,
+         "bump_clearance": 0.025, "rebound_clearance": 0.02},
+        {"lift_off": True, "Bs_rebound": 4000.0, "stops": (0.025, 0.02, 2e5, 500.0)}),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CORNER_CASES))
+def test_a_corner_under_a_moving_mount_is_the_reference(case):
+    params, effects = CORNER_CASES[case]
+    grid = np.arange(0, 1001) * 1e-3
+    zr = bump(grid, height=0.07)
+    z_mount = 0.02 * np.sin(2 * np.pi * 1.5 * grid)
+    v_mount = 0.02 * 2 * np.pi * 1.5 * np.cos(2 * np.pi * 1.5 * grid)
+    ours = drive.run_held(CORNER, params, grid, {"zr": zr, "z_mount": z_mount, "v_mount": v_mount},
+                          ["zu", "vu", "contact", "tire_force_total", "F_mount"])
+    plant = ref.Corner(**effects)
+    states, switches = ref.simulate(plant, grid, list(zip(zr, z_mount, v_mount)))
+    assert len(switches) >= 2, switches
+    for i, name in [(2, "zu"), (3, "vu")]:
+        peak = np.max(np.abs(states[:, i]))
+        error = np.max(np.abs(ours[name] - states[:, i]))
+        assert error <= 1e-8 * peak, (name, error / peak)
+    assert ours["contact"].min() == 0.0 and ours["tire_force_total"].min() == 0.0
+    assert ours["tire_force_total"][0] == pytest.approx(plant.load, rel=1e-12)
+
+
 @pytest.mark.parametrize("path,params,culprit", [
+    (CORNER, {"body_load": -1.0}, "body_load"),
+    (CORNER, {"end_stops": True, "B_stop": -1.0}, "B_stop"),
     (HALF_CAR, {"two_rate_damper": True, "Bs_rebound_r": -1.0}, "Bs_rebound_r"),
     (HALF_CAR, {"end_stops": True, "K_stop_f": 0.0}, "K_stop_f"),
     (HALF_CAR, {"F_strut_r": -2.0}, "F_strut_r"),

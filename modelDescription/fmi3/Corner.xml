@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{8c132690-3c70-5885-b4ac-e51d2aac0418}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{9b3dc177-0914-56bd-9ec2-c0b3fb0b46bb}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -34,7 +34,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="22" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="34" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Mu" valueReference="0" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="1" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
     <Float64 name="Bs" valueReference="2" description="suspension damping coefficient B_s" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="1500.0"/>
@@ -57,6 +57,18 @@
     <Float64 name="x_vu" valueReference="19" description="state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="der(x_zu)" valueReference="20" description="time derivative of x_zu" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="18"/>
     <Float64 name="der(x_vu)" valueReference="21" description="time derivative of x_vu" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="19"/>
+    <Boolean name="tire_lift_off" valueReference="22" description="the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load body_load + Mu g plus tire_force, would pull, and lands when it comes back down" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="gravity" valueReference="23" description="gravitational acceleration g, for the wheel's own weight Mu g on the tire" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
+    <Float64 name="body_load" valueReference="24" description="the static force the mount carries: the corner's share of the body's weight (Ms g for a quarter car's body); the tire's static load is body_load + Mu g" causality="parameter" variability="fixed" initial="exact" unit="N" start="2452.5"/>
+    <Boolean name="two_rate_damper" valueReference="25" description="the damper has rate Bs in compression and Bs_rebound in rebound (extension)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_rebound" valueReference="26" description="damping coefficient in rebound, with two_rate_damper" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="3000.0"/>
+    <Boolean name="end_stops" valueReference="27" description="elastic bump and rebound stops beyond the clearances" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="bump_clearance" valueReference="28" description="compression Z_u - z_mount from static equilibrium to the bump stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="rebound_clearance" valueReference="29" description="extension z_mount - Z_u from static equilibrium to the rebound stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="K_stop" valueReference="30" description="stiffness of each stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="200000.0"/>
+    <Float64 name="B_stop" valueReference="31" description="damping of each stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="500.0"/>
+    <Float64 name="contact" valueReference="32" description="1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="tire_force_total" valueReference="33" description="total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="9" dependencies="5 6 7 8 18 19"/>
@@ -67,6 +79,8 @@
     <Output valueReference="14" dependencies="7 18"/>
     <Output valueReference="15" dependencies="5 6 7 18 19"/>
     <Output valueReference="16" dependencies="7 18 19"/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies="7 18 19"/>
     <ContinuousStateDerivative valueReference="20" dependencies="7 19"/>
     <ContinuousStateDerivative valueReference="21" dependencies="5 6 7 8 18 19"/>
     <InitialUnknown valueReference="9"/>
@@ -81,5 +95,7 @@
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
     <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,10 +4,14 @@
 //! spring Ks, damper Bs and actuator force Fa. Gives back F_mount, the force of the
 //! suspension on the body.
 
-use super::lti::{LinearPlant, MechanicalOutputs, Ports, Realisation, Term};
+use super::lti::{LinearPlant, Realisation};
 use super::mechanical::modes::Motion;
-use super::mechanical::{Coordinate, Mechanism};
-use super::vehicle::Corner as CornerParameters;
+use super::mechanical::Coordinate;
+use super::vehicle::assembly::Vehicle;
+use super::vehicle::effects::{
+    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
+};
+use super::vehicle::{require, Corner as CornerParameters, CornerOutputs, Mount, Placement};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
@@ -33,6 +37,18 @@ crate::variable_table! {
     x_vu: state("m/s", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)"),
     der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
     der_x_vu: derivative(vr::x_vu, "m/s2", "time derivative of x_vu").named("der(x_vu)"),
+    tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load body_load + Mu g plus tire_force, would pull, and lands when it comes back down"),
+    gravity: parameter(9.81, "m/s2", "gravitational acceleration g, for the wheel's own weight Mu g on the tire"),
+    body_load: parameter(2452.5, "N", "the static force the mount carries: the corner's share of the body's weight (Ms g for a quarter car's body); the tire's static load is body_load + Mu g"),
+    two_rate_damper: boolean_parameter(false, "the damper has rate Bs in compression and Bs_rebound in rebound (extension)"),
+    Bs_rebound: parameter(3000.0, "N.s/m", "damping coefficient in rebound, with two_rate_damper"),
+    end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances"),
+    bump_clearance: parameter(0.05, "m", "compression Z_u - z_mount from static equilibrium to the bump stop, with end_stops"),
+    rebound_clearance: parameter(0.05, "m", "extension z_mount - Z_u from static equilibrium to the rebound stop, with end_stops"),
+    K_stop: parameter(200000.0, "N/m", "stiffness of each stop, with end_stops"),
+    B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
+    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
+    tire_force_total: output("N", "total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero") <- [zr],
 }
 
 static UNITS: [UnitDef; 7] = [
@@ -68,6 +84,25 @@ pub struct Corner;
 
 const WHEEL: usize = 0;
 
+const SWITCHES: EffectSwitches = EffectSwitches {
+    tire_lift_off: vr::tire_lift_off,
+    gravity: vr::gravity,
+    two_rate_damper: vr::two_rate_damper,
+    end_stops: vr::end_stops,
+};
+
+/// No strut friction: a stuck strut would make the wheel follow the mount, which
+/// needs the mount's acceleration, and the cut passes only its position and velocity.
+const EFFECTS: CornerEffectParameters = CornerEffectParameters {
+    bs_rebound: vr::Bs_rebound,
+    bump_clearance: vr::bump_clearance,
+    rebound_clearance: vr::rebound_clearance,
+    k_stop: vr::K_stop,
+    b_stop: vr::B_stop,
+    f_strut: None,
+    f_wheel: None,
+};
+
 impl LinearPlant for Corner {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -76,51 +111,50 @@ impl LinearPlant for Corner {
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
         let corner = CornerParameters::read(values, [vr::Mu, vr::Ks, vr::Bs, vr::Kt, vr::Bt]);
         corner.validate(["Mu", "Ks", "Bs", "Kt", "Bt"])?;
-        let ports = Ports::of(&SPEC);
-        let (mount, mount_velocity) = (ports.input(vr::z_mount)?, ports.input(vr::v_mount)?);
-        let (road, force) = (ports.input(vr::zr)?, ports.input(vr::Fa)?);
-        let mut mechanism = Mechanism::new(&[("zu", "vu", corner.mu)], ports.inputs.len());
-        let wheel = Coordinate::dof(WHEEL);
-        mechanism.spring_to_input(&wheel, mount, corner.ks);
-        mechanism.damper_to_velocity_input(&wheel, mount_velocity, corner.bs);
-        mechanism.spring_to_input(&wheel, road, corner.kt);
-        mechanism.damper_to_input(&wheel, road, corner.bt);
-        // Fa pushes the wheel down (and the body up: in F_mount).
-        mechanism.force(&wheel.scaled(-1.0), force);
-        let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        use Term::*;
-        let (ks, bs) = (corner.ks, corner.bs);
-        let suspension = [
-            Position(&wheel, ks),
-            Input(vr::z_mount, -ks),
-            Velocity(&wheel, bs),
-            Input(vr::v_mount, -bs),
-        ];
-        out.define(vr::susp_force, &suspension)?;
-        let mut with_actuator: Vec<Term> = suspension.into();
-        with_actuator.push(Input(vr::Fa, 1.0));
-        out.define(vr::F_mount, &with_actuator)?;
-        out.define(vr::zu, &[Position(&wheel, 1.0)])?;
-        out.define(vr::vu, &[Velocity(&wheel, 1.0)])?;
-        out.define(vr::acc_u, &[Acceleration(&wheel, 1.0)])?;
-        out.define(
-            vr::susp_defl,
-            &[Input(vr::z_mount, 1.0), Position(&wheel, -1.0)],
+        let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
+        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+        let body_load = values[vr::body_load];
+        require(
+            "body_load",
+            body_load,
+            body_load >= 0.0,
+            "the mount's static load must be >= 0 N",
         )?;
-        out.define(vr::tire_defl, &[Position(&wheel, 1.0), Input(vr::zr, -1.0)])?;
-        out.define(
-            vr::tire_force,
-            &[
-                Input(vr::zr, corner.kt),
-                Position(&wheel, -corner.kt),
-                InputRate(vr::zr, corner.bt),
-                Velocity(&wheel, -corner.bt),
-            ],
-        )?;
+        let placement = Placement {
+            wheel: WHEEL,
+            mount: Mount::Outside {
+                position: vr::z_mount,
+                velocity: vr::v_mount,
+            },
+            road: vr::zr,
+            force: vr::Fa,
+            outputs: CornerOutputs {
+                zu: vr::zu,
+                vu: vr::vu,
+                acc_u: vr::acc_u,
+                susp_defl: vr::susp_defl,
+                tire_defl: vr::tire_defl,
+                susp_force: vr::susp_force,
+                tire_force: vr::tire_force,
+                contact: vr::contact,
+                tire_force_total: vr::tire_force_total,
+                mount_force: Some(vr::F_mount),
+            },
+            static_load: body_load + corner.mu * gravity,
+        };
+        let vehicle = Vehicle {
+            spec: &SPEC,
+            dofs: vec![("zu", "vu", corner.mu)],
+            rotations: &[],
+            corners: vec![(corner, placement, effects)],
+            springs: Vec::new(),
+            frame_friction: Vec::new(),
+            body_outputs: &|_| Ok(()),
+        };
         let motions = vec![Motion {
             name: "wheel_hop",
-            coordinate: wheel,
+            coordinate: Coordinate::dof(WHEEL),
         }];
-        out.finish(&[], &[], values, motions)
+        vehicle.realise(&[], &[], values, motions)
     }
 }

@@ -12,7 +12,7 @@ use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
 use super::vehicle::{
-    require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Placement, RigidBody,
+    require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount, Placement, RigidBody,
     RollParameters, HEAVE, PITCH, ROLL,
 };
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
@@ -236,7 +236,7 @@ const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters {
     rebound_clearance: vr::rebound_clearance_f,
     k_stop: vr::K_stop_f,
     b_stop: vr::B_stop_f,
-    f_strut: vr::F_strut_f,
+    f_strut: Some(vr::F_strut_f),
     f_wheel: None,
 };
 
@@ -246,7 +246,7 @@ const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
     rebound_clearance: vr::rebound_clearance_r,
     k_stop: vr::K_stop_r,
     b_stop: vr::B_stop_r,
-    f_strut: vr::F_strut_r,
+    f_strut: Some(vr::F_strut_r),
     f_wheel: None,
 };
 
@@ -293,7 +293,7 @@ impl LinearPlant for FullCar {
         let placements = [
             Placement {
                 wheel: WHEELS[0],
-                mount: mount_fl,
+                mount: Mount::Body(mount_fl),
                 road: vr::zr_fl,
                 force: vr::Fa_fl,
                 outputs: CornerOutputs {
@@ -306,12 +306,13 @@ impl LinearPlant for FullCar {
                     tire_force: vr::tire_force_fl,
                     contact: vr::contact_fl,
                     tire_force_total: vr::tire_force_total_fl,
+                    mount_force: None,
                 },
                 static_load: front_weight / 2.0 + front.mu * gravity,
             },
             Placement {
                 wheel: WHEELS[1],
-                mount: mount_fr,
+                mount: Mount::Body(mount_fr),
                 road: vr::zr_fr,
                 force: vr::Fa_fr,
                 outputs: CornerOutputs {
@@ -324,12 +325,13 @@ impl LinearPlant for FullCar {
                     tire_force: vr::tire_force_fr,
                     contact: vr::contact_fr,
                     tire_force_total: vr::tire_force_total_fr,
+                    mount_force: None,
                 },
                 static_load: front_weight / 2.0 + front.mu * gravity,
             },
             Placement {
                 wheel: WHEELS[2],
-                mount: mount_rl,
+                mount: Mount::Body(mount_rl),
                 road: vr::zr_rl,
                 force: vr::Fa_rl,
                 outputs: CornerOutputs {
@@ -342,12 +344,13 @@ impl LinearPlant for FullCar {
                     tire_force: vr::tire_force_rl,
                     contact: vr::contact_rl,
                     tire_force_total: vr::tire_force_total_rl,
+                    mount_force: None,
                 },
                 static_load: rear_weight / 2.0 + rear.mu * gravity,
             },
             Placement {
                 wheel: WHEELS[3],
-                mount: mount_rr,
+                mount: Mount::Body(mount_rr),
                 road: vr::zr_rr,
                 force: vr::Fa_rr,
                 outputs: CornerOutputs {
@@ -360,6 +363,7 @@ impl LinearPlant for FullCar {
                     tire_force: vr::tire_force_rr,
                     contact: vr::contact_rr,
                     tire_force_total: vr::tire_force_total_rr,
+                    mount_force: None,
                 },
                 static_load: rear_weight / 2.0 + rear.mu * gravity,
             },

@@ -12,7 +12,7 @@ use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
 use super::vehicle::{
-    BodyOutputs, BodyParameters, Corner, CornerOutputs, Placement, RigidBody, HEAVE, PITCH,
+    BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount, Placement, RigidBody, HEAVE, PITCH,
 };
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
@@ -180,7 +180,7 @@ const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters {
     rebound_clearance: vr::rebound_clearance_f,
     k_stop: vr::K_stop_f,
     b_stop: vr::B_stop_f,
-    f_strut: vr::F_strut_f,
+    f_strut: Some(vr::F_strut_f),
     f_wheel: None,
 };
 
@@ -190,7 +190,7 @@ const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
     rebound_clearance: vr::rebound_clearance_r,
     k_stop: vr::K_stop_r,
     b_stop: vr::B_stop_r,
-    f_strut: vr::F_strut_r,
+    f_strut: Some(vr::F_strut_r),
     f_wheel: None,
 };
 
@@ -213,7 +213,7 @@ impl LinearPlant for HalfCar {
         let [front_weight, rear_weight] = body.axle_weights(gravity);
         let front_place = Placement {
             wheel: WHEEL_F,
-            mount: front_mount,
+            mount: Mount::Body(front_mount),
             road: vr::zr_f,
             force: vr::Fa_f,
             outputs: CornerOutputs {
@@ -226,12 +226,13 @@ impl LinearPlant for HalfCar {
                 tire_force: vr::tire_force_f,
                 contact: vr::contact_f,
                 tire_force_total: vr::tire_force_total_f,
+                mount_force: None,
             },
             static_load: front_weight + front.mu * gravity,
         };
         let rear_place = Placement {
             wheel: WHEEL_R,
-            mount: rear_mount,
+            mount: Mount::Body(rear_mount),
             road: vr::zr_r,
             force: vr::Fa_r,
             outputs: CornerOutputs {
@@ -244,6 +245,7 @@ impl LinearPlant for HalfCar {
                 tire_force: vr::tire_force_r,
                 contact: vr::contact_r,
                 tire_force_total: vr::tire_force_total_r,
+                mount_force: None,
             },
             static_load: rear_weight + rear.mu * gravity,
         };

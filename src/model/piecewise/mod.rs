@@ -23,6 +23,58 @@ use crate::solver::SolverError;
 use nalgebra::DMatrix;
 use std::collections::BTreeMap;
 
+/// A relative coordinate over the degrees of freedom, less a point outside the plant
+/// whose position and velocity are inputs (a mount moved by the user's body model):
+/// g = coordinate q - u_position, g' = coordinate q' - u_velocity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Travel {
+    pub coordinate: Coordinate,
+    /// The input columns (position, velocity) of the outside point, if any.
+    pub less: Option<(usize, usize)>,
+}
+
+impl Travel {
+    /// A coordinate of the plant's own degrees of freedom.
+    pub fn within(coordinate: Coordinate) -> Self {
+        Travel {
+            coordinate,
+            less: None,
+        }
+    }
+
+    pub fn position(&self, fo: &FirstOrder, row: &mut OutputRow, factor: f64) {
+        fo.position(row, &self.coordinate, factor);
+        if let Some((position, _)) = self.less {
+            fo.input(row, position, -factor);
+        }
+    }
+
+    pub fn velocity(&self, fo: &FirstOrder, row: &mut OutputRow, factor: f64) {
+        fo.velocity(row, &self.coordinate, factor);
+        if let Some((_, velocity)) = self.less {
+            fo.input(row, velocity, -factor);
+        }
+    }
+
+    /// A spring of stiffness `k` on g.
+    pub fn spring(&self, mechanism: &mut Mechanism, k: f64) {
+        match self.less {
+            None => mechanism.spring(&self.coordinate, k),
+            Some((position, _)) => mechanism.spring_to_input(&self.coordinate, position, k),
+        }
+    }
+
+    /// A damper of coefficient `c` on g.
+    pub fn damper(&self, mechanism: &mut Mechanism, c: f64) {
+        match self.less {
+            None => mechanism.damper(&self.coordinate, c),
+            Some((_, velocity)) => {
+                mechanism.damper_to_velocity_input(&self.coordinate, velocity, c)
+            }
+        }
+    }
+}
+
 /// A switched element of a mechanism. Coordinates are displacements from the static
 /// equilibrium of the plant with every element in its first state.
 #[derive(Debug, Clone, PartialEq)]
@@ -42,14 +94,14 @@ pub enum Element {
     /// A damper on `compression` (positive when the suspension compresses) with rate
     /// `compression_rate` while compressing and `rebound_rate` while extending.
     TwoRateDamper {
-        compression: Coordinate,
+        compression: Travel,
         compression_rate: f64,
         rebound_rate: f64,
     },
     /// Elastic end stops on `compression`: free while -`rebound` <= g <= `bump`; beyond
     /// either clearance a spring `k` and damper `c` push back.
     Stops {
-        compression: Coordinate,
+        compression: Travel,
         bump: f64,
         rebound: f64,
         k: f64,
@@ -102,7 +154,7 @@ impl Element {
                 } else {
                     rebound_rate
                 };
-                mechanism.damper(compression, *rate);
+                compression.damper(mechanism, *rate);
             }
             Element::Stops {
                 compression,
@@ -118,9 +170,9 @@ impl Element {
                     REBOUND => -k * rebound,
                     _ => return,
                 };
-                mechanism.spring(compression, *k);
-                mechanism.damper(compression, *c);
-                mechanism.force(&compression.scaled(preload), unity);
+                compression.spring(mechanism, *k);
+                compression.damper(mechanism, *c);
+                mechanism.force(&compression.coordinate.scaled(preload), unity);
             }
             Element::Friction { sliding, force } => match state {
                 SLIDING_UP => mechanism.force(&sliding.scaled(-force), unity),
@@ -172,7 +224,7 @@ impl Element {
             }
             Element::TwoRateDamper { compression, .. } => {
                 let sign = if state == COMPRESSING { 1.0 } else { -1.0 };
-                vec![row(&|r| first_order.velocity(r, compression, sign))]
+                vec![row(&|r| compression.velocity(first_order, r, sign))]
             }
             Element::Stops {
                 compression,
@@ -181,20 +233,20 @@ impl Element {
                 ..
             } => match state {
                 BUMP => vec![row(&|r| {
-                    first_order.position(r, compression, 1.0);
+                    compression.position(first_order, r, 1.0);
                     first_order.input(r, unity, -bump);
                 })],
                 REBOUND => vec![row(&|r| {
-                    first_order.position(r, compression, -1.0);
+                    compression.position(first_order, r, -1.0);
                     first_order.input(r, unity, -rebound);
                 })],
                 _ => vec![
                     row(&|r| {
-                        first_order.position(r, compression, -1.0);
+                        compression.position(first_order, r, -1.0);
                         first_order.input(r, unity, *bump);
                     }),
                     row(&|r| {
-                        first_order.position(r, compression, 1.0);
+                        compression.position(first_order, r, 1.0);
                         first_order.input(r, unity, *rebound);
                     }),
                 ],
@@ -273,7 +325,7 @@ impl Element {
                 } else {
                     rebound_rate
                 };
-                fo.velocity(&mut r, compression, *rate);
+                compression.velocity(fo, &mut r, *rate);
             }
             Element::Stops {
                 compression,
@@ -287,8 +339,8 @@ impl Element {
                     REBOUND => *rebound,
                     _ => return r,
                 };
-                fo.position(&mut r, compression, *k);
-                fo.velocity(&mut r, compression, *c);
+                compression.position(fo, &mut r, *k);
+                compression.velocity(fo, &mut r, *c);
                 fo.input(&mut r, unity, k * clearance);
             }
             Element::Friction { force, .. } => match (state, holding) {
@@ -824,7 +876,7 @@ mod tests {
 
     #[test]
     fn a_road_that_drops_away_lifts_the_wheel_and_it_lands_again() {
-        let travel = Coordinate::dof(1).minus(&Coordinate::dof(0));
+        let travel = Travel::within(Coordinate::dof(1).minus(&Coordinate::dof(0)));
         let mut plant = lifting_quarter_car(vec![Element::TwoRateDamper {
             compression: travel,
             compression_rate: BS,
@@ -873,7 +925,7 @@ mod tests {
 
     #[test]
     fn a_road_step_up_hits_the_bump_stop_and_the_rebound_stop() {
-        let compression = Coordinate::dof(1).minus(&Coordinate::dof(0));
+        let compression = Travel::within(Coordinate::dof(1).minus(&Coordinate::dof(0)));
         // Undamped stops: a damped one engages with a force jump, which a fixed-step RK4
         // reference smears over its step (the FMU tests compare those with scipy's events).
         let stops = (0.02, 0.01, 2e5, 0.0);

@@ -12,7 +12,7 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::{require, CornerOutputs, Placement};
+use super::vehicle::{require, CornerOutputs, Mount, Placement};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
 
@@ -130,7 +130,7 @@ const EFFECTS: CornerEffectParameters = CornerEffectParameters {
     rebound_clearance: vr::rebound_clearance,
     k_stop: vr::K_stop,
     b_stop: vr::B_stop,
-    f_strut: vr::F_strut,
+    f_strut: Some(vr::F_strut),
     f_wheel: Some(vr::F_wheel),
 };
 
@@ -150,7 +150,7 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     let body = Coordinate::dof(BODY);
     let placement = Placement {
         wheel: WHEEL,
-        mount: body.clone(),
+        mount: Mount::Body(body.clone()),
         road: vr::zr,
         force: vr::Fa,
         outputs: CornerOutputs {
@@ -163,6 +163,7 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
             tire_force: vr::tire_force,
             contact: vr::contact,
             tire_force_total: vr::tire_force_total,
+            mount_force: None,
         },
         static_load: (p.ms + p.mu) * gravity,
     };

@@ -6,7 +6,7 @@
 
 #![forbid(unsafe_code)]
 
-use super::{require, Corner, Placement};
+use super::{require, Corner, Mount, Placement};
 use crate::model::lti::{MechanicalOutputs, Ports, Term};
 use crate::model::mechanical::{Coordinate, Mechanism};
 use crate::model::piecewise::{Element, GROUND};
@@ -27,7 +27,8 @@ pub struct CornerEffectParameters {
     pub rebound_clearance: usize,
     pub k_stop: usize,
     pub b_stop: usize,
-    pub f_strut: usize,
+    /// Strut friction: not on a corner cut at its mount.
+    pub f_strut: Option<usize>,
     /// Friction of the wheel against the fixed frame: a rig's, so the quarter car only.
     pub f_wheel: Option<usize>,
 }
@@ -121,7 +122,7 @@ impl CornerEffects {
             lift_off: flag(switches.tire_lift_off),
             rebound_rate,
             stops,
-            strut_friction: friction(spec, values, Some(at.f_strut))?,
+            strut_friction: friction(spec, values, at.f_strut)?,
             wheel_friction: friction(spec, values, at.f_wheel)?,
         })
     }
@@ -164,11 +165,10 @@ impl Corner {
         effects: &CornerEffects,
     ) -> Result<CornerElements, ModelError> {
         let wheel = Coordinate::dof(at.wheel);
-        let travel = at.mount.minus(&wheel);
-        let compression = wheel.minus(&at.mount);
+        let compression = at.compression(ports)?;
         let road = ports.input(at.road)?;
-        base.spring(&travel, self.ks);
-        base.force(&travel, ports.input(at.force)?);
+        compression.spring(base, self.ks);
+        base.force(&compression.coordinate.scaled(-1.0), ports.input(at.force)?);
         let mut parts = CornerElements::default();
         if effects.lift_off {
             let contact = Element::Contact {
@@ -192,7 +192,7 @@ impl Corner {
                 };
                 parts.damper = Some(push(elements, damper));
             }
-            None => base.damper(&travel, self.bs),
+            None => compression.damper(base, self.bs),
         }
         if let Some(s) = effects.stops {
             let stops = Element::Stops {
@@ -205,8 +205,13 @@ impl Corner {
             parts.stops = Some(push(elements, stops));
         }
         if effects.strut_friction > 0.0 {
+            if compression.less.is_some() {
+                return Err(ModelError::new(
+                    "strut friction needs the mount's acceleration to stick: a corner cut at its mount has none",
+                ));
+            }
             let friction = Element::Friction {
-                sliding: compression,
+                sliding: compression.coordinate,
                 force: effects.strut_friction,
             };
             parts.strut_friction = Some(push(elements, friction));
@@ -233,22 +238,31 @@ impl Corner {
         use Term::*;
         let load = at.static_load;
         let wheel = Coordinate::dof(at.wheel);
-        let travel = at.mount.minus(&wheel);
-        let compression = wheel.minus(&at.mount);
+        let compression = match &at.mount {
+            Mount::Body(point) => wheel.minus(point),
+            Mount::Outside { .. } => wheel.clone(),
+        };
         let o = &at.outputs;
         out.define(o.zu, &[Position(&wheel, 1.0)])?;
         out.define(o.vu, &[Velocity(&wheel, 1.0)])?;
         out.define(o.acc_u, &[Acceleration(&wheel, 1.0)])?;
-        out.define(o.susp_defl, &[Position(&travel, 1.0)])?;
+        out.define(
+            o.susp_defl,
+            &at.compression_terms(&compression, -1.0, false),
+        )?;
         out.define(o.tire_defl, &[Position(&wheel, 1.0), Input(at.road, -1.0)])?;
-        let mut suspension = vec![Position(&compression, self.ks)];
+        let mut suspension = at.compression_terms(&compression, self.ks, false);
         match parts.damper {
             Some(e) => suspension.push(ElementForce(e, 1.0)),
-            None => suspension.push(Velocity(&compression, self.bs)),
+            None => suspension.extend(at.compression_terms(&compression, self.bs, true)),
         }
         suspension.extend(parts.stops.map(|e| ElementForce(e, 1.0)));
         suspension.extend(parts.strut_friction.map(|e| ElementForce(e, 1.0)));
         out.define(o.susp_force, &suspension)?;
+        if let Some(mount_force) = o.mount_force {
+            suspension.push(Input(at.force, 1.0));
+            out.define(mount_force, &suspension)?;
+        }
         match parts.contact {
             Some(e) => {
                 out.define(o.tire_force, &[ElementForce(e, 1.0)])?;

@@ -11,6 +11,7 @@ pub mod effects;
 
 use super::lti::{MechanicalOutputs, Ports, Term};
 use super::mechanical::{body_point, Coordinate, Mechanism};
+use super::piecewise::Travel;
 use super::ModelError;
 
 /// Check that a parameter is finite and satisfies `ok`, naming it and the rule.
@@ -96,12 +97,23 @@ impl Corner {
     }
 }
 
+/// The body side of a corner's suspension.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mount {
+    /// A point of a body in the plant: its vertical displacement.
+    Body(Coordinate),
+    /// A point outside the plant (the user's body model, for the corner cut at its
+    /// mount): the value references of the inputs that carry its displacement and
+    /// velocity.
+    Outside { position: usize, velocity: usize },
+}
+
 /// Where a corner sits in a plant and what it is called there.
 pub struct Placement {
     /// The wheel's degree of freedom (its displacement Z_u).
     pub wheel: usize,
-    /// The body's vertical displacement at the suspension mount.
-    pub mount: Coordinate,
+    /// The body at the suspension mount.
+    pub mount: Mount,
     /// Value reference of the road displacement under the tire.
     pub road: usize,
     /// Value reference of the actuator force (+ pushes the body up, the wheel down).
@@ -131,6 +143,43 @@ pub struct CornerOutputs {
     pub contact: usize,
     /// The static load plus the dynamic tire force.
     pub tire_force_total: usize,
+    /// For a mount outside the plant: the force on it, the suspension's and F_a.
+    pub mount_force: Option<usize>,
+}
+
+impl Placement {
+    /// The suspension's compression, the wheel minus the mount, as a [`Travel`] over
+    /// the mechanism's degrees of freedom and input columns.
+    pub fn compression(&self, ports: &Ports) -> Result<Travel, ModelError> {
+        let wheel = Coordinate::dof(self.wheel);
+        Ok(match &self.mount {
+            Mount::Body(point) => Travel::within(wheel.minus(point)),
+            Mount::Outside { position, velocity } => Travel {
+                coordinate: wheel,
+                less: Some((ports.input(*position)?, ports.input(*velocity)?)),
+            },
+        })
+    }
+
+    /// The output terms of `factor` times the compression's displacement (`rate`:
+    /// its velocity); `coordinate` is the compression's part over the degrees of
+    /// freedom, `compression(..).coordinate`.
+    pub fn compression_terms<'a>(
+        &self,
+        coordinate: &'a Coordinate,
+        factor: f64,
+        rate: bool,
+    ) -> Vec<Term<'a>> {
+        let mut terms = vec![if rate {
+            Term::Velocity(coordinate, factor)
+        } else {
+            Term::Position(coordinate, factor)
+        }];
+        if let Mount::Outside { position, velocity } = self.mount {
+            terms.push(Term::Input(if rate { velocity } else { position }, -factor));
+        }
+        terms
+    }
 }
 
 impl Corner {
@@ -142,13 +191,15 @@ impl Corner {
         at: &Placement,
     ) -> Result<(), ModelError> {
         let wheel = Coordinate::dof(at.wheel);
-        let travel = at.mount.minus(&wheel);
+        let compression = at.compression(ports)?;
         let road = ports.input(at.road)?;
-        mechanism.spring(&travel, self.ks);
-        mechanism.damper(&travel, self.bs);
+        compression.spring(mechanism, self.ks);
+        compression.damper(mechanism, self.bs);
         mechanism.spring_to_input(&wheel, road, self.kt);
         mechanism.damper_to_input(&wheel, road, self.bt);
-        mechanism.force(&travel, ports.input(at.force)?);
+        // F_a pushes the mount up and the wheel down: along minus the compression.
+        let push = compression.coordinate.scaled(-1.0);
+        mechanism.force(&push, ports.input(at.force)?);
         Ok(())
     }
 
