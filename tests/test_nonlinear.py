@@ -139,7 +139,6 @@ def test_bad_effect_parameters_are_refused_naming_them(params, culprit):
 
 
 def test_model_exchange_refuses_the_effects_with_a_reason():
-    import ctypes
     import shutil
     import tempfile
 
@@ -149,23 +148,25 @@ def test_model_exchange_refuses_the_effects_with_a_reason():
 
     description = fmpy.read_model_description(FMU)
     directory = tempfile.mkdtemp(prefix="fmu-")
+    messages = []
+    callbacks = drive.logging_callbacks(messages)
     try:
         fmpy.extract(FMU, directory)
         fmu = FMU2Model(guid=description.guid, unzipDirectory=directory,
                         modelIdentifier=description.modelExchange.modelIdentifier, instanceName="me")
-        fmu.instantiate()
+        fmu.instantiate(callbacks=callbacks)
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
         vr = {v.name: v.valueReference for v in description.modelVariables}
         fmu.setBoolean([vr["tire_lift_off"]], [True])
-        fmu.exitInitializationMode()
-        fmu.enterContinuousTimeMode()
-        states = (ctypes.c_double * 4)()
-        fmu.getContinuousStates(states, 4)
-        with pytest.raises(FMICallException):
-            fmu.setContinuousStates(states, 4)
+        # Refused when initialization ends, before the importer integrates anything.
+        with pytest.raises(FMICallException, match="fmi2ExitInitializationMode"):
+            fmu.exitInitializationMode()
+        assert "Model Exchange is not offered" in messages[-1][2], messages
+        assert "use Co-Simulation" in messages[-1][2]
         fmu.freeInstance()
     finally:
+        drive.forget_callbacks(callbacks)
         shutil.rmtree(directory, ignore_errors=True)
 
 

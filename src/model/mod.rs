@@ -105,6 +105,13 @@ pub trait Model: Send {
     /// Whether initialization has checked the parameters and set up the state.
     fn initialized(&self) -> bool;
 
+    /// Why this model, as initialized, cannot run under Model Exchange (`None`: it
+    /// can); asked at the end of initialization, so the importer learns before it
+    /// integrates anything.
+    fn model_exchange_refusal(&self) -> Option<ModelError> {
+        None
+    }
+
     /// Model Exchange: the continuous states, in the table order of the state rows
     /// (empty before initialization and for a model without states).
     fn continuous_states(&self) -> &[f64] {

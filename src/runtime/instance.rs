@@ -237,6 +237,11 @@ impl Instance {
         if let Err(error) = self.model.initialize(&mut self.values, self.time) {
             return self.fail_model(self.abi.named("ExitInitializationMode"), error);
         }
+        if self.interface == Interface::ModelExchange {
+            if let Some(error) = self.model.model_exchange_refusal() {
+                return self.fail_model(self.abi.named("ExitInitializationMode"), error);
+            }
+        }
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
         if let Err(status) = self.check_finite(self.abi.named("ExitInitializationMode")) {

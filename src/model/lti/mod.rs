@@ -21,6 +21,10 @@ use crate::solver::StepCache;
 use nalgebra::DMatrix;
 use std::marker::PhantomData;
 
+/// Why a plant with switched effects does not run under Model Exchange: its mode
+/// changes would need event indicators, which it does not declare.
+const MODEL_EXCHANGE_REFUSAL: &str = "Model Exchange is not offered with switched effects on (tire_lift_off, two_rate_damper, end_stops or a friction force): use Co-Simulation, whose steps locate the switches exactly";
+
 /// x' = A x + B u, y = C x + D u + E u', and where the plant starts.
 #[derive(Debug, Clone)]
 pub struct Realisation {
@@ -795,12 +799,15 @@ impl<P: LinearPlant> Model for Linear<P> {
         self.prepared.as_ref().map_or(&[], |p| p.state())
     }
 
+    fn model_exchange_refusal(&self) -> Option<ModelError> {
+        let switched = self.prepared.as_ref()?.switched.is_some();
+        switched.then(|| ModelError::new(MODEL_EXCHANGE_REFUSAL))
+    }
+
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
         if prepared.switched.is_some() {
-            return Err(ModelError::new(
-                "Model Exchange is not offered with switched effects on (lift-off, stops, two-rate damper, friction): use Co-Simulation, whose steps locate the switches",
-            ));
+            return Err(ModelError::new(MODEL_EXCHANGE_REFUSAL));
         }
         if x.len() != prepared.states {
             return Err(ModelError::new(format!(
