@@ -85,11 +85,14 @@ def test_a_full_car_on_an_even_road_is_the_half_car_with_both_sides_lumped():
     for mine, theirs, factor in pairs:
         peak = np.max(np.abs(half[theirs]))
         error = np.max(np.abs(full[mine] - factor * half[theirs]))
-        assert error <= 1e-9 * peak, (mine, error / peak)
+        assert error <= 1e-8 * peak, (mine, error / peak)
     assert np.array_equal(full["contact_fl"], half["contact_f"])
     assert np.array_equal(full["contact_rr"], half["contact_r"])
     assert half["contact_f"].min() == 0.0 and half["contact_r"].min() == 0.0
-    assert np.max(np.abs(full["roll"])) < 1e-12
+    # The two sides' simultaneous switches are taken one after the other, and where a
+    # choice is rounding noise (a stuck strut's damper state) the sides may choose
+    # differently: they agree to the reference's 1e-8, not bit for bit.
+    assert np.max(np.abs(full["roll"])) < 1e-8 * np.max(np.abs(full["pitch"]))
 
 
 CORNER_CASES = {
@@ -133,3 +136,27 @@ def test_a_corner_under_a_moving_mount_is_the_reference(case):
 def test_bad_effect_parameters_of_the_cars_are_refused_naming_them(path, params, culprit):
     message = drive.refusal(path, params)
     assert culprit in message, message
+
+
+def test_a_stuck_strut_with_a_two_rate_damper_does_not_chatter():
+    """While a strut is stuck its damper's rate is zero in either damper state, and its
+    sign is rounding noise: deciding the damper's state by that sign switched it back
+    and forth at one instant until the bound (FullCar, rear strut friction; the C
+    catalogue with its effects on found it: this is its run of variant 2, with the same
+    fixed step h = 3 ms, and it failed at step 318)."""
+    params = {"end_stops": True, "two_rate_damper": True, "tire_lift_off": True, "gravity": 0.5,
+              "bump_clearance_f": 0.002, "rebound_clearance_f": 0.002, "bump_clearance_r": 0.002,
+              "rebound_clearance_r": 0.002, "F_strut_r": 20.0}
+    slave = drive.Slave(FULL_CAR)
+    try:
+        fmu = drive.initialize(slave, params, stop=10.0)
+        road, contact = slave.refs(["zr_fl"]), slave.refs(["contact_fl"])
+        h, flips, last = 3e-3, 0, 1.0
+        for k in range(1000):
+            fmu.setReal(road, [0.03 * np.sin(0.03 * k)])
+            fmu.doStep(k * h, h)
+            now = fmu.getReal(contact)[0]
+            flips, last = flips + (now != last), now
+        assert flips >= 2 and np.isfinite(fmu.getReal(slave.refs(["zs"]))[0])
+    finally:
+        slave.close()

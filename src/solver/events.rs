@@ -12,7 +12,10 @@
 //!   of its terms) counts as touched: it crosses at once if the trajectory is below
 //!   zero at the first sub-point, else it is watched from there (the wheel has just
 //!   left the road; a pair that just slid free accelerates from rest); one that
-//!   starts clearly below zero (an input jumped across it) switches at once;
+//!   starts clearly below zero (an input jumped across it) switches at once; a
+//!   touched guard never leads back to a mode already entered at the same instant
+//!   (a stuck strut's damper rate is zero in either damper state, and its sign at
+//!   the first sub-point is rounding noise);
 //! - at most `max_events` switches per step: past that the step fails with
 //!   [`EventError::TooManyEvents`], never a hang.
 
@@ -281,6 +284,9 @@ pub fn step(
     let mut report = StepReport::default();
     let mut elapsed = 0.0;
     let sub = limits.sub_steps.max(1);
+    // The modes entered at the current instant, and the touched guards of the current
+    // mode that stay put because switching would go back to one of them.
+    let mut instant = Instant::default();
     while h - elapsed > limits.time_tolerance * 0.5
         || report.event_times.is_empty() && elapsed == 0.0
     {
@@ -288,6 +294,7 @@ pub fn step(
         let u_start = input_at(u0, slope, elapsed);
         let (mut armed, immediate) = arm(current, x, &u_start, slope);
         if let Some(guard) = immediate {
+            instant.entered(elapsed, *mode);
             switch(
                 system,
                 mode,
@@ -298,11 +305,13 @@ pub fn step(
                 &mut report,
                 limits,
             )?;
+            instant.enter(elapsed, *mode);
             continue;
         }
         let remaining = h - elapsed;
         let width = remaining / sub as f64;
         let mut found = None;
+        let mut touched = false;
         let mut at = x.to_vec();
         for k in 0..sub {
             let s = elapsed + k as f64 * width;
@@ -339,10 +348,13 @@ pub fn step(
                     .iter()
                     .enumerate()
                     .position(|(index, guard)| {
-                        !armed[index] && guard.value(&next, &u_next, slope) < 0.0
+                        !armed[index]
+                            && !instant.staying.contains(&index)
+                            && guard.value(&next, &u_next, slope) < 0.0
                     });
                 if let Some(guard) = falling {
                     found = Some((guard, s, 0.0, at.clone()));
+                    touched = true;
                     break;
                 }
             }
@@ -357,6 +369,30 @@ pub fn step(
                 x.copy_from_slice(&at);
                 break;
             }
+            Some((guard, _, _, _)) if touched => {
+                // Decided by the sign at the first sub-point, which for a guard that
+                // stays at zero (a stuck strut's damper rate, in either damper state)
+                // is rounding noise: never back to a mode already entered at this
+                // instant, or the two would alternate until the bound.
+                let u_start = input_at(u0, slope, elapsed);
+                let mut scratch = x.to_vec();
+                let next = system.next_mode(*mode, guard, &mut scratch, &u_start);
+                if instant.entered(elapsed, *mode).contains(&next) {
+                    instant.staying.push(guard);
+                    continue;
+                }
+                switch(
+                    system,
+                    mode,
+                    guard,
+                    x,
+                    &u_start,
+                    elapsed,
+                    &mut report,
+                    limits,
+                )?;
+                instant.enter(elapsed, *mode);
+            }
             Some((guard, s, time, start)) => {
                 let u_s = input_at(u0, slope, s);
                 let landed = advance(current, &start, &u_s, slope, ramped, time);
@@ -366,6 +402,7 @@ pub fn step(
                 x.copy_from_slice(&landed);
                 elapsed = s + time;
                 let u_event = input_at(u0, slope, elapsed);
+                instant.entered(elapsed, *mode);
                 switch(
                     system,
                     mode,
@@ -376,10 +413,39 @@ pub fn step(
                     &mut report,
                     limits,
                 )?;
+                instant.enter(elapsed, *mode);
             }
         }
     }
     Ok(report)
+}
+
+/// The modes entered at one instant of a step, against chattering there.
+#[derive(Default)]
+struct Instant {
+    time: f64,
+    modes: Vec<usize>,
+    /// Touched guards of the current mode left as they are (see `step`).
+    staying: Vec<usize>,
+}
+
+impl Instant {
+    /// The modes entered at `time`, starting afresh (with `current`) at a new time.
+    fn entered(&mut self, time: f64, current: usize) -> &[usize] {
+        if self.modes.is_empty() || self.time != time {
+            self.time = time;
+            self.modes = vec![current];
+            self.staying.clear();
+        }
+        &self.modes
+    }
+
+    /// The switch to `mode` at `time` happened.
+    fn enter(&mut self, time: f64, mode: usize) {
+        self.entered(time, mode);
+        self.modes.push(mode);
+        self.staying.clear();
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
