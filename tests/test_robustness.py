@@ -28,6 +28,28 @@ LAYOUT = {
 }
 
 
+# The effects on, for the catalogue again with switching plants: stops with 2 mm
+# clearances, light gravity (so the tires lift off on the catalogue's roads), a two-rate
+# damper and strut friction (ROBUSTNESS_SETUP).
+STOPS = {"end_stops": True, "two_rate_damper": True, "tire_lift_off": True, "gravity": 0.5}
+EFFECTS = {
+    "QuarterCar": {**STOPS, "bump_clearance": 0.002, "rebound_clearance": 0.002, "F_strut": 20.0},
+    "HalfCar": {**STOPS, "bump_clearance_f": 0.002, "rebound_clearance_f": 0.002,
+                "bump_clearance_r": 0.002, "rebound_clearance_r": 0.002, "F_strut_f": 40.0},
+    "FullCar": {**STOPS, "bump_clearance_f": 0.002, "rebound_clearance_f": 0.002,
+                "bump_clearance_r": 0.002, "rebound_clearance_r": 0.002, "F_strut_r": 20.0},
+    "Corner": {**STOPS, "body_load": 10.0, "bump_clearance": 0.002, "rebound_clearance": 0.002},
+}
+
+
+def setup_of(model):
+    """ROBUSTNESS_SETUP for the model with its effects on."""
+    description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
+    variables = {v.name: v for v in description.modelVariables}
+    return ",".join(f"{'b' if variables[n].type == 'Boolean' else 'r'}:{variables[n].valueReference}={float(v)!r}"
+                    for n, v in EFFECTS[model].items())
+
+
 @pytest.fixture(scope="module")
 def executable(tmp_path_factory):
     if not (HEADERS / "fmi2Functions.h").is_file():
@@ -49,11 +71,13 @@ def layout_of(model):
     return description.guid, layout
 
 
-@pytest.fixture(params=sorted(LAYOUT), scope="module")
+@pytest.fixture(params=sorted(LAYOUT) + [f"{m}+effects" for m in sorted(EFFECTS)], scope="module")
 def robustness(request, executable):
-    model = request.param
+    model, _, effects = request.param.partition("+")
     guid, layout = layout_of(model)
     env = dict(os.environ, ROBUSTNESS_LAYOUT=layout)
+    if effects:
+        env["ROBUSTNESS_SETUP"] = setup_of(model)
 
     def run(*mode, valgrind=False):
         command = [str(executable), str(LIBRARY), guid, *map(str, mode)]
@@ -115,3 +139,23 @@ def test_valgrind_memcheck_is_clean(robustness, mode):
     errors, report = leak_report(robustness(*mode, valgrind=True))
     assert errors == 0
     assert report.get("definitely", 0) == 0 and report.get("indirectly", 0) == 0
+
+
+CONTACT = {"QuarterCar": ("zr", "contact"), "HalfCar": ("zr_f", "contact_f"),
+           "FullCar": ("zr_fl", "contact_fl"), "Corner": ("zr", "contact")}
+
+
+@pytest.mark.parametrize("model", sorted(EFFECTS))
+def test_the_effects_setup_makes_the_catalogue_roads_switch(model):
+    """The catalogue's road (robustness.c, road()) lifts the wheels off with the effects
+    setup, so the +effects runs above exercise switching plants."""
+    import numpy as np
+    import drive
+
+    road, contact = CONTACT[model]
+    grid = np.arange(0, 3001) * 1e-3
+    k = np.arange(len(grid))
+    out = drive.run_held(str(FMU_DIR / f"{model}.fmu"), EFFECTS[model], grid,
+                         {road: 0.02 * np.sin(0.02 * k)}, [contact])
+    flips = np.count_nonzero(np.diff(out[contact]))
+    assert flips >= 2, flips  # at least one lift-off and one landing

@@ -12,7 +12,10 @@
  * parameter, a stiffness that must be > 0, a damping (refused at -1), the road input, a
  * second input, the first of the contiguous outputs, their number, the number of
  * variables, two parameters refused at 0 and one refused at -2, and optionally the
- * number of continuous states (Model Exchange).
+ * number of continuous states (Model Exchange). ROBUSTNESS_SETUP, if set, gives
+ * parameters that every Co-Simulation instance from ready() takes in initialization
+ * mode (switched effects, say), comma-separated as r:VR=VALUE (Real) or b:VR=0|1
+ * (Boolean).
  */
 #include <dlfcn.h>
 #include <limits.h>
@@ -97,6 +100,52 @@ static int read_layout(const char *text) {
     return 1;
 }
 
+/* Parameters every ready() instance takes (ROBUSTNESS_SETUP). */
+enum { MAX_SETUP = 32 };
+static int n_setup = 0;
+static char setup_kind[MAX_SETUP];
+static fmi2ValueReference setup_vr[MAX_SETUP];
+static double setup_value[MAX_SETUP];
+
+static int read_setup(const char *text) {
+    while (*text) {
+        char kind;
+        unsigned long vr;
+        double value;
+        int used = 0;
+        if (n_setup == MAX_SETUP || sscanf(text, "%c:%lu=%lf%n", &kind, &vr, &value, &used) != 3 ||
+            (kind != 'r' && kind != 'b')) {
+            fprintf(stderr, "ROBUSTNESS_SETUP must be up to %d entries r:VR=VALUE or b:VR=0|1, "
+                            "comma-separated\n", MAX_SETUP);
+            return 0;
+        }
+        setup_kind[n_setup] = kind;
+        setup_vr[n_setup] = (fmi2ValueReference)vr;
+        setup_value[n_setup] = value;
+        n_setup++;
+        text += used;
+        if (*text == ',') text++;
+    }
+    return 1;
+}
+
+static void apply_setup(fmi2Component c) {
+    for (int i = 0; i < n_setup; i++) {
+        fmi2Status status;
+        if (setup_kind[i] == 'b') {
+            fmi2Boolean on = setup_value[i] != 0.0;
+            status = SetBoolean(c, &setup_vr[i], 1, &on);
+        } else {
+            status = SetReal(c, &setup_vr[i], 1, &setup_value[i]);
+        }
+        if (status != fmi2OK) {
+            failed++;
+            fprintf(stderr, "FAIL: ROBUSTNESS_SETUP entry %d (value reference %u) refused\n", i,
+                    (unsigned)setup_vr[i]);
+        }
+    }
+}
+
 /* The value references of the outputs. */
 static void output_refs(fmi2ValueReference *out) {
     for (size_t i = 0; i < N_OUT; i++) out[i] = VR_ZS + (fmi2ValueReference)i;
@@ -123,6 +172,7 @@ static fmi2Component ready(void) {
     if (!c) return NULL;
     SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 10.0);
     EnterInitializationMode(c);
+    apply_setup(c);
     ExitInitializationMode(c);
     return c;
 }
@@ -437,6 +487,7 @@ static void hostile(void) {
         EXPECT(Reset(b), fmi2OK);
         SetupExperiment(b, fmi2False, 0.0, 0.0, fmi2True, 10.0);
         EnterInitializationMode(b);
+        apply_setup(b); /* Reset went back to the defaults */
         ExitInitializationMode(b);
         CHECK(run(b, 300, 1e-3, 2, reused));
         CHECK(memcmp(fresh, reused, N_OUT * sizeof fresh[0]) == 0);
@@ -592,6 +643,8 @@ int main(int argc, char **argv) {
     guid = argv[2];
     const char *layout = getenv("ROBUSTNESS_LAYOUT");
     if (layout && !read_layout(layout)) return 2;
+    const char *setup = getenv("ROBUSTNESS_SETUP");
+    if (setup && !read_setup(setup)) return 2;
     int n = argc > 4 ? atoi(argv[4]) : 0;
     if (strcmp(argv[3], "hostile") == 0) hostile();
     else if (strcmp(argv[3], "cycles") == 0) cycles(n);
