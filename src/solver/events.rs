@@ -294,7 +294,6 @@ pub fn step(
         let u_start = input_at(u0, slope, elapsed);
         let (mut armed, immediate) = arm(current, x, &u_start, slope);
         if let Some(guard) = immediate {
-            instant.entered(elapsed, *mode);
             switch(
                 system,
                 mode,
@@ -302,10 +301,9 @@ pub fn step(
                 x,
                 &u_start,
                 elapsed,
-                &mut report,
+                (&mut report, &mut instant),
                 limits,
             )?;
-            instant.enter(elapsed, *mode);
             continue;
         }
         let remaining = h - elapsed;
@@ -388,10 +386,9 @@ pub fn step(
                     x,
                     &u_start,
                     elapsed,
-                    &mut report,
+                    (&mut report, &mut instant),
                     limits,
                 )?;
-                instant.enter(elapsed, *mode);
             }
             Some((guard, s, time, start)) => {
                 let u_s = input_at(u0, slope, s);
@@ -402,7 +399,6 @@ pub fn step(
                 x.copy_from_slice(&landed);
                 elapsed = s + time;
                 let u_event = input_at(u0, slope, elapsed);
-                instant.entered(elapsed, *mode);
                 switch(
                     system,
                     mode,
@@ -410,10 +406,9 @@ pub fn step(
                     x,
                     &u_event,
                     elapsed,
-                    &mut report,
+                    (&mut report, &mut instant),
                     limits,
                 )?;
-                instant.enter(elapsed, *mode);
             }
         }
     }
@@ -456,9 +451,10 @@ fn switch(
     x: &mut [f64],
     u: &[f64],
     time: f64,
-    report: &mut StepReport,
+    (report, instant): (&mut StepReport, &mut Instant),
     limits: &EventLimits,
 ) -> Result<(), EventError> {
+    instant.entered(time, *mode);
     report.event_times.push(time);
     if report.event_times.len() > limits.max_events {
         return Err(EventError::TooManyEvents {
@@ -467,6 +463,7 @@ fn switch(
         });
     }
     *mode = system.next_mode(*mode, guard, x, u);
+    instant.enter(time, *mode);
     Ok(())
 }
 
