@@ -2,6 +2,7 @@
 drives zr through an override manipulator, and agrees with fmpy."""
 
 import numpy as np
+import pytest
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimManipulator import CosimManipulator
@@ -57,25 +58,38 @@ def test_libcosim_agrees_with_fmpy(quarter_car_fmu):
         assert error <= 1e-12, (name, error)
 
 
-def test_libcosim_runs_the_full_car_like_fmpy():
+FULL_CAR_CASES = {
+    "linear": ({"Bt_f": 150.0, "Karb_r": 8000.0}, 1.0),
+    # Issue 13: lift-off, stops, two-rate dampers and front strut friction on a road
+    # that lifts the wheels off.
+    "effects": ({"tire_lift_off": True, "end_stops": True, "two_rate_damper": True, "F_strut_f": 50.0,
+                 "bump_clearance_r": 0.03}, 5.0),
+}
+
+
+@pytest.mark.parametrize("case", sorted(FULL_CAR_CASES))
+def test_libcosim_runs_the_full_car_like_fmpy(case):
     """The FullCar under libcosim: a road on each wheel through the override
     manipulator, parameters as initial values; the same as fmpy's run."""
     from conftest import FMU_DIR
     from test_vehicles import run_fmu
 
     path = str(FMU_DIR / "FullCar.fmu")
-    params = {"Bt_f": 150.0, "Karb_r": 8000.0}
+    params, scale = FULL_CAR_CASES[case]
     steps = 1000
     grid = np.arange(steps + 1) * (STEP_NS * 1e-9)
     corners = ["fl", "fr", "rl", "rr"]
-    zr = np.stack([road(grid - 0.1 * i) for i in range(4)], axis=1)
-    outputs = ["zs", "pitch", "roll", "acc_seat", "zu_fl", "tire_force_rr"]
+    zr = scale * np.stack([road(grid - 0.1 * i) for i in range(4)], axis=1)
+    outputs = ["zs", "pitch", "roll", "acc_seat", "zu_fl", "tire_force_rr", "contact_rl"]
     log_output_level(CosimLogLevel.WARNING)
     execution = CosimExecution.from_step_size(step_size=STEP_NS)
     index = execution.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name="full_car"))
     refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
     for name, value in params.items():
-        assert execution.real_initial_value(index, refs[name], value)
+        if isinstance(value, bool):
+            assert execution.boolean_initial_value(index, refs[name], value)
+        else:
+            assert execution.real_initial_value(index, refs[name], value)
     manipulator = CosimManipulator.create_override()
     observer = CosimObserver.create_last_value()
     assert execution.add_manipulator(manipulator) and execution.add_observer(observer)
@@ -86,6 +100,7 @@ def test_libcosim_runs_the_full_car_like_fmpy():
         assert execution.step(), f"libcosim step {k} failed"
         samples[k] = observer.last_real_values(index, [refs[n] for n in outputs])
     expected, _, _ = run_fmu("FullCar", params, grid, zr, np.zeros_like(zr), outputs)
+    assert (expected["contact_rl"].min() == 0.0) == (case == "effects")
     for i, name in enumerate(outputs):
         peak = np.max(np.abs(expected[name][1:]))
         assert peak > 0

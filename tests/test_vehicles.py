@@ -55,8 +55,7 @@ def run_fmu(model, params, times, zr, fa, outputs):
         fmu = slave.fmu
         fmu.setupExperiment(startTime=0.0, stopTime=times[-1])
         fmu.enterInitializationMode()
-        for name, value in params.items():
-            fmu.setReal(slave.refs([name]), [value])
+        drive.set_parameters(slave, params)
         vehicle_inputs = [v.name for v in slave.description.modelVariables if v.causality == "input"]
         in_refs = slave.refs(vehicle_inputs)
         fmu.setReal(in_refs, list(zr[0]) + list(fa[0]))
