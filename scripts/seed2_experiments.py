@@ -1,8 +1,9 @@
 """Seed 2's Table 1 through the FMUs: experiments A-D (pulse width 50, 75, 50, 25 %;
 period 1, 1, 2, 2 s; 4 s each) for body masses Ms = 4.29, 4.59, 4.79 kg with
 Mu = 1.48 kg. Writes one CSV per run and one PNG per experiment (body displacement as
-in seed 2's Fig. 4, tire displacement as in its Fig. 5), and prints peak and
-undershoot per run.
+in seed 2's Fig. 4, tire displacement as in its Fig. 5), and prints per run the peak,
+the undershoot and where body and tire are at the end of the last pulse's off phase
+(seed 2: the tire returns to its start, the body does not fully return).
 
 With --friction F (N) the strut has dry friction F (seed 2 blames friction for the
 gap between its rig and its simulation), with --frame-friction F each plate has dry
@@ -80,7 +81,8 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    print(f"{'run':>10} {'body peak [mm]':>15} {'body undershoot [mm]':>21} {'tire peak [mm]':>15}")
+    print(f"{'run':>10} {'body peak [mm]':>15} {'body undershoot [mm]':>21} {'tire peak [mm]':>15} "
+          f"{'body - road at rest [mm]':>25} {'tire - road at rest [mm]':>25}")
     for experiment, (width, period) in EXPERIMENTS.items():
         fig, (body, tire) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
         for ms in BODY_MASSES:
@@ -90,8 +92,11 @@ def main():
                 writer = csv.writer(f)
                 writer.writerow(list(r))
                 writer.writerows(np.column_stack(list(r.values())).tolist())
+            # The last sample before the run ends, in the last pulse's off phase.
+            rest = np.searchsorted(r["time"], STOP - STEP / 2) - 1
             print(f"{experiment + ' ' + format(ms, '.2f'):>10} {1e3 * r['zs'].max():15.3f} "
-                  f"{1e3 * r['zs'].min():21.3f} {1e3 * r['zu'].max():15.3f}")
+                  f"{1e3 * r['zs'].min():21.3f} {1e3 * r['zu'].max():15.3f} "
+                  f"{1e3 * (r['zs'] - r['zr'])[rest]:25.4f} {1e3 * (r['zu'] - r['zr'])[rest]:25.4f}")
             body.plot(r["time"], 1e3 * r["zs"], color=COLOURS[ms], label=f"Ms = {ms} kg")
             tire.plot(r["time"], 1e3 * r["zu"], color=COLOURS[ms], label=f"Ms = {ms} kg")
         for ax in (body, tire):
