@@ -6,3 +6,4 @@
 pub use crate::numerics::linear;
 pub mod plant;
 pub mod quarter_car;
+pub mod random_road;

@@ -189,7 +189,21 @@ fn parse(args: &[String]) -> Result<(Parameters, Options), CliError> {
 }
 
 pub fn analyze(args: &[String]) -> Result<String, CliError> {
-    let (model, rest) = take_model(args)?;
+    let (road, args) = super::analyze_road::take_road(args)?;
+    let (model, rest) = take_model(&args)?;
+    if let Some((road, speed)) = road {
+        let entry = match model {
+            Some(entry) => entry,
+            None => find("QuarterCar").ok_or_else(|| CliError::usage("no QuarterCar"))?,
+        };
+        let (values, options) = super::analyze_plant::parse(entry, &rest)?;
+        if options.bode.is_some() {
+            return Err(CliError::usage(
+                "--bode does not go with --road: run them separately",
+            ));
+        }
+        return super::analyze_road::analyze(entry, &road, &speed, &values, options.json);
+    }
     if let Some(entry) = model.filter(|e| e.spec.model_identifier != "QuarterCar") {
         return super::analyze_plant::analyze(entry, &rest);
     }

@@ -14,7 +14,7 @@ use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
 /// The parameter values with the `--param` overrides, and the other options.
-fn parse(entry: &ModelEntry, args: &[String]) -> Result<(Vec<f64>, Options), CliError> {
+pub(super) fn parse(entry: &ModelEntry, args: &[String]) -> Result<(Vec<f64>, Options), CliError> {
     let spec = entry.spec;
     let settable: Vec<&str> = spec
         .variables

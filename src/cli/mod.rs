@@ -5,6 +5,7 @@
 
 mod analyze;
 mod analyze_plant;
+mod analyze_road;
 mod pack;
 
 use std::fmt;
@@ -41,6 +42,9 @@ commands:
                                   seed 1's analyses of a linear model: QuarterCar (the default;
                                   NAME: Ms Mu Ks Bs Kt Bt), HalfCar or FullCar (NAME: any of its
                                   real parameters)
+  analyze --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--json]
+                                  exact stationary RMS of every output on an ISO 8608 road
+                                  and the ISO 2631-1 Wk comfort figure (QuarterCar so far)
   describe [--out DIR]            write modelDescription/<Model>.xml for every model
   variables [MODEL]               print the variable table as Markdown
   help, --help                    print this text
@@ -84,7 +88,12 @@ modes, stability, controllability, observability, transfer functions, static def
                       function; `-` writes only the CSV, to standard output
   --fmin HZ           lowest frequency (default 0.1)
   --fmax HZ           highest frequency (default 100)
-  --points N          number of log-spaced frequencies, at least 2 (default 400)";
+  --points N          number of log-spaced frequencies, at least 2 (default 400)
+  --road iso:X --speed V
+                      instead: the exact stationary RMS of every output on an ISO 8608 road
+                      of class X (A to H, waviness 2) at V m/s, from a Lyapunov equation,
+                      and the ISO 2631-1 Wk-weighted body acceleration (models with one road
+                      input: QuarterCar); with --param and --json";
 
 /// `--help` or `-h` among the arguments.
 fn wants_help(args: &[String]) -> bool {

@@ -17,6 +17,7 @@ pub mod units;
 pub mod variable;
 pub mod vehicle;
 pub mod vehicle_road;
+pub mod weighting;
 
 pub use variable::{
     access_table, Access, Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType,

@@ -1,0 +1,144 @@
+"""Issue 14, part 3 (QuarterCar so far): `suspension analyze --road iso:X --speed V`
+against independent references:
+- the classic closed forms for a quarter car on a white road velocity of intensity q
+  (E[w(t) w(t + tau)] = q delta(tau)): E[(zs - zu)^2] = q (Ms + Mu) / (2 Bs), and
+  E[zs''^2] = q/2 (Kt Bs / Ms^2 + Ks^2 (Ms + Mu) / (Ms^2 Bs)), both with Bt = 0;
+- scipy's solve_continuous_lyapunov on the quarter car written again here from its
+  equations;
+- the frequency-domain integral of |H(j w)|^2 times the ISO 8608 road spectrum, with
+  the ISO 2631-1 Wk weighting written again here from the standard's factors."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+from scipy.linalg import solve_continuous_lyapunov
+
+from conftest import ROOT
+
+SUSPENSION = ROOT / "target" / "release" / "suspension"
+DEFAULT = {"Ms": 250.0, "Mu": 35.0, "Ks": 16000.0, "Bs": 1500.0, "Kt": 160000.0}
+N0 = 0.1
+
+
+def analyze(*args):
+    result = subprocess.run([str(SUSPENSION), "analyze", *args, "--json"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def params_args(p):
+    return [a for name, v in p.items() for a in ("--param", f"{name}={v}")]
+
+
+def intensity(gd, speed):
+    """q of the road velocity: its one-sided density 4 pi^2 Gd n0^2 V per Hz, halved."""
+    return 2 * np.pi ** 2 * gd * N0 ** 2 * speed
+
+
+CASES = [DEFAULT, {"Ms": 400.0, "Mu": 50.0, "Ks": 30000.0, "Bs": 900.0, "Kt": 250000.0}]
+
+
+@pytest.mark.parametrize("p", CASES, ids=["default", "other"])
+@pytest.mark.parametrize("road,speed", [("C", 20.0), ("B", 7.5), ("F", 31.0)])
+def test_closed_forms_of_the_quarter_car(p, road, speed):
+    out = analyze("--road", f"iso:{road}", "--speed", str(speed), *params_args(p))
+    gd = 16e-6 * 4 ** "ABCDEFGH".index(road)
+    q = intensity(gd, speed)
+    assert out["road"]["velocity_intensity"] == pytest.approx(q, rel=1e-14)
+    ms, mu, ks, bs, kt = (p[k] for k in ("Ms", "Mu", "Ks", "Bs", "Kt"))
+    rattle = np.sqrt(q * (ms + mu) / (2 * bs))
+    comfort = np.sqrt(q / 2 * (kt * bs / ms ** 2 + ks ** 2 * (ms + mu) / (ms ** 2 * bs)))
+    assert out["rms"]["susp_defl"] == pytest.approx(rattle, rel=1e-10)
+    assert out["rms"]["acc_s"] == pytest.approx(comfort, rel=1e-10)
+    assert out["follows_the_road"] == ["zs", "zu"]
+
+
+def quarter_car(p):
+    """x = (zs, vs, zu, vu), input the road height; A and b written from the equations."""
+    ms, mu, ks, bs, kt = (p[k] for k in ("Ms", "Mu", "Ks", "Bs", "Kt"))
+    a = np.array([[0, 1, 0, 0],
+                  [-ks / ms, -bs / ms, ks / ms, bs / ms],
+                  [0, 0, 0, 1],
+                  [ks / mu, bs / mu, -(ks + kt) / mu, -bs / mu]])
+    b = np.array([0, 0, 0, kt / mu])
+    rows = {"vs": [0, 1, 0, 0], "vu": [0, 0, 0, 1], "susp_defl": [1, 0, -1, 0],
+            "susp_force": [-ks, -bs, ks, bs], "acc_s": list(a[1]), "acc_u": list(a[3])}
+    # tire_defl = zu - zr and tire_force = kt (zr - zu) carry the road: in x~ = x - x_inf zr
+    # with x_inf = (1, 0, 1, 0) they are zu~ and -kt zu~.
+    rows["tire_defl"], rows["tire_force"] = [0, 0, 1, 0], [0, 0, -kt, 0]
+    return a, b, {k: np.array(v, dtype=float) for k, v in rows.items()}
+
+
+@pytest.mark.parametrize("p", CASES, ids=["default", "other"])
+def test_against_scipy_lyapunov(p):
+    out = analyze("--road", "iso:D", "--speed", "25", *params_args(p))
+    q = intensity(1024e-6, 25.0)
+    a, b, rows = quarter_car(p)
+    x_inf = -np.linalg.solve(a, b)
+    assert np.allclose(x_inf, [1, 0, 1, 0])
+    covariance = solve_continuous_lyapunov(a, -q * np.outer(x_inf, x_inf))
+    for name, row in rows.items():
+        expected = np.sqrt(row @ covariance @ row)
+        assert out["rms"][name] == pytest.approx(expected, rel=1e-9), name
+
+
+def wk(f):
+    """ISO 2631-1 Wk written from the standard's factors (s = j 2 pi f)."""
+    s = 2j * np.pi * f
+    w = lambda hz: 2 * np.pi * hz  # noqa: E731
+    q = 1 / np.sqrt(2)
+    h = s ** 2 / (s ** 2 + s * w(0.4) / q + w(0.4) ** 2) * w(100) ** 2 / (s ** 2 + s * w(100) / q + w(100) ** 2)
+    h *= (1 + s / w(12.5)) / (1 + s / (w(12.5) * 0.63) + s ** 2 / w(12.5) ** 2)
+    h *= (1 + s / (w(2.37) * 0.91) + s ** 2 / w(2.37) ** 2) / (1 + s / (w(3.35) * 0.91) + s ** 2 / w(3.35) ** 2) \
+        * (w(2.37) / w(3.35)) ** 2
+    return h
+
+
+def test_the_wk_weighting_against_iso_8041():
+    # ISO 8041's table of Wk: 1.054 at 6.3 Hz, 0.531 at 1 Hz ... (three decimals).
+    assert abs(wk(6.3)) == pytest.approx(1.054, abs=5e-4)
+
+
+@pytest.mark.parametrize("p", CASES, ids=["default", "other"])
+def test_comfort_figure_against_the_frequency_domain(p):
+    """sigma^2 = int |Wk H_acc|^2 G(f) df with the road height's one-sided density
+    G(f) = Gd n0^2 V / f^2 (waviness 2), H_acc the body acceleration per road height."""
+    gd, speed = 256e-6, 20.0
+    out = analyze("--road", "iso:C", "--speed", str(speed), *params_args(p))
+    a, b, rows = quarter_car(p)
+
+    def h_acc(f):
+        x = np.linalg.solve(2j * np.pi * f * np.eye(4) - a, b)
+        return rows["acc_s"] @ x
+
+    density = lambda f: gd * N0 ** 2 * speed / f ** 2  # noqa: E731
+
+    def integral(weighted):
+        def g(log_f):
+            f = np.exp(log_f)
+            h = h_acc(f) * (wk(f) if weighted else 1.0)
+            return abs(h) ** 2 * density(f) * f
+        return quad(g, np.log(1e-4), np.log(1e4), limit=2000, epsabs=0, epsrel=1e-12)[0]
+
+    assert out["rms"]["acc_s"] == pytest.approx(np.sqrt(integral(False)), rel=1e-7)
+    assert out["comfort"]["output"] == "acc_s" and out["comfort"]["weighting"] == "Wk"
+    assert out["comfort"]["rms"] == pytest.approx(np.sqrt(integral(True)), rel=1e-7)
+    assert out["comfort"]["rms"] < out["rms"]["acc_s"]
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--road", "iso:Q", "--speed", "20"], "iso:A to iso:H"),
+    (["--road", "iso:C"], "--road needs --speed"),
+    (["--speed", "20"], "--speed needs --road"),
+    (["--road", "iso:C", "--speed", "-3"], "must be > 0"),
+    (["--road", "iso:C", "--speed", "fast"], "--speed"),
+    (["--model", "HalfCar", "--road", "iso:C", "--speed", "20"], "delay"),
+    (["--road", "iso:C", "--speed", "20", "--param", "Bs=-1"], "Bs"),
+])
+def test_bad_road_options_are_refused_in_one_line(args, message):
+    result = subprocess.run([str(SUSPENSION), "analyze", *args], capture_output=True, text=True)
+    assert result.returncode != 0 and message in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and result.stdout == ""
