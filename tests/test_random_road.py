@@ -135,10 +135,60 @@ def test_comfort_figure_against_the_frequency_domain(p):
     (["--speed", "20"], "--speed needs --road"),
     (["--road", "iso:C", "--speed", "-3"], "must be > 0"),
     (["--road", "iso:C", "--speed", "fast"], "--speed"),
-    (["--model", "HalfCar", "--road", "iso:C", "--speed", "20"], "delay"),
+    (["--model", "Body", "--road", "iso:C", "--speed", "20"], "no road input"),
     (["--road", "iso:C", "--speed", "20", "--param", "Bs=-1"], "Bs"),
 ])
 def test_bad_road_options_are_refused_in_one_line(args, message):
     result = subprocess.run([str(SUSPENSION), "analyze", *args], capture_output=True, text=True)
     assert result.returncode != 0 and message in result.stderr, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and result.stdout == ""
+
+
+def test_a_decoupled_half_car_is_two_quarter_cars_in_the_frequency_domain():
+    """With Iyy = Ms a b the axles decouple: each corner of the half car (frequency
+    domain, the rear delayed) equals a quarter car with sprung mass Ms b/(a+b) at the
+    front and Ms a/(a+b) at the rear (Lyapunov), and the closed form holds."""
+    ms, a, b = 1200.0, 1.2, 1.4
+    half = analyze("--model", "HalfCar", "--road", "iso:C", "--speed", "20", "--param", f"Iyy={ms * a * b}")
+    q = intensity(256e-6, 20.0)
+    for axle, share, mu, ks, bs, kt in [("f", b, 70.0, 36000.0, 3000.0, 320000.0),
+                                         ("r", a, 70.0, 40000.0, 2800.0, 320000.0)]:
+        body = ms * share / (a + b)
+        quarter = analyze("--road", "iso:C", "--speed", "20",
+                          *params_args({"Ms": body, "Mu": mu, "Ks": ks, "Bs": bs, "Kt": kt}))
+        for name in ["susp_defl", "tire_defl", "vu", "acc_u", "susp_force", "tire_force"]:
+            assert half["rms"][f"{name}_{axle}"] == pytest.approx(quarter["rms"][name], rel=1e-8), name
+        assert half["rms"][f"susp_defl_{axle}"] == pytest.approx(np.sqrt(q * (body + mu) / (2 * bs)), rel=1e-8)
+    assert half["method"]["rear_delay"] == pytest.approx((a + b) / 20.0)
+
+
+def test_the_coupled_half_car_with_its_rear_delay_against_the_frequency_domain():
+    """The default half car (coupled pitch and heave), its rear road the front's
+    delayed by (a + b)/V: the variance integral written again here from the half
+    car's equations and taken by scipy's quad."""
+    ms, iyy, a, b = 1200.0, 1800.0, 1.2, 1.4
+    mu, ks_f, bs_f, ks_r, bs_r, kt = 70.0, 36000.0, 3000.0, 40000.0, 2800.0, 320000.0
+    gd, speed = 256e-6, 20.0
+    out = analyze("--model", "HalfCar", "--road", "iso:C", "--speed", str(speed))
+    # q = (zs, pitch, zu_f, zu_r); pitch positive nose down: the body at x is zs - x pitch.
+    g_f, g_r = np.array([-1.0, a, 1.0, 0.0]), np.array([-1.0, -b, 0.0, 1.0])  # wheel - body point
+    m = np.diag([ms, iyy, mu, mu])
+    k = ks_f * np.outer(g_f, g_f) + ks_r * np.outer(g_r, g_r) + np.diag([0, 0, kt, kt])
+    c = bs_f * np.outer(g_f, g_f) + bs_r * np.outer(g_r, g_r)
+    inputs = np.array([[0, 0, kt, 0], [0, 0, 0, kt]], dtype=float).T
+    delay = (a + b) / speed
+    outputs = {"pitch": lambda x, w: x[1], "acc_s": lambda x, w: -w * w * x[0],
+               "susp_defl_f": lambda x, w: -g_f @ x, "susp_defl_r": lambda x, w: -g_r @ x}
+
+    def integrand(log_f, name):
+        f = np.exp(log_f)
+        w = 2 * np.pi * f
+        x = np.linalg.solve(-w * w * m + 1j * w * c + k, inputs)
+        h = outputs[name](x[:, 0], w) + outputs[name](x[:, 1], w) * np.exp(-1j * w * delay)
+        return abs(h) ** 2 * gd * N0 ** 2 * speed / f ** 2 * f
+
+    for name in outputs:
+        variance = quad(integrand, np.log(1e-8), np.log(1e4), args=(name,), limit=5000,
+                        epsabs=0, epsrel=1e-11)[0]
+        assert out["rms"][name] == pytest.approx(np.sqrt(variance), rel=1e-7), name
+    assert out["method"] == {"name": "frequency domain", "tracks": 1, "rear_delay": pytest.approx(delay)}

@@ -13,6 +13,16 @@
 //! finite when E, a tire damper passing the road's velocity through, is zero).
 //! The covariance P of x~ (with a weighting filter appended) solves
 //! A P + P A^T + q b b^T = 0.
+//!
+//! A car's rear wheels run in the front wheels' track, wheelbase / V later, and its
+//! left and right tracks are independent. A delay has no finite state space, but it is
+//! exact in the frequency domain: per track, the output's response is
+//! H(f) = sum over the track's wheels of H_k(j w) e^(-j w tau_k), and its variance is
+//! the integral over f of |H(f)|^2 G(f), G(f) = Gd(n0) n0^2 V / f^2 the road height's
+//! one-sided density, summed over the tracks ([`statistics_in_tracks`]). The integral
+//! is taken by adaptive Gauss-Kronrod quadrature over log f from 1e-8 to 1e6 Hz, to a
+//! relative 1e-10, with both tails in closed form (below, the integrand falls like f;
+//! above, only the feedthrough D is left).
 
 #![forbid(unsafe_code)]
 
@@ -79,7 +89,22 @@ pub struct RoadStatistics {
     pub weighted: Vec<Statistic>,
 }
 
-/// Relative size under which a static gain counts as zero.
+type Matrices<'a> = (
+    &'a DMatrix<f64>,
+    &'a DMatrix<f64>,
+    &'a DMatrix<f64>,
+    &'a DMatrix<f64>,
+    &'a DMatrix<f64>,
+);
+
+/// A, B, C, D and E.
+fn matrices(r: &Realisation) -> Matrices<'_> {
+    (&r.a, &r.b, &r.c, &r.d, &r.e)
+}
+
+/// Size under which a static gain counts as zero, relative to |c| |x_inf| + |d| (the
+/// row's size times the rest state's: a row of tiny entries is no reason to call a
+/// rounding residue a gain).
 const ZERO_GAIN: f64 = 1e-9;
 
 pub fn statistics(
@@ -88,13 +113,7 @@ pub fn statistics(
     q: f64,
     weighted: &[(usize, &Filter)],
 ) -> Option<RoadStatistics> {
-    let (a, b, c, d, e) = (
-        &realisation.a,
-        &realisation.b,
-        &realisation.c,
-        &realisation.d,
-        &realisation.e,
-    );
+    let (a, b, c, d, e) = matrices(realisation);
     let n = a.nrows();
     let x_inf = -a.clone().lu().solve(&b.column(road).into_owned())?;
     // One block system: the plant, then each weighting filter fed by its output.
@@ -136,7 +155,7 @@ pub fn statistics(
     };
     let gain_of = |output: usize| {
         let gain = c.row(output).dot(&x_inf.transpose()) + d[(output, road)];
-        let scale = c.row(output).abs().dot(&x_inf.abs().transpose()) + d[(output, road)].abs();
+        let scale = c.row(output).norm() * x_inf.norm() + d[(output, road)].abs();
         (gain, scale.max(f64::MIN_POSITIVE))
     };
     let outputs = (0..c.nrows())
@@ -155,6 +174,129 @@ pub fn statistics(
         })
         .collect();
     Some(RoadStatistics { outputs, weighted })
+}
+
+/// One road track: the input columns of its wheels and each one's delay [s] behind
+/// the first.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    pub wheels: Vec<(usize, f64)>,
+}
+
+/// The statistics of a plant whose road inputs lie in independent `tracks`, each a
+/// white road velocity of intensity `q` with delayed copies at its wheels (see the
+/// module doc); `weighted` outputs are passed through their filters first.
+pub fn statistics_in_tracks(
+    realisation: &Realisation,
+    tracks: &[Track],
+    q: f64,
+    weighted: &[(usize, &Filter)],
+) -> Option<RoadStatistics> {
+    let (a, b, c, d, e) = matrices(realisation);
+    let lu = a.clone().lu();
+    // Per output, whether some track moves it statically or feeds white noise through.
+    let mut blocked = vec![None; c.nrows()];
+    for track in tracks {
+        let mut gain = DVector::<f64>::zeros(c.nrows());
+        let mut scale = DVector::<f64>::zeros(c.nrows());
+        for &(k, _) in &track.wheels {
+            let x_inf = -lu.solve(&b.column(k).into_owned())?;
+            for i in 0..c.nrows() {
+                gain[i] += c.row(i).dot(&x_inf.transpose()) + d[(i, k)];
+                scale[i] += c.row(i).norm() * x_inf.norm() + d[(i, k)].abs();
+                if e[(i, k)] != 0.0 {
+                    blocked[i] = Some(Statistic::WhiteFeedthrough);
+                }
+            }
+        }
+        for i in 0..c.nrows() {
+            if blocked[i].is_none() && gain[i].abs() > ZERO_GAIN * scale[i].max(f64::MIN_POSITIVE) {
+                blocked[i] = Some(Statistic::FollowsTheRoad(gain[i]));
+            }
+        }
+    }
+    // The road height's one-sided density is 2 q / (2 pi f)^2 (q from the velocity).
+    let variance = |row: usize, filter: Option<&Filter>| -> f64 {
+        let integrand = |log_f: f64| {
+            let f = log_f.exp();
+            let w = 2.0 * PI * f;
+            let Some(response) = responses(a, b, c, d, e, w, row) else {
+                return f64::NAN;
+            };
+            let weight = filter.map_or(C64::new(1.0, 0.0), |filter| {
+                let (re, im) = filter.response(f);
+                C64::new(re, im)
+            });
+            let mut power = 0.0;
+            for track in tracks {
+                let mut sum = C64::new(0.0, 0.0);
+                for &(k, delay) in &track.wheels {
+                    sum += response[k] * C64::from_polar(1.0, -w * delay);
+                }
+                power += (sum * weight).norm_sqr();
+            }
+            power * 2.0 * q / (w * w) * f
+        };
+        let (bottom, top): (f64, f64) = (1e-8, 1e6);
+        let body = crate::numerics::quadrature::integrate(&integrand, bottom.ln(), top.ln(), 1e-10);
+        // Below `bottom` a stationary output answers the road's velocity with a constant
+        // gain, so the integrand over log f falls like f: its tail is its value there.
+        let low = integrand(bottom.ln());
+        // Above `top` only the feedthrough D is left: |sum D e^(-j w tau)|^2 averages to
+        // the sum of the squares, and the density integrates to 2 q / (4 pi^2 top).
+        let weight_at_top = filter.map_or(1.0, |filter| {
+            let (re, im) = filter.response(top);
+            re * re + im * im
+        });
+        let feedthrough: f64 = tracks
+            .iter()
+            .flat_map(|t| t.wheels.iter())
+            .map(|&(k, _)| d[(row, k)] * d[(row, k)])
+            .sum();
+        low + body + feedthrough * weight_at_top * 2.0 * q / (4.0 * PI * PI * top)
+    };
+    let statistic = |row: usize, filter: Option<&Filter>| match blocked[row] {
+        Some(s) => s,
+        None => Statistic::Rms(variance(row, filter).max(0.0).sqrt()),
+    };
+    Some(RoadStatistics {
+        outputs: (0..c.nrows()).map(|i| statistic(i, None)).collect(),
+        weighted: weighted
+            .iter()
+            .map(|(row, filter)| statistic(*row, Some(filter)))
+            .collect(),
+    })
+}
+
+type C64 = nalgebra::Complex<f64>;
+
+/// Output `row`'s response to each input at `w` rad/s: C (j w - A)^-1 B + D + j w E.
+fn responses(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    e: &DMatrix<f64>,
+    w: f64,
+    row: usize,
+) -> Option<Vec<C64>> {
+    let n = a.nrows();
+    let m = DMatrix::from_fn(n, n, |i, j| {
+        C64::new(-a[(i, j)], if i == j { w } else { 0.0 })
+    });
+    let rhs = DMatrix::from_fn(n, b.ncols(), |i, j| C64::new(b[(i, j)], 0.0));
+    let x = m.lu().solve(&rhs)?;
+    Some(
+        (0..b.ncols())
+            .map(|k| {
+                let mut h = C64::new(d[(row, k)], w * e[(row, k)]);
+                for i in 0..n {
+                    h += x[(i, k)] * c[(row, i)];
+                }
+                h
+            })
+            .collect(),
+    )
 }
 
 #[cfg(test)]

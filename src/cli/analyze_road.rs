@@ -1,11 +1,15 @@
 //! `suspension analyze --road iso:C --speed 20 [--model M] [--param ...] [--json]`: the
 //! exact stationary RMS of every output of a plant on an ISO 8608 road, and the
-//! ISO 2631-1 comfort figure (Wk-weighted body acceleration), from
-//! [`crate::analysis::random_road`].
+//! ISO 2631-1 comfort figure (Wk-weighted seat or body acceleration), from
+//! [`crate::analysis::random_road`]. Owns the road tracks a model's road inputs form:
+//! `zr_f`/`zr_r` one track, `zr_fl` ... `zr_rr` a left and a right one, the rear wheels
+//! (a + b)/V behind the front.
 
 use super::analyze::number;
 use super::CliError;
-use crate::analysis::random_road::{class_density, statistics, velocity_intensity, Statistic, N0};
+use crate::analysis::random_road::{
+    class_density, statistics, statistics_in_tracks, velocity_intensity, Statistic, Track, N0,
+};
 use crate::model::weighting::WK;
 use crate::model::{Causality, ModelEntry, VarType};
 use serde_json::{json, Map, Value};
@@ -105,17 +109,47 @@ pub(super) fn analyze(
                 && spec.variables[i].var_type == VarType::Real
         })
         .collect();
-    let roads: Vec<usize> = (0..inputs.len())
-        .filter(|&k| spec.variables[inputs[k]].name.starts_with("zr"))
+    // The road inputs zr, zr_f/zr_r or zr_fl ... zr_rr: the rear wheels run in the
+    // front's track, wheelbase / V later; left and right are independent tracks.
+    let roads: Vec<(usize, &str)> = (0..inputs.len())
+        .filter_map(|k| {
+            let name = spec.variables[inputs[k]].name;
+            name.strip_prefix("zr").map(|suffix| (k, suffix))
+        })
         .collect();
-    let [road_column] = roads[..] else {
-        return Err(CliError::usage(format!(
-            "--road: {} has {} road inputs; the random-road statistics handle one road input \
-             (QuarterCar) so far: the rear wheels' delay behind the front is not in yet",
-            spec.model_name,
-            roads.len()
-        )));
+    let parameter = |name: &str| {
+        spec.variables
+            .iter()
+            .position(|v| v.name == name)
+            .map(|vr| values[vr])
     };
+    let delay = match (parameter("a"), parameter("b")) {
+        (Some(a), Some(b)) => (a + b) / road.speed,
+        _ => 0.0,
+    };
+    let mut tracks: Vec<(String, Track)> = Vec::new();
+    for (column, suffix) in &roads {
+        let (axle, side) = match suffix.strip_prefix('_') {
+            Some(rest) => rest.split_at(rest.len().min(1)),
+            None => ("", ""),
+        };
+        let lag = if axle == "r" { delay } else { 0.0 };
+        match tracks.iter_mut().find(|(s, _)| s == side) {
+            Some((_, track)) => track.wheels.push((*column, lag)),
+            None => tracks.push((
+                side.to_string(),
+                Track {
+                    wheels: vec![(*column, lag)],
+                },
+            )),
+        }
+    }
+    if roads.is_empty() {
+        return Err(CliError::usage(format!(
+            "--road: {} has no road input (zr...)",
+            spec.model_name
+        )));
+    }
     let all_outputs: Vec<usize> = (0..spec.variables.len())
         .filter(|&i| spec.variables[i].causality == Causality::Output)
         .collect();
@@ -128,7 +162,15 @@ pub(super) fn analyze(
     let wk = WK.filter();
     let weighted: Vec<(usize, &_)> = comfort.iter().map(|(_, row)| (*row, &wk)).collect();
     let q = velocity_intensity(road.density, road.speed);
-    let stats = statistics(&realisation, road_column, q, &weighted).ok_or_else(|| {
+    let tracks: Vec<Track> = tracks.into_iter().map(|(_, t)| t).collect();
+    let stats = match &tracks[..] {
+        // One wheel on one track: the Lyapunov equation, exact.
+        [track] if track.wheels.len() == 1 => {
+            statistics(&realisation, track.wheels[0].0, q, &weighted)
+        }
+        _ => statistics_in_tracks(&realisation, &tracks, q, &weighted),
+    }
+    .ok_or_else(|| {
         CliError::usage("the plant is singular or unstable: no stationary statistics")
     })?;
     // (name, unit, statistic of the deviation from rest, the value at rest if not 0).
@@ -165,6 +207,9 @@ pub(super) fn analyze(
             "model": spec.model_name,
             "road": {"class": road.class.to_string(), "Gd_n0": road.density, "n0": N0,
                      "waviness": 2.0, "speed": road.speed, "velocity_intensity": q},
+            "method": {"name": if tracks.len() == 1 && tracks[0].wheels.len() == 1 {
+                "lyapunov" } else { "frequency domain" },
+                "tracks": tracks.len(), "rear_delay": delay},
             "rms": rms,
             "mean": means,
             "follows_the_road": follows,
@@ -180,8 +225,20 @@ pub(super) fn analyze(
     let _ = writeln!(
         out,
         "{} on an ISO 8608 class {} road (Gd(n0) = {:e} m^3 at n0 = {N0} cycles/m, \
-         waviness 2) at {} m/s: stationary RMS of the deviation from rest, exact (Lyapunov)\n",
-        spec.model_name, road.class, road.density, road.speed
+         waviness 2) at {} m/s: stationary RMS of the deviation from rest, {}\n",
+        spec.model_name,
+        road.class,
+        road.density,
+        road.speed,
+        if tracks.len() == 1 && tracks[0].wheels.len() == 1 {
+            "exact (Lyapunov)".to_string()
+        } else {
+            format!(
+                "{} independent track(s), rear wheels {delay:.4} s behind the front \
+                 (frequency domain, quadrature to 1e-10)",
+                tracks.len()
+            )
+        }
     );
     for (name, unit, s, mean) in &named {
         let unit = unit.unwrap_or("");

@@ -44,7 +44,7 @@ commands:
                                   real parameters)
   analyze --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--json]
                                   exact stationary RMS of every output on an ISO 8608 road
-                                  and the ISO 2631-1 Wk comfort figure (QuarterCar so far)
+                                  and the ISO 2631-1 Wk comfort figure
   describe [--out DIR]            write modelDescription/<Model>.xml for every model
   variables [MODEL]               print the variable table as Markdown
   help, --help                    print this text
@@ -92,8 +92,9 @@ modes, stability, controllability, observability, transfer functions, static def
   --road iso:X --speed V
                       instead: the exact stationary RMS of every output on an ISO 8608 road
                       of class X (A to H, waviness 2) at V m/s, from a Lyapunov equation,
-                      and the ISO 2631-1 Wk-weighted body acceleration (models with one road
-                      input: QuarterCar); with --param and --json";
+                      and the ISO 2631-1 Wk-weighted seat (or body) acceleration; a car's rear
+                      wheels follow the front's track (a + b)/V later, FullCar's left and
+                      right tracks are independent; with --param and --json";
 
 /// `--help` or `-h` among the arguments.
 fn wants_help(args: &[String]) -> bool {

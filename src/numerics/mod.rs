@@ -6,4 +6,5 @@
 
 pub mod expm;
 pub mod linear;
+pub mod quadrature;
 pub mod roots;
