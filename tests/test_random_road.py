@@ -192,3 +192,42 @@ def test_the_coupled_half_car_with_its_rear_delay_against_the_frequency_domain()
                         epsabs=0, epsrel=1e-11)[0]
         assert out["rms"][name] == pytest.approx(np.sqrt(variance), rel=1e-7), name
     assert out["method"] == {"name": "frequency domain", "tracks": 1, "rear_delay": pytest.approx(delay)}
+
+
+def test_a_long_run_through_the_fmu_agrees_within_its_statistical_error():
+    """The QuarterCar FMU driven by a white road velocity: each 1 ms step the road
+    ramps (fmi2SetRealInputDerivatives, stepped exactly) at a slope drawn with variance
+    q / h, which is white noise of intensity q far below 1/h = 1000 Hz. The mean
+    square of each output over 1000 s, in 50 batches of 20 s, against the Lyapunov
+    figure: within four standard errors of the batch mean (estimated from the batches),
+    and that error is small enough to mean something."""
+    import drive
+    from conftest import QUARTER_CAR_FMU
+
+    q = intensity(256e-6, 20.0)
+    exact = analyze("--road", "iso:C", "--speed", "20")["rms"]
+    names = ["susp_defl", "acc_s", "vs"]
+    h, steps, settle, batches = 1e-3, 1_005_000, 5_000, 50
+    rng = np.random.default_rng(2024)
+    slopes = rng.normal(0.0, np.sqrt(q / h), steps)
+    slave = drive.Slave(str(QUARTER_CAR_FMU))
+    try:
+        fmu = drive.initialize(slave, {}, stop=steps * h)
+        road, outputs = slave.refs(["zr"]), slave.refs(names)
+        zr, rows = 0.0, np.empty((steps, len(names)))
+        for k in range(steps):
+            fmu.setReal(road, [zr])
+            fmu.setRealInputDerivatives(road, [1], [slopes[k]])
+            fmu.doStep(k * h, h)
+            zr += slopes[k] * h
+            rows[k] = fmu.getReal(outputs)
+    finally:
+        slave.close()
+    for i, name in enumerate(names):
+        squares = rows[settle:, i] ** 2
+        means = squares.reshape(batches, -1).mean(axis=1)
+        error = means.std(ddof=1) / np.sqrt(batches)
+        expected = exact[name] ** 2
+        assert error < 0.03 * expected, (name, error / expected)
+        print(f"{name}: run {means.mean() / expected:.4f} of the Lyapunov mean square, standard error {error / expected:.4f}")
+        assert abs(means.mean() - expected) < 4 * error, (name, means.mean() / expected, error / expected)
