@@ -1,8 +1,10 @@
 //! What the vehicle models share, so that the quarter car, the half car and the full
 //! car are one set of equations: the suspension corner (unsprung mass Mu on tire
 //! spring Kt and damper Bt, under the body through spring Ks, damper Bs and actuator
-//! force Fa) and its outputs, the rigid body (Ms, Iyy, Ixx, a, b, track widths, seat)
-//! and its outputs, and the checks of physical parameters.
+//! force Fa) and its outputs, its mount (a body point, or a point outside the plant for
+//! the corner cut at its mount), the rigid body (Ms, Iyy, Ixx, a, b, track widths,
+//! seat) and its outputs, and the checks of physical parameters. The corner's switched
+//! effects are in [`effects`], the assembly of a whole vehicle in [`assembly`].
 
 #![forbid(unsafe_code)]
 
