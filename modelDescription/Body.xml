@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{10f97d0b-5e6d-5695-899a-698141941244}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Body" guid="{592ac9f3-47b8-5d9d-b45e-97a7a97d5240}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -172,6 +172,63 @@
     <ScalarVariable name="der(x_roll_rate)" valueReference="42" description="time derivative of x_roll_rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="37"/>
     </ScalarVariable>
+    <ScalarVariable name="acc_seat_wk" valueReference="43" description="ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk1" valueReference="44" description="state 1 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk2" valueReference="45" description="state 2 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk3" valueReference="46" description="state 3 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk4" valueReference="47" description="state 4 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk5" valueReference="48" description="state 5 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk6" valueReference="49" description="state 6 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk7" valueReference="50" description="state 7 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk8" valueReference="51" description="state 8 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk1)" valueReference="52" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="45"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk2)" valueReference="53" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="46"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk3)" valueReference="54" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="47"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk4)" valueReference="55" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="48"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk5)" valueReference="56" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="49"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk6)" valueReference="57" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk7)" valueReference="58" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk8)" valueReference="59" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_acc_seat_wk" valueReference="60" description="RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_acc_seat_wk" valueReference="61" description="largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -193,6 +250,9 @@
       <Unknown index="29" dependencies="10 11 12 13"/>
       <Unknown index="30" dependencies="10 11 12 13"/>
       <Unknown index="31" dependencies="10 11 12 13"/>
+      <Unknown index="44" dependencies="49 50 51 52"/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="38" dependencies="33"/>
@@ -201,6 +261,14 @@
       <Unknown index="41" dependencies="10 11 12 13"/>
       <Unknown index="42" dependencies="37"/>
       <Unknown index="43" dependencies="10 11 12 13"/>
+      <Unknown index="53" dependencies="33 35 37 46"/>
+      <Unknown index="54" dependencies="33 35 37 45 46"/>
+      <Unknown index="55" dependencies="33 35 37 48"/>
+      <Unknown index="56" dependencies="33 35 37 45 46 47 48"/>
+      <Unknown index="57" dependencies="50"/>
+      <Unknown index="58" dependencies="47 49 50"/>
+      <Unknown index="59" dependencies="52"/>
+      <Unknown index="60" dependencies="49 50 51 52"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="14"/>
@@ -233,6 +301,25 @@
       <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{cf4a7de6-bba6-501a-bd4c-1838a0e82132}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{6e98ee70-cede-513b-a6d3-5e5abb48ba97}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -457,6 +457,99 @@
     <ScalarVariable name="tire_force_total_rr" valueReference="133" description="total rear right tire force, its static load plus tire_force_rr; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="acc_seat_wk" valueReference="134" description="ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk1" valueReference="135" description="state 1 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk2" valueReference="136" description="state 2 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk3" valueReference="137" description="state 3 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk4" valueReference="138" description="state 4 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk5" valueReference="139" description="state 5 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk6" valueReference="140" description="state 6 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk7" valueReference="141" description="state 7 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk8" valueReference="142" description="state 8 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk1)" valueReference="143" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="136"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk2)" valueReference="144" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="137"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk3)" valueReference="145" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="138"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk4)" valueReference="146" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="139"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk5)" valueReference="147" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="140"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk6)" valueReference="148" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="141"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk7)" valueReference="149" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="142"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk8)" valueReference="150" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="143"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_acc_seat_wk" valueReference="151" description="RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_acc_seat_wk" valueReference="152" description="largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force_fl" valueReference="153" description="RMS of tire_force_fl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl_fl" valueReference="154" description="RMS of susp_defl_fl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl_fl" valueReference="155" description="largest |susp_defl_fl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force_fr" valueReference="156" description="RMS of tire_force_fr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl_fr" valueReference="157" description="RMS of susp_defl_fr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl_fr" valueReference="158" description="largest |susp_defl_fr| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force_rl" valueReference="159" description="RMS of tire_force_rl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl_rl" valueReference="160" description="RMS of susp_defl_rl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl_rl" valueReference="161" description="largest |susp_defl_rl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force_rr" valueReference="162" description="RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl_rr" valueReference="163" description="RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl_rr" valueReference="164" description="largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -506,6 +599,21 @@
       <Unknown index="132" dependencies="24 93 94"/>
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies="25 95 96"/>
+      <Unknown index="135" dependencies="140 141 142 143"/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="97" dependencies="84"/>
@@ -522,6 +630,14 @@
       <Unknown index="108" dependencies="24 28 83 84 85 86 87 88 93 94 95"/>
       <Unknown index="109" dependencies="25 96"/>
       <Unknown index="110" dependencies="25 29 83 84 85 86 87 88 93 95 96"/>
+      <Unknown index="144" dependencies="84 86 88 137"/>
+      <Unknown index="145" dependencies="84 86 88 136 137"/>
+      <Unknown index="146" dependencies="84 86 88 139"/>
+      <Unknown index="147" dependencies="84 86 88 136 137 138 139"/>
+      <Unknown index="148" dependencies="141"/>
+      <Unknown index="149" dependencies="138 140 141"/>
+      <Unknown index="150" dependencies="143"/>
+      <Unknown index="151" dependencies="140 141 142 143"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="30"/>
@@ -612,6 +728,37 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{ac5131f0-07e5-5dcc-98dd-b52dc8daae1d}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{728208f0-ba8e-59d3-9312-bfa09184d3fd}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -307,6 +307,81 @@
     <ScalarVariable name="tire_force_total_r" valueReference="84" description="total rear tire force, its static load plus tire_force_r; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="acc_seat_wk" valueReference="85" description="ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk1" valueReference="86" description="state 1 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk2" valueReference="87" description="state 2 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk3" valueReference="88" description="state 3 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk4" valueReference="89" description="state 4 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk5" valueReference="90" description="state 5 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk6" valueReference="91" description="state 6 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk7" valueReference="92" description="state 7 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk8" valueReference="93" description="state 8 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk1)" valueReference="94" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="87"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk2)" valueReference="95" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="88"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk3)" valueReference="96" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="89"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk4)" valueReference="97" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk5)" valueReference="98" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk6)" valueReference="99" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="92"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk7)" valueReference="100" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="93"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk8)" valueReference="101" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="94"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_acc_seat_wk" valueReference="102" description="RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_acc_seat_wk" valueReference="103" description="largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force_f" valueReference="104" description="RMS of tire_force_f since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl_f" valueReference="105" description="RMS of susp_defl_f since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl_f" valueReference="106" description="largest |susp_defl_f| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force_r" valueReference="107" description="RMS of tire_force_r since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl_r" valueReference="108" description="RMS of susp_defl_r since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl_r" valueReference="109" description="largest |susp_defl_r| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -335,6 +410,15 @@
       <Unknown index="83" dependencies="16 54 55"/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies="17 56 57"/>
+      <Unknown index="86" dependencies="91 92 93 94"/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="58" dependencies="51"/>
@@ -345,6 +429,14 @@
       <Unknown index="63" dependencies="16 18 50 51 52 53 54 55"/>
       <Unknown index="64" dependencies="17 57"/>
       <Unknown index="65" dependencies="17 19 50 51 52 53 56 57"/>
+      <Unknown index="95" dependencies="51 53 88"/>
+      <Unknown index="96" dependencies="51 53 87 88"/>
+      <Unknown index="97" dependencies="51 53 90"/>
+      <Unknown index="98" dependencies="51 53 87 88 89 90"/>
+      <Unknown index="99" dependencies="92"/>
+      <Unknown index="100" dependencies="89 91 92"/>
+      <Unknown index="101" dependencies="94"/>
+      <Unknown index="102" dependencies="91 92 93 94"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="20"/>
@@ -396,6 +488,31 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{585832ba-2143-5947-b487-88057bc8beff}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{8a28992f-40ed-56a6-ac38-e9606ee544b3}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -187,6 +187,72 @@
     <ScalarVariable name="tire_force_total" valueReference="48" description="total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="acc_s_wk" valueReference="49" description="ride comfort: acc_s weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk1" valueReference="50" description="state 1 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk2" valueReference="51" description="state 2 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk3" valueReference="52" description="state 3 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk4" valueReference="53" description="state 4 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk5" valueReference="54" description="state 5 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk6" valueReference="55" description="state 6 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk7" valueReference="56" description="state 7 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="x_wk8" valueReference="57" description="state 8 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk1)" valueReference="58" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk2)" valueReference="59" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk3)" valueReference="60" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="53"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk4)" valueReference="61" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="54"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk5)" valueReference="62" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="55"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk6)" valueReference="63" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="56"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk7)" valueReference="64" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="57"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_wk8)" valueReference="65" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="58"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_acc_s_wk" valueReference="66" description="RMS of acc_s_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_acc_s_wk" valueReference="67" description="largest |acc_s_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_tire_force" valueReference="68" description="RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rms_susp_defl" valueReference="69" description="RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_susp_defl" valueReference="70" description="largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -202,12 +268,26 @@
       <Unknown index="22" dependencies="11 30 31"/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies="11 30 31"/>
+      <Unknown index="50" dependencies="55 56 57 58"/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="32" dependencies="29"/>
       <Unknown index="33" dependencies="11 12 28 29 30 31"/>
       <Unknown index="34" dependencies="11 31"/>
       <Unknown index="35" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="59" dependencies="29 52"/>
+      <Unknown index="60" dependencies="29 51 52"/>
+      <Unknown index="61" dependencies="29 54"/>
+      <Unknown index="62" dependencies="29 51 52 53 54"/>
+      <Unknown index="63" dependencies="56"/>
+      <Unknown index="64" dependencies="53 55 56"/>
+      <Unknown index="65" dependencies="58"/>
+      <Unknown index="66" dependencies="55 56 57 58"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="13"/>
@@ -234,6 +314,28 @@
       <Unknown index="35"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

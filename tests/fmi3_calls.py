@@ -144,6 +144,11 @@ class Library3:
                                                 self._log, None)
 
 
+
+# The QuarterCar's continuous states: 4 mechanical, 8 of the Wk comfort weighting.
+QUARTER_CAR_STATES = 4 + 8
+
+
 def vrs(*values):
     return (c_uint32 * len(values))(*values)
 
@@ -156,9 +161,10 @@ def bools(n):
     return (c_uint8 * n)()
 
 
-def call_with_valid_arguments(lib, c, name, snapshot, time_vr, nx=4):
+def call_with_valid_arguments(lib, c, name, snapshot, time_vr, nx=None):
     """Call `name` with arguments valid in a state that allows it (QuarterCar's value
     references, its `nx` states). `snapshot` is a c_void_p slot for FMU-state calls."""
+    nx = QUARTER_CAR_STATES if nx is None else nx
     zs, zr = 12, 10
     out = reals(0.0)
     simple = ["fmi3ExitInitializationMode", "fmi3Terminate", "fmi3Reset", "fmi3EnterEventMode",

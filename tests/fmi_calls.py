@@ -163,6 +163,11 @@ class Library:
         return self.fmi2Instantiate(name, fmu_type, guid.encode(), None, ctypes.addressof(self.callbacks), 0, 0)
 
 
+
+# The QuarterCar's continuous states: 4 mechanical, 8 of the Wk comfort weighting.
+QUARTER_CAR_STATES = 4 + 8
+
+
 def vr_array(*vrs):
     return (c_uint * len(vrs))(*vrs)
 
@@ -175,10 +180,11 @@ def int_array(*values):
     return (c_int * len(values))(*values)
 
 
-def call_with_valid_arguments(lib, c, name, snapshot, nx=4):
+def call_with_valid_arguments(lib, c, name, snapshot, nx=None):
     """Call `name` with arguments that are valid in a state that allows it (QuarterCar's
     value references and its `nx` continuous states). Returns the status. `snapshot` is
     a c_void_p slot for FMU-state calls."""
+    nx = QUARTER_CAR_STATES if nx is None else nx
     zs, zr = 12, 10
     out_r, out_i, out_s = real_array(0.0), int_array(0), (c_char_p * 1)()
     if name == "fmi2SetDebugLogging":

@@ -86,7 +86,9 @@ def test_body_matches_the_rigid_body_in_closed_form(params, ramped):
     slopes = np.vstack([np.diff(forces, axis=0) / h, np.zeros((1, 4))]) if ramped else np.zeros_like(forces)
     result = run(params, times, forces, slopes, ramped)
     expected = closed_form(p, times, forces, slopes)
-    assert set(result) == set(expected)
+    # The comfort weighting and the running statistics: tests/test_ride_metrics.py.
+    ride_metrics = {n for n in result if n.endswith("_wk") or n.startswith(("rms_", "max_"))}
+    assert ride_metrics and set(result) - ride_metrics == set(expected)
     for name, want in expected.items():
         peak = np.max(np.abs(want))
         assert peak > 0, name

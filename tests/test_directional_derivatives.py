@@ -110,11 +110,15 @@ def test_model_exchange_jacobians_are_the_analysis_matrices(model):
         states, derivatives = state_names(d), derivative_names(d)
         inputs, outputs = names(d, "input"), names(d, "output")
         report = analysis(model)
-        # The analysis covers the linear outputs; the quarter car's contact flag and
-        # total tire force (tire_force plus the static load) are outside it.
+        # The analysis covers the plant's linear outputs; the quarter car's contact flag
+        # and total tire force (tire_force plus the static load) are outside it, and so
+        # are the comfort weighting (its states come last) and the running statistics:
+        # tests/test_ride_metrics.py checks those.
         assert report["inputs"] == inputs
-        assert set(outputs) - set(report["outputs"]) <= {"contact", "tire_force_total"}
+        outside = {n for n in outputs if n.endswith("_wk") or n.startswith(("rms_", "max_"))}
+        assert set(outputs) - set(report["outputs"]) - outside <= {"contact", "tire_force_total"}
         outputs = report["outputs"]
+        states, derivatives = states[:len(report["states"])], derivatives[:len(report["states"])]
         A, B, C, D = (np.array(report[k]) for k in ("A", "B", "C", "D"))
         for got, want in ((jacobian(fmu, slave, derivatives, states), A),
                           (jacobian(fmu, slave, derivatives, inputs), B),

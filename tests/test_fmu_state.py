@@ -281,7 +281,7 @@ def drop_last(which):
     (edit_model_state(2, float("nan")), "vs"),
     (drop_last(0), "values"),
     (drop_last(1), "input derivatives"),
-    (drop_last(2), "the state has 3 numbers, expected 4"),
+    (drop_last(2), "the saved running statistics have"),
 ], ids=lambda x: x if isinstance(x, str) else None)
 def test_edited_fields_are_refused_naming_them(slave, damage, reason):
     fmu = start(slave)

@@ -16,7 +16,10 @@ import reference
 from conftest import FMU_DIR
 
 MODELS = ["QuarterCar", "Road", "HalfCar", "FullCar", "Corner", "Body", "VehicleRoad"]
-STATES = {"QuarterCar": 4, "Road": 0, "HalfCar": 8, "FullCar": 14, "Corner": 2, "Body": 6, "VehicleRoad": 0}
+# The mechanical states, then (for the models with a seat or a body) the 8 states of
+# the comfort weighting Wk.
+STATES = {"QuarterCar": 4 + 8, "Road": 0, "HalfCar": 8 + 8, "FullCar": 14 + 8, "Corner": 2, "Body": 6 + 8,
+          "VehicleRoad": 0}
 
 
 @pytest.mark.parametrize("model", MODELS)
@@ -59,20 +62,23 @@ def test_derivatives_are_the_equations_of_motion():
         rng = np.random.default_rng(4)
         A, B = reference.matrices(p)
         beta = p["Bt"] / p["Mu"]
+        n = STATES["QuarterCar"]
         for _ in range(20):
-            x = rng.normal(scale=[0.01, 0.1, 0.01, 0.3])  # x_zs, x_vs, x_zu, x_vu
+            # x_zs, x_vs, x_zu, x_vu, then the weighting's states (checked in
+            # tests/test_ride_metrics.py).
+            x = np.concatenate([rng.normal(scale=[0.01, 0.1, 0.01, 0.3]), rng.normal(scale=1e-3, size=n - 4)])
             zr, fa = rng.normal(scale=0.02), rng.normal(scale=300.0)
             slave.fmu.setReal(slave.refs(["zr", "Fa"]), [zr, fa])
-            slave.fmu.setContinuousStates((ctypes.c_double * 4)(*x), 4)
-            dx = (ctypes.c_double * 4)()
-            slave.fmu.getDerivatives(dx, 4)
-            got = np.array(dx)
+            slave.fmu.setContinuousStates((ctypes.c_double * n)(*x), n)
+            dx = (ctypes.c_double * n)()
+            slave.fmu.getDerivatives(dx, n)
+            got = np.array(dx)[:4]
             physical = np.array([x[0], x[2], x[1], x[3] + beta * zr])  # zs, zu, vs, vu
             rates = A @ physical + B @ np.array([zr, fa, 0.0])  # zr' = 0: no input rates in ME
             want = np.array([rates[0], rates[2], rates[1], rates[3]])
             assert np.allclose(got, want, rtol=1e-13, atol=1e-12), (got, want)
-            back = (ctypes.c_double * 4)()
-            slave.fmu.getContinuousStates(back, 4)
+            back = (ctypes.c_double * n)()
+            slave.fmu.getContinuousStates(back, n)
             assert np.array_equal(np.array(back), x)
             outputs = reference.outputs(p, physical, zr, fa)
             for name in ("zs", "vu", "acc_s", "tire_force"):

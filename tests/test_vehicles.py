@@ -238,7 +238,9 @@ def test_start_in_equilibrium_starts_at_rest_on_the_road(model):
         fmu = slave.fmu
         variables = slave.description.modelVariables
         inputs = [v.name for v in variables if v.causality == "input"]
-        outputs = [v.name for v in variables if v.causality == "output"]
+        # The running statistics (rms_*, max_*) are of the run, not of the state: 0 before
+        # the first step, then the magnitude of a held output (tests/test_ride_metrics.py).
+        outputs = [v.name for v in variables if v.causality == "output" and not v.name.startswith(("rms_", "max_"))]
         values = [0.02 + 0.01 * i if n.startswith("zr") else 150.0 * (i + 1) for i, n in enumerate(inputs)]
         fmu.setupExperiment(startTime=0.0, stopTime=2.0)
         fmu.enterInitializationMode()

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Body" instantiationToken="{10f97d0b-5e6d-5695-899a-698141941244}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
-  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
+<fmiModelDescription fmiVersion="3.0" modelName="Body" instantiationToken="{592ac9f3-47b8-5d9d-b45e-97a7a97d5240}" description="The FullCar's rigid body alone: heave, pitch and roll under four mount forces, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="Body" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="Body" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -43,7 +43,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="43" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="62" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="450.0"/>
     <Float64 name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
@@ -87,6 +87,25 @@
     <Float64 name="der(x_pitch_rate)" valueReference="40" description="time derivative of x_pitch_rate" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="34"/>
     <Float64 name="der(x_roll)" valueReference="41" description="time derivative of x_roll" causality="local" variability="continuous" initial="calculated" unit="rad/s" derivative="35"/>
     <Float64 name="der(x_roll_rate)" valueReference="42" description="time derivative of x_roll_rate" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="36"/>
+    <Float64 name="acc_seat_wk" valueReference="43" description="ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="x_wk1" valueReference="44" description="state 1 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk2" valueReference="45" description="state 2 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk3" valueReference="46" description="state 3 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk4" valueReference="47" description="state 4 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk5" valueReference="48" description="state 5 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk6" valueReference="49" description="state 6 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk7" valueReference="50" description="state 7 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk8" valueReference="51" description="state 8 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(x_wk1)" valueReference="52" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated" derivative="44"/>
+    <Float64 name="der(x_wk2)" valueReference="53" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated" derivative="45"/>
+    <Float64 name="der(x_wk3)" valueReference="54" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated" derivative="46"/>
+    <Float64 name="der(x_wk4)" valueReference="55" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated" derivative="47"/>
+    <Float64 name="der(x_wk5)" valueReference="56" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated" derivative="48"/>
+    <Float64 name="der(x_wk6)" valueReference="57" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated" derivative="49"/>
+    <Float64 name="der(x_wk7)" valueReference="58" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated" derivative="50"/>
+    <Float64 name="der(x_wk8)" valueReference="59" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated" derivative="51"/>
+    <Float64 name="rms_acc_seat_wk" valueReference="60" description="RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="max_acc_seat_wk" valueReference="61" description="largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="13" dependencies="31 33 35"/>
@@ -107,12 +126,23 @@
     <Output valueReference="28" dependencies="9 10 11 12"/>
     <Output valueReference="29" dependencies="9 10 11 12"/>
     <Output valueReference="30" dependencies="9 10 11 12"/>
+    <Output valueReference="43" dependencies="48 49 50 51"/>
+    <Output valueReference="60" dependencies=""/>
+    <Output valueReference="61" dependencies=""/>
     <ContinuousStateDerivative valueReference="37" dependencies="32"/>
     <ContinuousStateDerivative valueReference="38" dependencies="9 10 11 12"/>
     <ContinuousStateDerivative valueReference="39" dependencies="34"/>
     <ContinuousStateDerivative valueReference="40" dependencies="9 10 11 12"/>
     <ContinuousStateDerivative valueReference="41" dependencies="36"/>
     <ContinuousStateDerivative valueReference="42" dependencies="9 10 11 12"/>
+    <ContinuousStateDerivative valueReference="52" dependencies="32 34 36 45"/>
+    <ContinuousStateDerivative valueReference="53" dependencies="32 34 36 44 45"/>
+    <ContinuousStateDerivative valueReference="54" dependencies="32 34 36 47"/>
+    <ContinuousStateDerivative valueReference="55" dependencies="32 34 36 44 45 46 47"/>
+    <ContinuousStateDerivative valueReference="56" dependencies="49"/>
+    <ContinuousStateDerivative valueReference="57" dependencies="46 48 49"/>
+    <ContinuousStateDerivative valueReference="58" dependencies="51"/>
+    <ContinuousStateDerivative valueReference="59" dependencies="48 49 50 51"/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
     <InitialUnknown valueReference="15"/>
@@ -143,5 +173,24 @@
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
     <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{cf4a7de6-bba6-501a-bd4c-1838a0e82132}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
-  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{6e98ee70-cede-513b-a6d3-5e5abb48ba97}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -55,7 +55,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="134" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="165" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="450.0"/>
     <Float64 name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
@@ -190,6 +190,37 @@
     <Float64 name="tire_force_total_rl" valueReference="131" description="total rear left tire force, its static load plus tire_force_rl; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="contact_rr" valueReference="132" description="1 while the rear right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="tire_force_total_rr" valueReference="133" description="total rear right tire force, its static load plus tire_force_rr; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="acc_seat_wk" valueReference="134" description="ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="x_wk1" valueReference="135" description="state 1 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk2" valueReference="136" description="state 2 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk3" valueReference="137" description="state 3 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk4" valueReference="138" description="state 4 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk5" valueReference="139" description="state 5 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk6" valueReference="140" description="state 6 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk7" valueReference="141" description="state 7 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk8" valueReference="142" description="state 8 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(x_wk1)" valueReference="143" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated" derivative="135"/>
+    <Float64 name="der(x_wk2)" valueReference="144" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated" derivative="136"/>
+    <Float64 name="der(x_wk3)" valueReference="145" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated" derivative="137"/>
+    <Float64 name="der(x_wk4)" valueReference="146" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated" derivative="138"/>
+    <Float64 name="der(x_wk5)" valueReference="147" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated" derivative="139"/>
+    <Float64 name="der(x_wk6)" valueReference="148" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated" derivative="140"/>
+    <Float64 name="der(x_wk7)" valueReference="149" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated" derivative="141"/>
+    <Float64 name="der(x_wk8)" valueReference="150" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated" derivative="142"/>
+    <Float64 name="rms_acc_seat_wk" valueReference="151" description="RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="max_acc_seat_wk" valueReference="152" description="largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="rms_tire_force_fl" valueReference="153" description="RMS of tire_force_fl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl_fl" valueReference="154" description="RMS of susp_defl_fl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl_fl" valueReference="155" description="largest |susp_defl_fl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="rms_tire_force_fr" valueReference="156" description="RMS of tire_force_fr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl_fr" valueReference="157" description="RMS of susp_defl_fr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl_fr" valueReference="158" description="largest |susp_defl_fr| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="rms_tire_force_rl" valueReference="159" description="RMS of tire_force_rl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl_rl" valueReference="160" description="RMS of susp_defl_rl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl_rl" valueReference="161" description="largest |susp_defl_rl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="rms_tire_force_rr" valueReference="162" description="RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl_rr" valueReference="163" description="RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl_rr" valueReference="164" description="largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies="82"/>
@@ -238,6 +269,21 @@
     <Output valueReference="131" dependencies="23 92 93"/>
     <Output valueReference="132" dependencies=""/>
     <Output valueReference="133" dependencies="24 94 95"/>
+    <Output valueReference="134" dependencies="139 140 141 142"/>
+    <Output valueReference="151" dependencies=""/>
+    <Output valueReference="152" dependencies=""/>
+    <Output valueReference="153" dependencies=""/>
+    <Output valueReference="154" dependencies=""/>
+    <Output valueReference="155" dependencies=""/>
+    <Output valueReference="156" dependencies=""/>
+    <Output valueReference="157" dependencies=""/>
+    <Output valueReference="158" dependencies=""/>
+    <Output valueReference="159" dependencies=""/>
+    <Output valueReference="160" dependencies=""/>
+    <Output valueReference="161" dependencies=""/>
+    <Output valueReference="162" dependencies=""/>
+    <Output valueReference="163" dependencies=""/>
+    <Output valueReference="164" dependencies=""/>
     <ContinuousStateDerivative valueReference="96" dependencies="83"/>
     <ContinuousStateDerivative valueReference="97" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95"/>
     <ContinuousStateDerivative valueReference="98" dependencies="85"/>
@@ -252,6 +298,14 @@
     <ContinuousStateDerivative valueReference="107" dependencies="23 27 82 83 84 85 86 87 92 93 94"/>
     <ContinuousStateDerivative valueReference="108" dependencies="24 95"/>
     <ContinuousStateDerivative valueReference="109" dependencies="24 28 82 83 84 85 86 87 92 94 95"/>
+    <ContinuousStateDerivative valueReference="143" dependencies="83 85 87 136"/>
+    <ContinuousStateDerivative valueReference="144" dependencies="83 85 87 135 136"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="83 85 87 138"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="83 85 87 135 136 137 138"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="140"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="137 139 140"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="142"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="139 140 141 142"/>
     <InitialUnknown valueReference="29"/>
     <InitialUnknown valueReference="30"/>
     <InitialUnknown valueReference="31"/>
@@ -340,5 +394,36 @@
     <InitialUnknown valueReference="131"/>
     <InitialUnknown valueReference="132"/>
     <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="145"/>
+    <InitialUnknown valueReference="146"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
+    <InitialUnknown valueReference="156"/>
+    <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
+    <InitialUnknown valueReference="161"/>
+    <InitialUnknown valueReference="162"/>
+    <InitialUnknown valueReference="163"/>
+    <InitialUnknown valueReference="164"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{ac5131f0-07e5-5dcc-98dd-b52dc8daae1d}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
-  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
+<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{728208f0-ba8e-59d3-9312-bfa09184d3fd}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -52,7 +52,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="85" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="110" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Iyy" valueReference="1" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
     <Float64 name="a" valueReference="2" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.2"/>
@@ -138,6 +138,31 @@
     <Float64 name="tire_force_total_f" valueReference="82" description="total front tire force, its static load plus tire_force_f; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="contact_r" valueReference="83" description="1 while the rear tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="tire_force_total_r" valueReference="84" description="total rear tire force, its static load plus tire_force_r; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="acc_seat_wk" valueReference="85" description="ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="x_wk1" valueReference="86" description="state 1 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk2" valueReference="87" description="state 2 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk3" valueReference="88" description="state 3 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk4" valueReference="89" description="state 4 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk5" valueReference="90" description="state 5 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk6" valueReference="91" description="state 6 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk7" valueReference="92" description="state 7 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk8" valueReference="93" description="state 8 of the Wk weighting of acc_seat, driven by the position of the seat" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(x_wk1)" valueReference="94" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated" derivative="86"/>
+    <Float64 name="der(x_wk2)" valueReference="95" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated" derivative="87"/>
+    <Float64 name="der(x_wk3)" valueReference="96" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated" derivative="88"/>
+    <Float64 name="der(x_wk4)" valueReference="97" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated" derivative="89"/>
+    <Float64 name="der(x_wk5)" valueReference="98" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated" derivative="90"/>
+    <Float64 name="der(x_wk6)" valueReference="99" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated" derivative="91"/>
+    <Float64 name="der(x_wk7)" valueReference="100" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated" derivative="92"/>
+    <Float64 name="der(x_wk8)" valueReference="101" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated" derivative="93"/>
+    <Float64 name="rms_acc_seat_wk" valueReference="102" description="RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="max_acc_seat_wk" valueReference="103" description="largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="rms_tire_force_f" valueReference="104" description="RMS of tire_force_f since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl_f" valueReference="105" description="RMS of susp_defl_f since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl_f" valueReference="106" description="largest |susp_defl_f| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="rms_tire_force_r" valueReference="107" description="RMS of tire_force_r since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl_r" valueReference="108" description="RMS of susp_defl_r since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl_r" valueReference="109" description="largest |susp_defl_r| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="19" dependencies="49"/>
@@ -165,6 +190,15 @@
     <Output valueReference="82" dependencies="15 53 54"/>
     <Output valueReference="83" dependencies=""/>
     <Output valueReference="84" dependencies="16 55 56"/>
+    <Output valueReference="85" dependencies="90 91 92 93"/>
+    <Output valueReference="102" dependencies=""/>
+    <Output valueReference="103" dependencies=""/>
+    <Output valueReference="104" dependencies=""/>
+    <Output valueReference="105" dependencies=""/>
+    <Output valueReference="106" dependencies=""/>
+    <Output valueReference="107" dependencies=""/>
+    <Output valueReference="108" dependencies=""/>
+    <Output valueReference="109" dependencies=""/>
     <ContinuousStateDerivative valueReference="57" dependencies="50"/>
     <ContinuousStateDerivative valueReference="58" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
     <ContinuousStateDerivative valueReference="59" dependencies="52"/>
@@ -173,6 +207,14 @@
     <ContinuousStateDerivative valueReference="62" dependencies="15 17 49 50 51 52 53 54"/>
     <ContinuousStateDerivative valueReference="63" dependencies="16 56"/>
     <ContinuousStateDerivative valueReference="64" dependencies="16 18 49 50 51 52 55 56"/>
+    <ContinuousStateDerivative valueReference="94" dependencies="50 52 87"/>
+    <ContinuousStateDerivative valueReference="95" dependencies="50 52 86 87"/>
+    <ContinuousStateDerivative valueReference="96" dependencies="50 52 89"/>
+    <ContinuousStateDerivative valueReference="97" dependencies="50 52 86 87 88 89"/>
+    <ContinuousStateDerivative valueReference="98" dependencies="91"/>
+    <ContinuousStateDerivative valueReference="99" dependencies="88 90 91"/>
+    <ContinuousStateDerivative valueReference="100" dependencies="93"/>
+    <ContinuousStateDerivative valueReference="101" dependencies="90 91 92 93"/>
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
     <InitialUnknown valueReference="21"/>
@@ -222,5 +264,30 @@
     <InitialUnknown valueReference="82"/>
     <InitialUnknown valueReference="83"/>
     <InitialUnknown valueReference="84"/>
+    <InitialUnknown valueReference="85"/>
+    <InitialUnknown valueReference="86"/>
+    <InitialUnknown valueReference="87"/>
+    <InitialUnknown valueReference="88"/>
+    <InitialUnknown valueReference="89"/>
+    <InitialUnknown valueReference="90"/>
+    <InitialUnknown valueReference="91"/>
+    <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="93"/>
+    <InitialUnknown valueReference="94"/>
+    <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="96"/>
+    <InitialUnknown valueReference="97"/>
+    <InitialUnknown valueReference="98"/>
+    <InitialUnknown valueReference="99"/>
+    <InitialUnknown valueReference="100"/>
+    <InitialUnknown valueReference="101"/>
+    <InitialUnknown valueReference="102"/>
+    <InitialUnknown valueReference="103"/>
+    <InitialUnknown valueReference="104"/>
+    <InitialUnknown valueReference="105"/>
+    <InitialUnknown valueReference="106"/>
+    <InitialUnknown valueReference="107"/>
+    <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="109"/>
   </ModelStructure>
 </fmiModelDescription>

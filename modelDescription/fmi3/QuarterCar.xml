@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{585832ba-2143-5947-b487-88057bc8beff}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
-  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" completedIntegratorStepNotNeeded="true"/>
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{8a28992f-40ed-56a6-ac38-e9606ee544b3}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -40,7 +40,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="49" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="71" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (body corner)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="250.0"/>
     <Float64 name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
@@ -90,6 +90,28 @@
     <Float64 name="F_wheel" valueReference="46" description="dry friction of the wheel against the fixed frame; 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
     <Float64 name="contact" valueReference="47" description="1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="tire_force_total" valueReference="48" description="total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="acc_s_wk" valueReference="49" description="ride comfort: acc_s weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="x_wk1" valueReference="50" description="state 1 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk2" valueReference="51" description="state 2 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk3" valueReference="52" description="state 3 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk4" valueReference="53" description="state 4 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk5" valueReference="54" description="state 5 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk6" valueReference="55" description="state 6 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk7" valueReference="56" description="state 7 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="x_wk8" valueReference="57" description="state 8 of the Wk weighting of acc_s, driven by the position of the body" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(x_wk1)" valueReference="58" description="time derivative of x_wk1" causality="local" variability="continuous" initial="calculated" derivative="50"/>
+    <Float64 name="der(x_wk2)" valueReference="59" description="time derivative of x_wk2" causality="local" variability="continuous" initial="calculated" derivative="51"/>
+    <Float64 name="der(x_wk3)" valueReference="60" description="time derivative of x_wk3" causality="local" variability="continuous" initial="calculated" derivative="52"/>
+    <Float64 name="der(x_wk4)" valueReference="61" description="time derivative of x_wk4" causality="local" variability="continuous" initial="calculated" derivative="53"/>
+    <Float64 name="der(x_wk5)" valueReference="62" description="time derivative of x_wk5" causality="local" variability="continuous" initial="calculated" derivative="54"/>
+    <Float64 name="der(x_wk6)" valueReference="63" description="time derivative of x_wk6" causality="local" variability="continuous" initial="calculated" derivative="55"/>
+    <Float64 name="der(x_wk7)" valueReference="64" description="time derivative of x_wk7" causality="local" variability="continuous" initial="calculated" derivative="56"/>
+    <Float64 name="der(x_wk8)" valueReference="65" description="time derivative of x_wk8" causality="local" variability="continuous" initial="calculated" derivative="57"/>
+    <Float64 name="rms_acc_s_wk" valueReference="66" description="RMS of acc_s_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="max_acc_s_wk" valueReference="67" description="largest |acc_s_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="rms_tire_force" valueReference="68" description="RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rms_susp_defl" valueReference="69" description="RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="max_susp_defl" valueReference="70" description="largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="27"/>
@@ -104,10 +126,24 @@
     <Output valueReference="21" dependencies="10 29 30"/>
     <Output valueReference="47" dependencies=""/>
     <Output valueReference="48" dependencies="10 29 30"/>
+    <Output valueReference="49" dependencies="54 55 56 57"/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies=""/>
+    <Output valueReference="68" dependencies=""/>
+    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="70" dependencies=""/>
     <ContinuousStateDerivative valueReference="31" dependencies="28"/>
     <ContinuousStateDerivative valueReference="32" dependencies="10 11 27 28 29 30"/>
     <ContinuousStateDerivative valueReference="33" dependencies="10 30"/>
     <ContinuousStateDerivative valueReference="34" dependencies="10 11 27 28 29 30"/>
+    <ContinuousStateDerivative valueReference="58" dependencies="28 51"/>
+    <ContinuousStateDerivative valueReference="59" dependencies="28 50 51"/>
+    <ContinuousStateDerivative valueReference="60" dependencies="28 53"/>
+    <ContinuousStateDerivative valueReference="61" dependencies="28 50 51 52 53"/>
+    <ContinuousStateDerivative valueReference="62" dependencies="55"/>
+    <ContinuousStateDerivative valueReference="63" dependencies="52 54 55"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="57"/>
+    <ContinuousStateDerivative valueReference="65" dependencies="54 55 56 57"/>
     <InitialUnknown valueReference="12"/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
@@ -132,5 +168,27 @@
     <InitialUnknown valueReference="34"/>
     <InitialUnknown valueReference="47"/>
     <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="67"/>
+    <InitialUnknown valueReference="68"/>
+    <InitialUnknown valueReference="69"/>
+    <InitialUnknown valueReference="70"/>
   </ModelStructure>
 </fmiModelDescription>

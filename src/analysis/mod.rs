@@ -7,3 +7,4 @@ pub use crate::numerics::linear;
 pub mod plant;
 pub mod quarter_car;
 pub mod random_road;
+pub mod sweep;

@@ -10,6 +10,7 @@
 
 use super::linear::{self, Rank, TransferFunction, C64};
 use super::quarter_car::{AnalysisError, Stability, GRAVITY};
+use crate::model::lti::Ports;
 use crate::model::lti::Realisation;
 use crate::model::mechanical::modes::{modes, Mode};
 use crate::model::{Causality, ModelEntry, VarType};
@@ -137,7 +138,8 @@ pub fn analyze(entry: &ModelEntry, values: &[f64]) -> Result<PlantAnalysis, Anal
     let realise = entry
         .realise
         .ok_or_else(|| error(format!("{} is not a linear plant", entry.spec.model_name)))?;
-    let realisation = realise(values).map_err(error)?;
+    // Seed 1's analyses are of the plant: its comfort weighting is left out.
+    let (realisation, kept) = realise(values).map_err(error)?.without_weightings();
     let (a, b, c, d) = (
         &realisation.a,
         &realisation.b,
@@ -145,7 +147,13 @@ pub fn analyze(entry: &ModelEntry, values: &[f64]) -> Result<PlantAnalysis, Anal
         &realisation.d,
     );
     let inputs = names(entry, Causality::Input);
-    let outputs = names(entry, Causality::Output);
+    // The realisation's rows are the linear outputs (not the running statistics).
+    let outputs: Vec<(usize, &'static str)> = Ports::of(entry.spec)
+        .outputs
+        .iter()
+        .map(|&vr| (vr, entry.spec.variables[vr].name))
+        .collect();
+    let outputs: Vec<(usize, &'static str)> = kept.iter().map(|&i| outputs[i]).collect();
     let eigenvalues =
         linear::eigenvalues(a).ok_or_else(|| error("the eigenvalue iteration did not converge"))?;
     let (stability, largest_real_part) = Stability::of(&eigenvalues);

@@ -130,8 +130,9 @@ pub fn d_matrix(ss: &StateSpace) -> DMatrix<f64> {
 /// (zu), that holds the larger share of its kinetic energy.
 pub fn modes(parameters: &Parameters) -> Result<Vec<Mode>, AnalysisError> {
     let values = quarter_car::SPEC.start_values();
-    let realisation = quarter_car::realise(parameters, [0.0; 4], &values)
-        .map_err(|e| AnalysisError(e.to_string()))?;
+    let (realisation, _) = quarter_car::realise(parameters, [0.0; 4], &values)
+        .map_err(|e| AnalysisError(e.to_string()))?
+        .without_weightings();
     let Some(mechanics) = &realisation.mechanics else {
         return Err(AnalysisError(
             "the quarter car has no modal description".into(),

@@ -26,8 +26,9 @@
 
 #![forbid(unsafe_code)]
 
-use crate::model::lti::Realisation;
+use crate::model::lti::{Ports, Realisation};
 use crate::model::weighting::Filter;
+use crate::model::ModelSpec;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -58,25 +59,31 @@ pub enum Statistic {
     WhiteFeedthrough,
 }
 
-/// Solve A P + P A^T + Q = 0 for P (A stable), by the Kronecker form
-/// (I (x) A + A (x) I) vec P = -vec Q; symmetric by construction.
+/// Solve A P + P A^T + Q = 0 for a symmetric Q (A stable), as one linear system in
+/// the n (n + 1) / 2 entries of P on and above the diagonal (the Kronecker form with
+/// the symmetry used: a quarter of the unknowns' cube of the full form's work).
 pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = a.nrows();
-    let mut k = DMatrix::zeros(n * n, n * n);
-    for i in 0..n {
-        for j in 0..n {
-            // vec index of P[(i, j)] is j n + i (column major).
-            let row = j * n + i;
+    let count = n * (n + 1) / 2;
+    let index = |i: usize, j: usize| {
+        let (i, j) = if i <= j { (i, j) } else { (j, i) };
+        j * (j + 1) / 2 + i
+    };
+    let mut k = DMatrix::zeros(count, count);
+    let mut rhs = DVector::zeros(count);
+    for j in 0..n {
+        for i in 0..=j {
+            // (A P + P A^T)_ij = sum_m A_im P_mj + P_im A_jm.
+            let row = index(i, j);
             for m in 0..n {
-                k[(row, j * n + m)] += a[(i, m)];
-                k[(row, m * n + i)] += a[(j, m)];
+                k[(row, index(m, j))] += a[(i, m)];
+                k[(row, index(i, m))] += a[(j, m)];
             }
+            rhs[row] = -0.5 * (q[(i, j)] + q[(j, i)]);
         }
     }
-    let rhs = DVector::from_iterator(n * n, q.iter().map(|v| -v));
     let p = k.lu().solve(&rhs)?;
-    let p = DMatrix::from_column_slice(n, n, p.as_slice());
-    Some((&p + p.transpose()) * 0.5)
+    Some(DMatrix::from_fn(n, n, |i, j| p[index(i, j)]))
 }
 
 /// The stationary statistics of a plant's outputs for a white road velocity of
@@ -266,6 +273,45 @@ pub fn statistics_in_tracks(
             .map(|(row, filter)| statistic(*row, Some(filter)))
             .collect(),
     })
+}
+
+/// The road tracks a model's road inputs form at `speed`: `zr` one track; `zr_f` and
+/// `zr_r` one, the rear wheel (a + b)/V behind the front; `zr_fl` ... `zr_rr` a left
+/// and a right one, independent. Input columns are in the order of [`Ports`]. Empty
+/// for a model without road inputs.
+pub fn road_tracks(spec: &ModelSpec, values: &[f64], speed: f64) -> Vec<Track> {
+    let inputs = Ports::of(spec).inputs;
+    let parameter = |name: &str| {
+        spec.variables
+            .iter()
+            .position(|v| v.name == name)
+            .map(|vr| values[vr])
+    };
+    let delay = match (parameter("a"), parameter("b")) {
+        (Some(a), Some(b)) => (a + b) / speed,
+        _ => 0.0,
+    };
+    let mut tracks: Vec<(&str, Track)> = Vec::new();
+    for (column, &vr) in inputs.iter().enumerate() {
+        let Some(suffix) = spec.variables[vr].name.strip_prefix("zr") else {
+            continue;
+        };
+        let (axle, side) = match suffix.strip_prefix('_') {
+            Some(rest) => rest.split_at(rest.len().min(1)),
+            None => ("", ""),
+        };
+        let lag = if axle == "r" { delay } else { 0.0 };
+        match tracks.iter_mut().find(|(s, _)| *s == side) {
+            Some((_, track)) => track.wheels.push((column, lag)),
+            None => tracks.push((
+                side,
+                Track {
+                    wheels: vec![(column, lag)],
+                },
+            )),
+        }
+    }
+    tracks.into_iter().map(|(_, t)| t).collect()
 }
 
 type C64 = nalgebra::Complex<f64>;

@@ -220,7 +220,9 @@ pub fn analyze(args: &[String]) -> Result<String, CliError> {
 }
 
 /// `--model NAME` out of the arguments: the registered model (None when not given).
-fn take_model(args: &[String]) -> Result<(Option<&'static ModelEntry>, Vec<String>), CliError> {
+pub(super) fn take_model(
+    args: &[String],
+) -> Result<(Option<&'static ModelEntry>, Vec<String>), CliError> {
     let mut rest = Vec::new();
     let mut model = None;
     let mut iter = args.iter();

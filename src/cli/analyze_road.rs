@@ -1,25 +1,25 @@
 //! `suspension analyze --road iso:C --speed 20 [--model M] [--param ...] [--json]`: the
 //! exact stationary RMS of every output of a plant on an ISO 8608 road, and the
 //! ISO 2631-1 comfort figure (Wk-weighted seat or body acceleration), from
-//! [`crate::analysis::random_road`]. Owns the road tracks a model's road inputs form:
-//! `zr_f`/`zr_r` one track, `zr_fl` ... `zr_rr` a left and a right one, the rear wheels
-//! (a + b)/V behind the front.
+//! [`crate::analysis::random_road`]; the tracks a model's road inputs form are
+//! [`road_tracks`]'s.
 
 use super::analyze::number;
 use super::CliError;
 use crate::analysis::random_road::{
-    class_density, statistics, statistics_in_tracks, velocity_intensity, Statistic, Track, N0,
+    class_density, road_tracks, statistics, statistics_in_tracks, velocity_intensity, Statistic, N0,
 };
+use crate::model::lti::Ports;
 use crate::model::weighting::WK;
-use crate::model::{Causality, ModelEntry, VarType};
+use crate::model::{ModelEntry, VarType};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 
 /// The road: its class letter and Gd(n0), and the speed.
-struct Road {
-    class: char,
-    density: f64,
-    speed: f64,
+pub(super) struct Road {
+    pub(super) class: char,
+    pub(super) density: f64,
+    pub(super) speed: f64,
 }
 
 /// The `--road` and `--speed` texts, when given.
@@ -55,7 +55,7 @@ pub(super) fn take_road(args: &[String]) -> Result<(RoadArgs, Vec<String>), CliE
     }
 }
 
-fn parse_road(road: &str, speed: &str) -> Result<Road, CliError> {
+pub(super) fn parse_road(road: &str, speed: &str) -> Result<Road, CliError> {
     let class = road
         .strip_prefix("iso:")
         .filter(|c| c.chars().count() == 1)
@@ -100,59 +100,24 @@ pub(super) fn analyze(
         .realise
         .ok_or_else(|| CliError::usage(format!("{} is not a linear model", spec.model_name)))?;
     let realisation = realise(values).map_err(|e| CliError::usage(format!("--param {e}")))?;
-    let inputs: Vec<usize> = (0..spec.variables.len())
-        .filter(|&i| spec.variables[i].causality == Causality::Input)
+    // The realisation's rows: the linear outputs (not the running statistics).
+    let all_outputs = Ports::of(spec).outputs;
+    let outputs: Vec<usize> = all_outputs
+        .iter()
+        .copied()
+        .filter(|&i| spec.variables[i].var_type == VarType::Real)
         .collect();
-    let outputs: Vec<usize> = (0..spec.variables.len())
-        .filter(|&i| {
-            spec.variables[i].causality == Causality::Output
-                && spec.variables[i].var_type == VarType::Real
-        })
-        .collect();
-    // The road inputs zr, zr_f/zr_r or zr_fl ... zr_rr: the rear wheels run in the
-    // front's track, wheelbase / V later; left and right are independent tracks.
-    let roads: Vec<(usize, &str)> = (0..inputs.len())
-        .filter_map(|k| {
-            let name = spec.variables[inputs[k]].name;
-            name.strip_prefix("zr").map(|suffix| (k, suffix))
-        })
-        .collect();
-    let parameter = |name: &str| {
-        spec.variables
-            .iter()
-            .position(|v| v.name == name)
-            .map(|vr| values[vr])
-    };
-    let delay = match (parameter("a"), parameter("b")) {
-        (Some(a), Some(b)) => (a + b) / road.speed,
-        _ => 0.0,
-    };
-    let mut tracks: Vec<(String, Track)> = Vec::new();
-    for (column, suffix) in &roads {
-        let (axle, side) = match suffix.strip_prefix('_') {
-            Some(rest) => rest.split_at(rest.len().min(1)),
-            None => ("", ""),
-        };
-        let lag = if axle == "r" { delay } else { 0.0 };
-        match tracks.iter_mut().find(|(s, _)| s == side) {
-            Some((_, track)) => track.wheels.push((*column, lag)),
-            None => tracks.push((
-                side.to_string(),
-                Track {
-                    wheels: vec![(*column, lag)],
-                },
-            )),
-        }
-    }
-    if roads.is_empty() {
+    let tracks = road_tracks(spec, values, road.speed);
+    let delay = tracks
+        .iter()
+        .flat_map(|t| t.wheels.iter().map(|&(_, lag)| lag))
+        .fold(0.0, f64::max);
+    if tracks.is_empty() {
         return Err(CliError::usage(format!(
             "--road: {} has no road input (zr...)",
             spec.model_name
         )));
     }
-    let all_outputs: Vec<usize> = (0..spec.variables.len())
-        .filter(|&i| spec.variables[i].causality == Causality::Output)
-        .collect();
     let comfort = comfort_output(entry).and_then(|name| {
         all_outputs
             .iter()
@@ -162,7 +127,6 @@ pub(super) fn analyze(
     let wk = WK.filter();
     let weighted: Vec<(usize, &_)> = comfort.iter().map(|(_, row)| (*row, &wk)).collect();
     let q = velocity_intensity(road.density, road.speed);
-    let tracks: Vec<Track> = tracks.into_iter().map(|(_, t)| t).collect();
     let stats = match &tracks[..] {
         // One wheel on one track: the Lyapunov equation, exact.
         [track] if track.wheels.len() == 1 => {

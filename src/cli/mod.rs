@@ -7,6 +7,7 @@ mod analyze;
 mod analyze_plant;
 mod analyze_road;
 mod pack;
+mod sweep;
 
 use std::fmt;
 
@@ -45,6 +46,9 @@ commands:
   analyze --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--json]
                                   exact stationary RMS of every output on an ISO 8608 road
                                   and the ISO 2631-1 Wk comfort figure
+  sweep --grid NAME=LO:HI:COUNT... --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--out FILE.csv]
+                                  the comfort, road-holding and travel figures of every
+                                  design on a parameter grid, as CSV, on all cores
   describe [--out DIR]            write modelDescription/<Model>.xml for every model
   variables [MODEL]               print the variable table as Markdown
   help, --help                    print this text
@@ -112,10 +116,12 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         "analyze" if wants_help(rest) => help(HELP_ANALYZE),
         "describe" if wants_help(rest) => help(HELP_DESCRIBE),
         "variables" if wants_help(rest) => help(HELP_VARIABLES),
+        "sweep" if wants_help(rest) => help(sweep::HELP),
         "pack" => pack::pack(rest),
         "analyze" => analyze::analyze(rest),
         "describe" => pack::describe(rest),
         "variables" => pack::variables(rest),
+        "sweep" => sweep::sweep(rest),
         "help" | "--help" | "-h" => help(USAGE),
         "--version" | "-V" | "version" => Ok(format!("suspension {}\n", env!("CARGO_PKG_VERSION"))),
         other => Err(CliError::usage(format!(

@@ -36,7 +36,9 @@ pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
         variable_naming_convention: "flat",
         model_exchange: xml3::ModelExchange {
             common: common(),
-            completed_integrator_step_not_needed: true,
+            // The running statistics accumulate at completed steps.
+            needs_completed_integrator_step: crate::model::lti::statistics::Running::of(spec)
+                .is_some(),
         },
         co_simulation: xml3::CoSimulation {
             common: common(),

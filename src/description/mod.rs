@@ -95,7 +95,9 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
         model_exchange: xml::ModelExchange {
             model_identifier: spec.model_identifier,
             needs_execution_tool: false,
-            completed_integrator_step_not_needed: true,
+            // The running statistics accumulate at completed steps.
+            completed_integrator_step_not_needed: crate::model::lti::statistics::Running::of(spec)
+                .is_none(),
             can_be_instantiated_only_once_per_process: CAPABILITIES
                 .can_be_instantiated_only_once_per_process,
             can_not_use_memory_management_functions: CAPABILITIES

@@ -60,8 +60,8 @@ pub struct Common {
 pub struct ModelExchange {
     #[serde(flatten)]
     pub common: Common,
-    #[serde(rename = "@completedIntegratorStepNotNeeded")]
-    pub completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@needsCompletedIntegratorStep")]
+    pub needs_completed_integrator_step: bool,
 }
 
 #[derive(Serialize)]

@@ -566,7 +566,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
             };
             enter[0] = FMI2_FALSE;
             terminate[0] = FMI2_FALSE;
-            Status::Ok
+            inst.completed_integrator_step()
         })
     }
 }

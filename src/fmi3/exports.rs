@@ -916,7 +916,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
                     FMI3_FALSE,
                 )
             {
-                Status::Ok
+                inst.completed_integrator_step()
             } else {
                 Status::Error
             }

@@ -134,6 +134,20 @@ pub trait Model: Send {
         let _ = time;
     }
 
+    /// Write the running statistics into `values` (outputs `rms_*` and `max_*`: they
+    /// are computed only when read, so a run that never reads them never pays).
+    fn write_statistics(&mut self, values: &mut [f64]) -> Result<(), ModelError> {
+        let _ = values;
+        Ok(())
+    }
+
+    /// Model Exchange: the importer accepted its integration up to `time` with the
+    /// inputs in `values` (for models that accumulate along the run).
+    fn completed_integrator_step(&mut self, values: &[f64], time: f64) -> Result<(), ModelError> {
+        let _ = (values, time);
+        Ok(())
+    }
+
     /// Directional derivative: `out[i]` = sum over j of d unknown_i / d known_j times
     /// `seed[j]`, for unknowns that are outputs or state derivatives and knowns that are
     /// inputs or continuous states (value references the FMI layer has checked).

@@ -277,6 +277,11 @@ impl Variable {
         Variable { name, ..self }
     }
 
+    /// The same variable without a unit (a filter state of mixed dimension).
+    pub const fn without_unit(self) -> Self {
+        Variable { unit: None, ..self }
+    }
+
     /// The same parameter, tunable: settable between steps after initialization (the
     /// model checks and applies the new value at once).
     pub const fn tunable(self) -> Self {

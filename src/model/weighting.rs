@@ -64,6 +64,21 @@ impl Filter {
         }
     }
 
+    /// The same filter with its states scaled by powers of two so that each state's
+    /// row and column of A have similar sizes (Parlett and Reinsch's balancing): the
+    /// canonical forms span w^2 ~ 4e5 at 100 Hz against 1, and an exponential of a
+    /// plant with such a filter appended loses accuracy in the small entries. Powers of
+    /// two make the scaling itself exact.
+    pub fn balanced(&self) -> Filter {
+        let (a, d) = crate::numerics::linear::balance(&self.a);
+        Filter {
+            a,
+            b: self.b.component_div(&d),
+            c: self.c.component_mul(&d),
+            d: self.d,
+        }
+    }
+
     /// The states.
     pub fn order(&self) -> usize {
         self.a.nrows()
@@ -89,6 +104,51 @@ impl Filter {
         let re = self.c.dot(&x.rows(0, n)) + self.d;
         let im = self.c.dot(&x.rows(n, n));
         (re, im)
+    }
+}
+
+/// A weighting of acceleration driven by the velocity whose rate it weighs, so that
+/// it can be appended to any mechanical plant without the plant's input rates or
+/// element forces: with the weighting's own state x_w (fed by z''), the state
+/// xi = x_w - B z' obeys xi' = A xi + A B z', and y = C xi, because a weighting of
+/// relative degree 2 or more (Wk, Wd, We: the low pass alone gives two) has
+/// D = C B = 0. The velocity is continuous through every switch of a piecewise plant
+/// (and a stuck pair's constraint acts on accelerations), so xi needs no remapping.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VelocityFed {
+    pub a: DMatrix<f64>,
+    /// A B: the column that the velocity z' feeds.
+    pub input: DVector<f64>,
+    pub c: DVector<f64>,
+    /// B, for the start: xi(t0) = -B z'(t0) (the weighting at rest).
+    b: DVector<f64>,
+}
+
+impl VelocityFed {
+    /// The state at the start for the velocity z' there, with the weighting at rest
+    /// (it has seen no acceleration before).
+    pub fn start(&self, rate: f64) -> DVector<f64> {
+        -(&self.b * rate)
+    }
+
+    pub fn order(&self) -> usize {
+        self.a.nrows()
+    }
+}
+
+impl Filter {
+    /// This filter driven by the velocity instead of the acceleration; `None` unless
+    /// its relative degree is at least 2 (D = 0 and C B vanishes to rounding, and is
+    /// then dropped).
+    pub fn velocity_fed(&self) -> Option<VelocityFed> {
+        let size = self.c.abs().dot(&self.b.abs());
+        let negligible = self.c.dot(&self.b).abs() <= 1e-12 * size;
+        (self.d == 0.0 && negligible).then(|| VelocityFed {
+            a: self.a.clone(),
+            input: &self.a * &self.b,
+            c: self.c.clone(),
+            b: self.b.clone(),
+        })
     }
 }
 

@@ -1,10 +1,53 @@
 //! Analysis of any linear time-invariant system x' = A x + B u, y = C x + D u:
 //! eigenvalues and eigenvectors, numerical rank, controllability and observability
-//! matrices, SISO transfer-function polynomials and frequency responses.
+//! matrices, SISO transfer-function polynomials and frequency responses, and the
+//! balancing of a matrix by powers of two.
 
 use nalgebra::{Complex, DMatrix, DVector, Schur};
 
 pub type C64 = Complex<f64>;
+
+/// D^-1 A D with D diagonal, made of powers of two so that the scaling is exact and
+/// each state's row and column of A have similar sizes (Parlett and Reinsch's
+/// balancing): position and velocity states of a stiff plant differ by its frequency,
+/// a filter's canonical form by w^2. Returns the balanced matrix and D's diagonal.
+pub fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, DVector<f64>) {
+    let n = a.nrows();
+    let mut m = a.clone();
+    let mut d = DVector::from_element(n, 1.0);
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in 0..n {
+            let column: f64 = (0..n).filter(|&j| j != i).map(|j| m[(j, i)].abs()).sum();
+            let row: f64 = (0..n).filter(|&j| j != i).map(|j| m[(i, j)].abs()).sum();
+            if column == 0.0 || row == 0.0 {
+                continue;
+            }
+            let (mut c, mut scale) = (column, 1.0);
+            while c < row / 2.0 {
+                c *= 4.0;
+                scale *= 2.0;
+            }
+            while c >= 2.0 * row {
+                c /= 4.0;
+                scale /= 2.0;
+            }
+            if (c + row / (scale * scale)) * scale < 0.95 * (column + row) {
+                converged = false;
+                // x_i = scale x~_i: row i over scale, column i times scale.
+                for j in 0..n {
+                    m[(i, j)] /= scale;
+                    m[(j, i)] *= scale;
+                }
+                d[i] *= scale;
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    (m, d)
+}
 
 /// Eigenvalues of a square matrix, conjugate pairs adjacent, ordered by increasing
 /// magnitude (then positive imaginary part first); `None` if the Schur iteration fails.

@@ -42,6 +42,10 @@ pub struct Instance {
     input_slopes: Vec<f64>,
     model: Box<dyn Model>,
     outputs_current: bool,
+    /// Whether the running statistics in `values` are current ([`Model::write_statistics`]).
+    statistics_current: bool,
+    /// Which value references are running statistics (computed only when read).
+    statistic_outputs: Vec<bool>,
     /// Whether any input has a nonzero derivative (only inputs can have one).
     slopes_active: bool,
     /// FMU states made by fmi2GetFMUstate / fmi2DeSerializeFMUstate and not yet freed;
@@ -78,6 +82,10 @@ impl Instance {
             input_slopes: vec![0.0; entry.spec.variables.len()],
             model: (entry.create)(),
             outputs_current: false,
+            statistics_current: false,
+            statistic_outputs: (0..entry.spec.variables.len())
+                .map(|vr| crate::model::lti::statistics::declared(entry.spec, vr).is_some())
+                .collect(),
             slopes_active: false,
             owned_states: Vec::new(),
         }
@@ -230,6 +238,7 @@ impl Instance {
     pub fn enter_initialization_mode(&mut self) -> Status {
         self.state = InstanceState::InitializationMode;
         self.outputs_current = false;
+        self.statistics_current = false;
         Status::Ok
     }
 
@@ -399,6 +408,16 @@ impl Instance {
                 }
             }
         }
+        if !self.statistics_current
+            && vrs
+                .iter()
+                .any(|&vr| self.statistic_outputs.get(vr as usize) == Some(&true))
+        {
+            if let Err(error) = self.model.write_statistics(&mut self.values) {
+                return self.fail_model(function, error);
+            }
+            self.statistics_current = true;
+        }
         // One pass that checks and copies (on a refusal the values are undefined). The
         // tables are taken into locals so that the writes to `out` cannot make the
         // compiler reload them for every value.
@@ -477,6 +496,7 @@ impl Instance {
         }
         self.values = tuned;
         self.outputs_current = false;
+        self.statistics_current = false;
         Status::Ok
     }
 
@@ -547,6 +567,7 @@ impl Instance {
         }
         if !vrs.is_empty() {
             self.outputs_current = false;
+            self.statistics_current = false;
             self.slopes_active = self.input_slopes.iter().any(|&s| s != 0.0);
         }
         Status::Ok
@@ -574,7 +595,21 @@ impl Instance {
         self.time = time;
         self.model.set_time(time);
         self.outputs_current = false;
+        self.statistics_current = false;
         Status::Ok
+    }
+
+    /// The importer completed an integrator step at the current time.
+    pub fn completed_integrator_step(&mut self) -> Status {
+        let function = self.abi.named("CompletedIntegratorStep");
+        self.statistics_current = false;
+        match self
+            .model
+            .completed_integrator_step(&self.values, self.time)
+        {
+            Ok(()) => Status::Ok,
+            Err(error) => self.fail_model(function, error),
+        }
     }
 
     /// Check the length of a state-sized array the importer passed.
@@ -603,6 +638,7 @@ impl Instance {
             return self.fail_model(function, error);
         }
         self.outputs_current = false;
+        self.statistics_current = false;
         Status::Ok
     }
 
@@ -799,6 +835,7 @@ impl Instance {
         if let Err(error) = self.model.do_step(&self.values, &self.input_slopes, tc, h) {
             return self.fail_model(function, error);
         }
+        self.statistics_current = false;
         if self.slopes_active {
             for (value, slope) in self.values.iter_mut().zip(&self.input_slopes) {
                 *value += h * slope;
@@ -971,6 +1008,7 @@ impl Instance {
         self.time = snapshot.time;
         self.stop_time = snapshot.stop_time;
         self.outputs_current = false;
+        self.statistics_current = false;
         Status::Ok
     }
 

@@ -94,6 +94,12 @@ pub trait Switched {
     /// The mode that holds once guard `guard` of mode `mode` has been crossed at
     /// (x, u). It may also change the state (a change of variable, a restitution).
     fn next_mode(&mut self, mode: usize, guard: usize, x: &mut [f64], u: &[f64]) -> usize;
+
+    /// The step went `duration` in `mode` from state `x` with inputs `u` there (their
+    /// slope is the step's) to state `end`: for whoever integrates along the trajectory.
+    fn travelled(&mut self, mode: usize, x: &[f64], u: &[f64], duration: f64, end: &[f64]) {
+        let _ = (mode, x, u, duration, end);
+    }
 }
 
 /// The bounds of event location.
@@ -148,6 +154,10 @@ impl From<SolverError> for EventError {
 pub struct StepReport {
     pub event_times: Vec<f64>,
 }
+
+/// A stretch of a step in one mode: its start state, the inputs there, its duration
+/// and its end state.
+type Travelled = (Vec<f64>, Vec<f64>, f64, Vec<f64>);
 
 /// A state, the input at its time and the input's slope, laid out as z = (x, u, u').
 fn layout(x: &[f64], u: &[f64], slope: &[f64]) -> Vec<f64> {
@@ -271,8 +281,8 @@ fn arm(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64]) -> (Vec<bool>, Option<u
 /// One exact step of length `h` from `x` in mode `*mode` with u(s) = u0 + s slope;
 /// `x` and `*mode` become the state and mode at the end.
 #[allow(clippy::too_many_arguments)]
-pub fn step(
-    system: &mut impl Switched,
+pub fn step<S: Switched>(
+    system: &mut S,
     mode: &mut usize,
     x: &mut [f64],
     u0: &[f64],
@@ -311,6 +321,9 @@ pub fn step(
         let mut found = None;
         let mut touched = false;
         let mut at = x.to_vec();
+        // The sub-steps travelled (start, inputs, duration, end), reported once the mode
+        // is no longer borrowed.
+        let mut pieces: Vec<Travelled> = Vec::new();
         for k in 0..sub {
             let s = elapsed + k as f64 * width;
             let u_s = input_at(u0, slope, s);
@@ -356,18 +369,26 @@ pub fn step(
                     break;
                 }
             }
+            pieces.push((at.clone(), u_s.clone(), width, next.clone()));
             // Guards that were touched at the start arm once they are above zero.
             for (flag, guard) in armed.iter_mut().zip(&current.guards) {
                 *flag |= guard.value(&next, &u_next, slope) > 0.0;
             }
             at = next;
         }
+        let report_pieces = |system: &mut S, pieces: &mut Vec<Travelled>| {
+            for (from, u, duration, end) in pieces.drain(..) {
+                system.travelled(*mode, &from, &u, duration, &end);
+            }
+        };
         match found {
             None => {
+                report_pieces(system, &mut pieces);
                 x.copy_from_slice(&at);
                 break;
             }
             Some((guard, _, _, _)) if touched => {
+                report_pieces(system, &mut pieces);
                 // Decided by the sign at the first sub-point, which for a guard that
                 // stays at zero (a stuck strut's damper rate, in either damper state)
                 // is rounding noise: never back to a mode already entered at this
@@ -396,6 +417,10 @@ pub fn step(
                 if landed.iter().any(|v| !v.is_finite()) {
                     return Err(SolverError::NonFinite.into());
                 }
+                if time > 0.0 {
+                    pieces.push((start, u_s, time, landed.clone()));
+                }
+                report_pieces(system, &mut pieces);
                 x.copy_from_slice(&landed);
                 elapsed = s + time;
                 let u_event = input_at(u0, slope, elapsed);

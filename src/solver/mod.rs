@@ -14,6 +14,7 @@
 #![forbid(unsafe_code)]
 
 pub mod events;
+pub mod quadratic;
 
 use crate::numerics::expm::expm_row_major;
 use nalgebra::DMatrix;
@@ -53,6 +54,13 @@ fn check_step(h: f64) -> Result<(), SolverError> {
     } else {
         Err(SolverError::InvalidStepSize(h))
     }
+}
+
+/// The size of the leading block of states that the others do not feed (A's upper
+/// right block zero), if there is one short of all states.
+fn leading_block(a: &DMatrix<f64>) -> Option<usize> {
+    let n = a.nrows();
+    (1..n).find(|&lead| (0..lead).all(|i| (lead..n).all(|j| a[(i, j)] == 0.0)))
 }
 
 /// The discrete-time step of one step size `h`, stored as the rows of [Phi G0 G1]
@@ -102,6 +110,22 @@ impl StepMatrices {
         let mut rows = Vec::with_capacity(n * k);
         for i in 0..n {
             rows.extend_from_slice(&exponential[i * k..i * k + k]);
+        }
+        // States that later states do not feed (a plant before the weightings it
+        // drives) take their rows from their own exponential: the whole one's scaling
+        // suits its fastest part and would cost the slow leading block accuracy.
+        if let Some(lead) = leading_block(a) {
+            let sub = a.view((0, 0), (lead, lead)).into_owned();
+            let sub_b = b.rows(0, lead).into_owned();
+            let own = StepMatrices::new(&sub, &sub_b, h, ramped)?;
+            let own_columns = own.columns();
+            for i in 0..lead {
+                let row = &mut rows[i * k..i * k + k];
+                row.fill(0.0);
+                let own_row = &own.rows[i * own_columns..(i + 1) * own_columns];
+                row[..lead].copy_from_slice(&own_row[..lead]);
+                row[n..].copy_from_slice(&own_row[lead..]);
+            }
         }
         Ok(StepMatrices {
             step_size: h,

@@ -21,7 +21,8 @@
 #define VR_MS 0
 #define VR_ZR 10
 #define VR_ZS 12
-#define VR_TIME 49 /* the independent variable: one past the table */
+#define VR_TIME 71 /* the independent variable: one past the table */
+#define NX 12      /* continuous states: 4 mechanical, 8 of the Wk comfort weighting */
 
 static int failures = 0;
 static int log_lines = 0;
@@ -305,8 +306,8 @@ static int hostile(void) {
     CASE("me-exit-initialization", ExitInitializationMode(c), fmi3OK);
     size_t nx = 0;
     CASE("me-number-of-states", GetNumberOfContinuousStates(c, &nx), fmi3OK);
-    if (nx != 4) {
-        fprintf(stderr, "FAIL: %zu continuous states, expected 4\n", nx);
+    if (nx != NX) {
+        fprintf(stderr, "FAIL: %zu continuous states, expected %d\n", nx, NX);
         failures++;
     }
     CASE("me-do-step", DoStep(c, 0.0, 0.1, fmi3True, &flag, &flag, &flag, &value), fmi3Error);
@@ -322,7 +323,7 @@ static int hostile(void) {
     c = model_exchange("hostile-me");
     CASE("me-enter-initialization", EnterInitializationMode(c, fmi3False, 0.0, 0.0, fmi3False, 0.0), fmi3OK);
     CASE("me-exit-initialization", ExitInitializationMode(c), fmi3OK);
-    CASE("me-derivatives-null", GetContinuousStateDerivatives(c, NULL, 4), fmi3Error);
+    CASE("me-derivatives-null", GetContinuousStateDerivatives(c, NULL, NX), fmi3Error);
     FreeInstance(c);
 
     c = model_exchange("hostile-me");

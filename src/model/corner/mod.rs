@@ -49,6 +49,9 @@ crate::variable_table! {
     B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
     contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
     tire_force_total: output("N", "total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero") <- [zr],
+    rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
 }
 
 static UNITS: [UnitDef; 7] = [
@@ -149,6 +152,7 @@ impl LinearPlant for Corner {
             corners: vec![(corner, placement, effects)],
             springs: Vec::new(),
             frame_friction: Vec::new(),
+            weighted: Vec::new(),
             body_outputs: &|_| Ok(()),
         };
         let motions = vec![Motion {

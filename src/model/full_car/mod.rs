@@ -12,8 +12,8 @@ use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
 use super::vehicle::{
-    require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount, Placement, RigidBody,
-    RollParameters, HEAVE, PITCH, ROLL,
+    comfort_weighting, require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount,
+    Placement, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
@@ -152,6 +152,37 @@ crate::variable_table! {
     tire_force_total_rl: output("N", "total rear left tire force, its static load plus tire_force_rl; with tire_lift_off never below zero") <- [zr_rl],
     contact_rr: flag_output("1 while the rear right tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
     tire_force_total_rr: output("N", "total rear right tire force, its static load plus tire_force_rr; with tire_lift_off never below zero") <- [zr_rr],
+    acc_seat_wk: output("m/s2", "ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)"),
+    x_wk1: state("", "state 1 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk2: state("", "state 2 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk3: state("", "state 3 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk4: state("", "state 4 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk5: state("", "state 5 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk6: state("", "state 6 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk7: state("", "state 7 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    x_wk8: state("", "state 8 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
+    der_x_wk1: derivative(vr::x_wk1, "", "time derivative of x_wk1").named("der(x_wk1)").without_unit(),
+    der_x_wk2: derivative(vr::x_wk2, "", "time derivative of x_wk2").named("der(x_wk2)").without_unit(),
+    der_x_wk3: derivative(vr::x_wk3, "", "time derivative of x_wk3").named("der(x_wk3)").without_unit(),
+    der_x_wk4: derivative(vr::x_wk4, "", "time derivative of x_wk4").named("der(x_wk4)").without_unit(),
+    der_x_wk5: derivative(vr::x_wk5, "", "time derivative of x_wk5").named("der(x_wk5)").without_unit(),
+    der_x_wk6: derivative(vr::x_wk6, "", "time derivative of x_wk6").named("der(x_wk6)").without_unit(),
+    der_x_wk7: derivative(vr::x_wk7, "", "time derivative of x_wk7").named("der(x_wk7)").without_unit(),
+    der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
+    rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step"),
+    rms_tire_force_fl: output("N", "RMS of tire_force_fl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    rms_susp_defl_fl: output("m", "RMS of susp_defl_fl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_susp_defl_fl: output("m", "largest |susp_defl_fl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    rms_tire_force_fr: output("N", "RMS of tire_force_fr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    rms_susp_defl_fr: output("m", "RMS of susp_defl_fr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_susp_defl_fr: output("m", "largest |susp_defl_fr| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    rms_tire_force_rl: output("N", "RMS of tire_force_rl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    rms_susp_defl_rl: output("m", "RMS of susp_defl_rl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_susp_defl_rl: output("m", "largest |susp_defl_rl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    rms_tire_force_rr: output("N", "RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    rms_susp_defl_rr: output("m", "RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_susp_defl_rr: output("m", "largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
 }
 
 static UNITS: [UnitDef; 14] = [
@@ -211,6 +242,7 @@ const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
     pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
     roll: Some([vr::roll, vr::roll_rate, vr::roll_acc]),
     acc_seat: vr::acc_seat,
+    acc_seat_wk: vr::acc_seat_wk,
 };
 
 /// The wheels' degrees of freedom, in the order fl, fr, rl, rr.
@@ -394,6 +426,7 @@ impl LinearPlant for FullCar {
                 .collect(),
             springs: springs.into(),
             frame_friction: Vec::new(),
+            weighted: vec![comfort_weighting(body.seat_point())?],
             body_outputs: &body_outputs,
         };
         let pair = |left: usize, right: usize, sign: f64| {

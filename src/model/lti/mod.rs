@@ -11,6 +11,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod statistics;
 pub mod structure;
 pub mod switched;
 
@@ -43,6 +44,37 @@ pub struct Realisation {
     pub switched: Option<switched::SwitchedPlant>,
     /// What a mechanical plant adds: masses, motions, which coordinates are vertical.
     pub mechanics: Option<Mechanics>,
+    /// How many of the last states are weightings the plant drives (they do not act
+    /// on it): the comfort filter.
+    pub weighting_states: usize,
+}
+
+impl Realisation {
+    /// The plant without its weightings, for seed 1's analyses of the plant itself:
+    /// the leading states, and the outputs that do not read a weighting (their rows
+    /// in the second value, in output order).
+    pub fn without_weightings(&self) -> (Realisation, Vec<usize>) {
+        let n = self.a.nrows() - self.weighting_states;
+        let kept: Vec<usize> = (0..self.c.nrows())
+            .filter(|&i| (n..self.c.ncols()).all(|j| self.c[(i, j)] == 0.0))
+            .collect();
+        let pick =
+            |m: &DMatrix<f64>| DMatrix::from_fn(kept.len(), m.ncols(), |i, j| m[(kept[i], j)]);
+        let plant = Realisation {
+            state_names: self.state_names[..n].to_vec(),
+            a: self.a.view((0, 0), (n, n)).into_owned(),
+            b: self.b.rows(0, n).into_owned(),
+            c: pick(&self.c).columns(0, n).into_owned(),
+            d: pick(&self.d),
+            e: pick(&self.e),
+            output_constants: kept.iter().map(|&i| self.output_constants[i]).collect(),
+            initial_state: self.initial_state[..n].to_vec(),
+            switched: None,
+            mechanics: self.mechanics.clone(),
+            weighting_states: 0,
+        };
+        (plant, kept)
+    }
 }
 
 /// The second-order facts behind a mechanical plant's realisation.
@@ -86,8 +118,9 @@ pub trait LinearPlant: Send + 'static {
 /// in the static equilibrium for the inputs at the start time.
 pub const EQUILIBRIUM_SWITCH: &str = "start_in_equilibrium";
 
-/// The value references of a table's inputs and outputs, in table order, and of the
-/// equilibrium switch if the table has one.
+/// The value references of a table's inputs and its linear outputs (not the running
+/// statistics, [`statistics`]), in table order, and of the equilibrium switch if the
+/// table has one.
 #[derive(Debug, Clone)]
 pub struct Ports {
     pub inputs: Vec<usize>,
@@ -101,7 +134,9 @@ impl Ports {
             spec.variables
                 .iter()
                 .enumerate()
-                .filter(|(_, v)| v.causality == causality)
+                .filter(|&(vr, v)| {
+                    v.causality == causality && statistics::declared(spec, vr).is_none()
+                })
                 .map(|(vr, _)| vr)
                 .collect()
         };
@@ -151,6 +186,8 @@ pub enum Term<'a> {
     ElementForce(usize, f64),
     /// the constant factor while switched element `index` is in state `state`, else 0.
     InState(usize, usize, f64),
+    /// factor times the output of the mechanism's appended weighting `index`.
+    Weighted(usize, f64),
 }
 
 /// A [`Term`] kept for evaluation in every mode of a switched plant.
@@ -164,6 +201,7 @@ pub enum OwnedTerm {
     Constant(f64),
     ElementForce(usize, f64),
     InState(usize, usize, f64),
+    Weighted(usize, f64),
 }
 
 impl OwnedTerm {
@@ -177,8 +215,16 @@ impl OwnedTerm {
             Term::Constant(f) => OwnedTerm::Constant(f),
             Term::ElementForce(e, f) => OwnedTerm::ElementForce(e, f),
             Term::InState(e, state, f) => OwnedTerm::InState(e, state, f),
+            Term::Weighted(w, f) => OwnedTerm::Weighted(w, f),
         }
     }
+}
+
+/// Output `vr` asks for a weighting the mechanism does not have.
+pub(crate) fn no_weighting(vr: usize, index: usize) -> ModelError {
+    ModelError::new(format!(
+        "output {vr}: the mechanism has no weighting {index}"
+    ))
 }
 
 /// Builds the [`Realisation`] of a [`Mechanism`], output by output.
@@ -240,6 +286,11 @@ impl MechanicalOutputs {
                 Term::Acceleration(g, f) => fo.acceleration(&mut row, g, f),
                 Term::Input(input, f) => fo.input(&mut row, self.ports.input(input)?, f),
                 Term::InputRate(input, f) => fo.input_rate(&mut row, self.ports.input(input)?, f),
+                Term::Weighted(w, f) => {
+                    if !fo.weighted(&mut row, w, f) {
+                        return Err(no_weighting(vr, w));
+                    }
+                }
                 Term::Constant(f) | Term::InState(_, 0, f) => constant += f,
                 Term::InState(..) => {}
                 Term::ElementForce(..) if self.recording => {}
@@ -298,7 +349,7 @@ impl MechanicalOutputs {
         let initial_state = first_order.state_from_physical(q0, v0, &u0);
         // The second state of each degree of freedom is its velocity, shifted by the
         // tire dampers' share of the inputs where there is one.
-        let state_names = dof_names
+        let mut state_names: Vec<String> = dof_names
             .iter()
             .enumerate()
             .flat_map(|(i, (position, velocity))| {
@@ -311,6 +362,9 @@ impl MechanicalOutputs {
                 [position.to_string(), velocity]
             })
             .collect();
+        for (_, w) in &first_order.weighted {
+            state_names.extend((1..=w.filter.order()).map(|k| format!("{}{k}", w.name)));
+        }
         Ok(Realisation {
             state_names,
             a: first_order.a,
@@ -321,6 +375,11 @@ impl MechanicalOutputs {
             output_constants: constants,
             initial_state,
             switched: None,
+            weighting_states: first_order
+                .weighted
+                .iter()
+                .map(|(_, w)| w.filter.order())
+                .sum(),
             mechanics: Some(Mechanics {
                 masses,
                 motions,
@@ -400,15 +459,50 @@ struct Prepared {
     /// With switched effects on: the modes, and the mode the plant is in (boxed: a
     /// linear instance pays one pointer for it).
     switched: Option<Box<switched::Running>>,
+    /// The running statistics the table declares, with (for the linear plant) w' = M w
+    /// over w = z and the rows of their outputs.
+    statistics: Option<Box<Statistics>>,
+}
+
+/// The running statistics of a plant and what the linear plant steps them with.
+#[derive(Debug, Clone)]
+struct Statistics {
+    running: statistics::Running,
+    system: DMatrix<f64>,
+    rows: Vec<nalgebra::DVector<f64>>,
+}
+
+impl Statistics {
+    /// A step of the linear plant from w0 to w1: `recurring` when its length comes
+    /// again (Co-Simulation), else integrated at once (a Model Exchange step).
+    fn add(
+        &mut self,
+        ends: (&nalgebra::DVector<f64>, &nalgebra::DVector<f64>),
+        h: f64,
+        recurring: bool,
+    ) -> Result<(), ModelError> {
+        let Statistics {
+            running,
+            system,
+            rows,
+        } = self;
+        let systems = &mut |_| Ok((system.clone(), rows.clone()));
+        if recurring {
+            running.add(0, ends, h, systems)
+        } else {
+            running.add_piece(0, ends, h, systems)
+        }
+    }
 }
 
 impl Prepared {
     fn new(
         realisation: &Realisation,
-        ports: Ports,
+        spec: &ModelSpec,
         continuous: &[(usize, usize)],
         state: &[f64],
     ) -> Self {
+        let ports = Ports::of(spec);
         let n = realisation.a.nrows();
         let m = ports.inputs.len();
         let mut z = vec![0.0; n + 2 * m];
@@ -443,7 +537,32 @@ impl Prepared {
             .switched
             .clone()
             .map(|plant| Box::new(switched::Running::new(plant, n, m)));
+        let statistics = statistics::Running::of(spec).map(|running| {
+            let rows = running
+                .source_outputs()
+                .iter()
+                .map(|&vr| {
+                    let i = ports.outputs.iter().position(|&o| o == vr).unwrap_or(0);
+                    nalgebra::DVector::from_iterator(
+                        n + 2 * m,
+                        realisation
+                            .c
+                            .row(i)
+                            .iter()
+                            .chain(realisation.d.row(i).iter())
+                            .chain(realisation.e.row(i).iter())
+                            .copied(),
+                    )
+                })
+                .collect();
+            Box::new(Statistics {
+                running,
+                system: statistics::ramp_system(&realisation.a, &realisation.b),
+                rows,
+            })
+        });
         Prepared {
+            statistics,
             rows: SparseRows::new(&[&c, &d, &e]),
             targets,
             constants,
@@ -523,7 +642,7 @@ impl<P: LinearPlant> Linear<P> {
                 start.len()
             )));
         }
-        let prepared = Prepared::new(&realisation, Ports::of(P::spec()), &continuous, start);
+        let prepared = Prepared::new(&realisation, P::spec(), &continuous, start);
         Ok((prepared, realisation))
     }
 
@@ -575,11 +694,44 @@ fn equilibrium(
         })
 }
 
+/// Integrate what the running statistics hold pending, with the plant in force.
+fn fold_statistics(prepared: &mut Prepared) -> Result<(), ModelError> {
+    let Some(s) = prepared.statistics.as_deref_mut() else {
+        return Ok(());
+    };
+    let sources = s.running.source_outputs();
+    let ports = &prepared.ports;
+    let Statistics {
+        running,
+        system,
+        rows,
+    } = s;
+    match prepared.switched.as_deref_mut() {
+        Some(switched) => {
+            running.fold(&mut |mode| switched.statistics_system(mode, ports, &sources))
+        }
+        None => running.fold(&mut |_| Ok((system.clone(), rows.clone()))),
+    }
+}
+
+/// The running statistics go on through a retune: the accumulators are the run's
+/// (folded with the plant before it, see [`fold_statistics`]).
+fn carry_statistics(before: &Prepared, after: &mut Prepared) {
+    if let (Some(old), Some(new)) = (
+        before.statistics.as_deref(),
+        after.statistics.as_deref_mut(),
+    ) {
+        let mut running = old.running.clone();
+        running.forget_cache();
+        new.running = running;
+    }
+}
+
 /// Marks a saved state that was taken after initialization.
 const SAVED_PREPARED: f64 = 1.0;
 
 impl<P: LinearPlant> Model for Linear<P> {
-    fn initialize(&mut self, values: &mut [f64], _time: f64) -> Result<(), ModelError> {
+    fn initialize(&mut self, values: &mut [f64], time: f64) -> Result<(), ModelError> {
         let (mut prepared, realisation) = Self::prepare(values, None)?;
         let at_rest = prepared
             .ports
@@ -606,6 +758,14 @@ impl<P: LinearPlant> Model for Linear<P> {
             )));
         }
         Self::write_modes(&realisation, values)?;
+        if let Some(s) = prepared.statistics.as_deref_mut() {
+            let n = prepared.states;
+            let mut w = prepared.z.clone();
+            for (k, &vr) in prepared.ports.inputs.iter().enumerate() {
+                w[n + k] = values[vr];
+            }
+            s.running.last_completed = Some((time, w));
+        }
         self.prepared = Some(prepared);
         Ok(())
     }
@@ -621,13 +781,28 @@ impl<P: LinearPlant> Model for Linear<P> {
         let continuous = prepared.continuous();
         if let Some(running) = prepared.switched.as_mut() {
             let n = prepared.states;
-            running.step(
-                &mut prepared.z[..n],
-                &prepared.ports,
-                values,
-                input_slopes,
-                h,
-            )?;
+            let mut x = prepared.z[..n].to_vec();
+            let pieces = running.step(&mut x, &prepared.ports, values, input_slopes, h)?;
+            if let Some(s) = prepared.statistics.as_deref_mut() {
+                // Every stretch in its mode; nothing changes unless all succeed.
+                let sources = s.running.source_outputs();
+                let ports = &prepared.ports;
+                let systems = &mut |mode| running.statistics_system(mode, ports, &sources);
+                // Each stretch integrated at once by its Taylor series: the modes and
+                // lengths of a switching run recur too seldom for cached integrals.
+                let before = s.running.accumulators();
+                for piece in &pieces {
+                    let ends = (&piece.w, &piece.end);
+                    if let Err(e) = s
+                        .running
+                        .add_piece(piece.mode, ends, piece.duration, systems)
+                    {
+                        s.running.set_accumulators(before);
+                        return Err(e);
+                    }
+                }
+            }
+            prepared.z[..n].copy_from_slice(&x);
             running.prepare_current(&prepared.ports, continuous)?;
             return Ok(());
         }
@@ -639,12 +814,23 @@ impl<P: LinearPlant> Model for Linear<P> {
             states,
             a,
             b,
+            statistics,
             ..
         } = prepared;
         let system = || Ok((a.clone(), b.clone()));
         cache
             .step(system, z, ramped, h, next)
             .map_err(|e| ModelError::new(e.to_string()))?;
+        if let Some(s) = statistics.as_deref_mut() {
+            let w0 = nalgebra::DVector::from_column_slice(z);
+            let mut w1 = w0.clone();
+            w1.rows_mut(0, *states).copy_from_slice(next);
+            let m = (w0.len() - *states) / 2;
+            for k in 0..m {
+                w1[*states + k] += h * w0[*states + m + k];
+            }
+            s.add((&w0, &w1), h, true)?;
+        }
         z[..*states].copy_from_slice(next);
         Ok(())
     }
@@ -744,6 +930,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             Some(p) => std::iter::once(SAVED_PREPARED)
                 .chain(p.state().iter().copied())
                 .chain(p.switched.as_ref().map(|r| r.mode as f64))
+                .chain(p.statistics.iter().flat_map(|s| s.running.save()))
                 .collect(),
             None => vec![0.0],
         }
@@ -763,13 +950,20 @@ impl<P: LinearPlant> Model for Linear<P> {
             self.prepared = None;
             return Ok(());
         }
-        // A switched plant saves its mode after the state.
-        let switched = P::realise(values)
-            .map(|r| r.switched.is_some())
-            .unwrap_or(false);
-        let (x, mode) = match (switched, x.split_last()) {
-            (true, Some((&mode, x))) => (x, Some(mode)),
-            _ => (x, None),
+        // The state, then a switched plant's mode, then the running statistics.
+        let (states, switched) = match P::realise(values) {
+            Ok(r) => (r.a.nrows(), r.switched.is_some()),
+            Err(_) => (x.len(), false),
+        };
+        let (x, rest) = x.split_at(states.min(x.len()));
+        let (mode, rest) = match (switched, rest.split_first()) {
+            (true, Some((&mode, rest))) => (Some(mode), rest),
+            (true, None) => {
+                return Err(ModelError::new(
+                    "the saved model state has no mode for its switched plant",
+                ))
+            }
+            _ => (None, rest),
         };
         let (mut prepared, realisation) = Self::prepare(values, Some(x)).map_err(|e| {
             ModelError::new(format!("the saved model state does not fit: {}", e.message))
@@ -787,6 +981,24 @@ impl<P: LinearPlant> Model for Linear<P> {
             running.mode = mode as usize;
             running.prepare_current(&prepared.ports, continuous)?;
         }
+        let length = prepared
+            .switched
+            .as_deref()
+            .map_or(prepared.z.len(), |r| r.z_len());
+        let keys = prepared
+            .switched
+            .as_deref()
+            .map_or(1, |r| r.plant.piecewise.mode_count());
+        let used = match prepared.statistics.as_deref_mut() {
+            Some(s) => s.running.restore(rest, length, keys)?,
+            None => 0,
+        };
+        if used != rest.len() {
+            return Err(ModelError::new(format!(
+                "the saved model state has {} numbers more than it holds",
+                rest.len() - used
+            )));
+        }
         self.prepared = Some(prepared);
         Ok(())
     }
@@ -797,6 +1009,43 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn continuous_states(&self) -> &[f64] {
         self.prepared.as_ref().map_or(&[], |p| p.state())
+    }
+
+    fn write_statistics(&mut self, values: &mut [f64]) -> Result<(), ModelError> {
+        let Some(prepared) = self.prepared.as_mut() else {
+            return Ok(());
+        };
+        fold_statistics(prepared)?;
+        if let Some(s) = prepared.statistics.as_deref() {
+            s.running.write(values);
+        }
+        Ok(())
+    }
+
+    fn completed_integrator_step(&mut self, values: &[f64], time: f64) -> Result<(), ModelError> {
+        let Some(prepared) = self.prepared.as_mut() else {
+            return Ok(());
+        };
+        if prepared.statistics.is_none() {
+            return Ok(());
+        }
+        // The inputs hold from the last completed step (Model Exchange has no slopes).
+        prepared.load_inputs(values, &[]);
+        let w = prepared.z.clone();
+        let Some(s) = prepared.statistics.as_deref_mut() else {
+            return Ok(());
+        };
+        if let Some((from, w0)) = s.running.last_completed.clone() {
+            if time > from {
+                let ends = (
+                    &nalgebra::DVector::from_vec(w0),
+                    &nalgebra::DVector::from_column_slice(&w),
+                );
+                s.add(ends, time - from, false)?;
+            }
+        }
+        s.running.last_completed = Some((time, w));
+        Ok(())
     }
 
     fn model_exchange_refusal(&self) -> Option<ModelError> {
@@ -867,6 +1116,9 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn retune(&mut self, current: &[f64], tuned: &mut [f64]) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
+        // What is pending belongs to the plant before; a failed retune keeps it folded,
+        // which changes no figure.
+        fold_statistics(prepared)?;
         if let Some(running) = prepared.switched.as_mut() {
             let after = P::realise(tuned)?;
             let plant = after
@@ -880,6 +1132,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             let mut next_running = Box::new(next_running);
             next_running.prepare_current(&next.ports, next.continuous())?;
             next.switched = Some(next_running);
+            carry_statistics(prepared, &mut next);
             self.prepared = Some(next);
             return Ok(());
         }
@@ -899,6 +1152,7 @@ impl<P: LinearPlant> Model for Linear<P> {
                 next.z[2 * dof + 1] += delta;
             }
         }
+        carry_statistics(prepared, &mut next);
         self.prepared = Some(next);
         Ok(())
     }

@@ -6,12 +6,15 @@
 
 #![forbid(unsafe_code)]
 
+use super::statistics::ramp_system;
 use super::{OwnedTerm, Ports, SparseRows};
 use crate::model::mechanical::{FirstOrder, OutputRow};
 use crate::model::piecewise::{Element, Piecewise};
 use crate::model::ModelError;
 use crate::solver::events::{step, EventLimits, DEFAULT_LIMITS};
-use nalgebra::DMatrix;
+use crate::solver::events::{Mode, Switched};
+use crate::solver::SolverError;
+use nalgebra::{DMatrix, DVector};
 use std::collections::BTreeMap;
 
 /// The switched description a plant adds to its realisation.
@@ -53,6 +56,13 @@ fn add_term(
         OwnedTerm::Input(vr, f) => fo.input(row, ports.input(*vr)?, *f),
         OwnedTerm::InputRate(vr, f) => fo.input_rate(row, ports.input(*vr)?, *f),
         OwnedTerm::Constant(f) => fo.input(row, unity, *f),
+        OwnedTerm::Weighted(w, f) => {
+            if !fo.weighted(row, *w, *f) {
+                return Err(ModelError::new(format!(
+                    "the mechanism has no weighting {w}"
+                )));
+            }
+        }
         OwnedTerm::InState(element, state, f) => {
             if states.get(*element) == Some(state) {
                 fo.input(row, unity, *f);
@@ -137,7 +147,8 @@ impl Running {
         Ok(())
     }
 
-    /// One exact step with event location; `x` is the state before and after.
+    /// One exact step with event location; `x` is the state before and after. Returns
+    /// the stretches travelled in each mode, with w = z at the start of each.
     pub fn step(
         &mut self,
         x: &mut [f64],
@@ -145,22 +156,21 @@ impl Running {
         values: &[f64],
         slopes: &[f64],
         h: f64,
-    ) -> Result<usize, ModelError> {
+    ) -> Result<Vec<Piece>, ModelError> {
         self.load(x, ports, values, slopes);
         let (u, slope) = self.inputs_of(ports);
         let mut mode = self.mode;
-        let report = step(
-            &mut self.plant.piecewise,
-            &mut mode,
-            x,
-            &u,
-            &slope,
-            h,
-            &self.limits,
-        )
-        .map_err(|e| ModelError::new(e.to_string()))?;
+        let mut recorder = Recorder {
+            piecewise: &mut self.plant.piecewise,
+            pieces: Vec::new(),
+            switched: false,
+            slope: &slope,
+        };
+        step(&mut recorder, &mut mode, x, &u, &slope, h, &self.limits)
+            .map_err(|e| ModelError::new(e.to_string()))?;
+        let pieces = recorder.pieces;
         self.mode = mode;
-        Ok(report.event_times.len())
+        Ok(pieces)
     }
 
     /// Realise the current mode and its rows, so that the read-only queries
@@ -192,12 +202,12 @@ impl Running {
             .ok_or_else(|| ModelError::new(format!("mode {} is not prepared", self.mode)))
     }
 
-    fn build_rows(
+    /// Each output's row in `mode`, with the mode's first-order form.
+    fn output_rows(
         &mut self,
         mode: usize,
         ports: &Ports,
-        continuous: usize,
-    ) -> Result<SparseRows, ModelError> {
+    ) -> Result<(FirstOrder, Vec<OutputRow>), ModelError> {
         let piecewise = &mut self.plant.piecewise;
         let unity = piecewise.unity();
         let states = piecewise.states_of(mode);
@@ -205,19 +215,56 @@ impl Running {
             .map(|e| piecewise.force(mode, e).cloned())
             .collect::<Result<_, _>>()?;
         let fo = piecewise.first_order(mode)?.clone();
-        let (n, m1) = (fo.a.nrows(), fo.inputs());
-        let p = self.plant.definitions.len();
-        let total = p + 2 * continuous;
-        let mut c = DMatrix::zeros(total, n);
-        let mut d = DMatrix::zeros(total, m1);
-        let mut e = DMatrix::zeros(total, m1);
-        for (i, terms) in self.plant.definitions.iter().enumerate() {
+        let mut rows = Vec::with_capacity(self.plant.definitions.len());
+        for terms in &self.plant.definitions {
             let mut row = fo.row();
             for term in terms {
                 add_term(&mut row, term, &fo, ports, unity, &states, &|k| {
                     forces.get(k).cloned()
                 })?;
             }
+            rows.push(row);
+        }
+        Ok((fo, rows))
+    }
+
+    /// For the running statistics of outputs `sources` (value references) in `mode`:
+    /// w' = M w over w = z, and each source's row over z.
+    pub fn statistics_system(
+        &mut self,
+        mode: usize,
+        ports: &Ports,
+        sources: &[usize],
+    ) -> Result<(DMatrix<f64>, Vec<DVector<f64>>), ModelError> {
+        let (fo, rows) = self.output_rows(mode, ports)?;
+        let length = self.z.len();
+        let picked = sources
+            .iter()
+            .map(|&vr| {
+                let row = &rows[ports.output(vr)?];
+                Ok(DVector::from_iterator(
+                    length,
+                    row.c.iter().chain(&row.d).chain(&row.e).copied(),
+                ))
+            })
+            .collect::<Result<_, ModelError>>()?;
+        Ok((ramp_system(&fo.a, &fo.b), picked))
+    }
+
+    fn build_rows(
+        &mut self,
+        mode: usize,
+        ports: &Ports,
+        continuous: usize,
+    ) -> Result<SparseRows, ModelError> {
+        let (fo, rows) = self.output_rows(mode, ports)?;
+        let (n, m1) = (fo.a.nrows(), fo.inputs());
+        let p = self.plant.definitions.len();
+        let total = p + 2 * continuous;
+        let mut c = DMatrix::zeros(total, n);
+        let mut d = DMatrix::zeros(total, m1);
+        let mut e = DMatrix::zeros(total, m1);
+        for (i, row) in rows.iter().enumerate() {
             for j in 0..n {
                 c[(i, j)] = row.c[j];
             }
@@ -320,6 +367,64 @@ impl Running {
         let new = next.plant.piecewise.first_order(next.mode)?.beta.clone();
         shift_velocities(x, &old, &new, &u);
         Ok(next)
+    }
+}
+
+/// A stretch of a step in one mode: the mode, w = (x, u, 1, u', 0) at its start and at
+/// its end (before any switch), and how long it lasted.
+#[derive(Debug, Clone)]
+pub struct Piece {
+    pub mode: usize,
+    pub w: DVector<f64>,
+    pub end: DVector<f64>,
+    pub duration: f64,
+}
+
+/// The piecewise plant, noting the stretches a step travels (consecutive sub-steps in
+/// one mode joined into one).
+struct Recorder<'a> {
+    piecewise: &'a mut Piecewise,
+    pieces: Vec<Piece>,
+    /// Whether a switch was asked for since the last stretch.
+    switched: bool,
+    slope: &'a [f64],
+}
+
+impl Switched for Recorder<'_> {
+    fn mode(&mut self, index: usize) -> Result<&mut Mode, SolverError> {
+        self.piecewise.mode(index)
+    }
+
+    fn next_mode(&mut self, mode: usize, guard: usize, x: &mut [f64], u: &[f64]) -> usize {
+        self.switched = true;
+        self.piecewise.next_mode(mode, guard, x, u)
+    }
+
+    fn travelled(&mut self, mode: usize, x: &[f64], u: &[f64], duration: f64, end: &[f64]) {
+        let layout = |x: &[f64], u: &[f64]| {
+            DVector::from_iterator(
+                x.len() + u.len() + self.slope.len(),
+                x.iter().chain(u).chain(self.slope).copied(),
+            )
+        };
+        let u_end: Vec<f64> = u
+            .iter()
+            .zip(self.slope)
+            .map(|(u, s)| u + duration * s)
+            .collect();
+        match self.pieces.last_mut() {
+            Some(last) if !self.switched && last.mode == mode => {
+                last.duration += duration;
+                last.end = layout(end, &u_end);
+            }
+            _ => self.pieces.push(Piece {
+                mode,
+                w: layout(x, u),
+                end: layout(end, &u_end),
+                duration,
+            }),
+        }
+        self.switched = false;
     }
 }
 

@@ -11,6 +11,11 @@
 //! - outputs written as physical quantities (positions, velocities, accelerations of
 //!   coordinates, inputs and their rates), turned into rows of C, D and E.
 //!
+//! - weightings appended after the degrees of freedom (ISO 2631-1's Wk on a seat's
+//!   acceleration), each driven by a coordinate's velocity
+//!   ([`crate::model::weighting::VelocityFed`]), so that every mode of a switched
+//!   plant carries them unchanged.
+//!
 //! The mass matrix is diagonal: masses and inertias about the principal axes through
 //! the centre of gravity, as the vehicle models use them. The state is ordered per
 //! degree of freedom, (q_1, w_1, q_2, w_2, ...).
@@ -19,6 +24,7 @@
 
 pub mod modes;
 
+use super::weighting::VelocityFed;
 use super::ModelError;
 use nalgebra::DMatrix;
 
@@ -92,6 +98,17 @@ pub struct Mechanism {
     /// Whether each degree of freedom is a vertical displacement (gravity acts on it)
     /// rather than a rotation.
     pub vertical: Vec<bool>,
+    /// Weightings driven by coordinates, their states after the degrees of freedom's.
+    pub weighted: Vec<Weighted>,
+}
+
+/// A weighting of a coordinate's acceleration, appended to a mechanism.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Weighted {
+    /// The prefix of its state names.
+    pub name: &'static str,
+    pub coordinate: Coordinate,
+    pub filter: VelocityFed,
 }
 
 impl Mechanism {
@@ -107,7 +124,24 @@ impl Mechanism {
             input_stiffness: DMatrix::zeros(n, inputs),
             input_damping: DMatrix::zeros(n, inputs),
             vertical: vec![true; n],
+            weighted: Vec::new(),
         }
+    }
+
+    /// Append a weighting of the coordinate's acceleration; its output is
+    /// [`FirstOrder::weighted`] with the index this returns.
+    pub fn weigh(
+        &mut self,
+        name: &'static str,
+        coordinate: Coordinate,
+        filter: VelocityFed,
+    ) -> usize {
+        self.weighted.push(Weighted {
+            name,
+            coordinate,
+            filter,
+        });
+        self.weighted.len() - 1
     }
 
     /// Mark these degrees of freedom as rotations (pitch, roll): gravity does not act
@@ -199,8 +233,8 @@ impl Mechanism {
         }
     }
 
-    /// The first-order realisation x' = A x + B u with x = (q_1, w_1, q_2, w_2, ...),
-    /// w = q' - beta u and beta = M^-1 Cu.
+    /// The first-order realisation x' = A x + B u with x = (q_1, w_1, q_2, w_2, ...,
+    /// the weightings' states), w = q' - beta u and beta = M^-1 Cu.
     pub fn realise(&self) -> Result<FirstOrder, ModelError> {
         let (n, m) = (self.dofs(), self.inputs());
         if let Some(i) = self
@@ -214,8 +248,14 @@ impl Mechanism {
             )));
         }
         let beta = DMatrix::from_fn(n, m, |i, k| self.input_damping[(i, k)] / self.masses[i]);
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
-        let mut b = DMatrix::zeros(2 * n, m);
+        let total = 2 * n
+            + self
+                .weighted
+                .iter()
+                .map(|w| w.filter.order())
+                .sum::<usize>();
+        let mut a = DMatrix::zeros(total, total);
+        let mut b = DMatrix::zeros(total, m);
         for i in 0..n {
             let (q, w) = (2 * i, 2 * i + 1);
             a[(q, w)] = 1.0;
@@ -235,7 +275,30 @@ impl Mechanism {
                 b[(w, k)] = (self.input_stiffness[(i, k)] - damper_share) / mass;
             }
         }
-        Ok(FirstOrder { a, b, beta })
+        let mut offset = 2 * n;
+        let mut weighted = Vec::with_capacity(self.weighted.len());
+        for w in &self.weighted {
+            let order = w.filter.order();
+            a.view_mut((offset, offset), (order, order))
+                .copy_from(&w.filter.a);
+            // The coordinate's velocity g q' = g (w + beta u).
+            for &(dof, c) in &w.coordinate.0 {
+                for i in 0..order {
+                    a[(offset + i, 2 * dof + 1)] += c * w.filter.input[i];
+                    for k in 0..m {
+                        b[(offset + i, k)] += c * beta[(dof, k)] * w.filter.input[i];
+                    }
+                }
+            }
+            weighted.push((offset, w.clone()));
+            offset += order;
+        }
+        Ok(FirstOrder {
+            a,
+            b,
+            beta,
+            weighted,
+        })
     }
 }
 
@@ -247,6 +310,8 @@ pub struct FirstOrder {
     pub b: DMatrix<f64>,
     /// M^-1 Cu: how much q' jumps per unit jump of each input.
     pub beta: DMatrix<f64>,
+    /// Each appended weighting and the index of its first state.
+    pub weighted: Vec<(usize, Weighted)>,
 }
 
 /// One output as a row of C, D and E: y = c x + d u + e u'.
@@ -306,6 +371,18 @@ impl FirstOrder {
         }
     }
 
+    /// Add `factor` times the output of appended weighting `index` (C xi); false if
+    /// there is no such weighting.
+    pub fn weighted(&self, row: &mut OutputRow, index: usize, factor: f64) -> bool {
+        let Some((offset, w)) = self.weighted.get(index) else {
+            return false;
+        };
+        for (i, c) in w.filter.c.iter().enumerate() {
+            row.c[offset + i] += factor * c;
+        }
+        true
+    }
+
     /// Add `factor` times input `input`.
     pub fn input(&self, row: &mut OutputRow, input: usize, factor: f64) {
         row.d[input] += factor;
@@ -317,9 +394,9 @@ impl FirstOrder {
     }
 
     /// The state for physical positions q and velocities q' with inputs u:
-    /// (q_i, q'_i - beta_i u).
+    /// (q_i, q'_i - beta_i u), and each weighting at rest.
     pub fn state_from_physical(&self, q: &[f64], v: &[f64], u: &[f64]) -> Vec<f64> {
-        let mut x = vec![0.0; 2 * self.dofs()];
+        let mut x = vec![0.0; self.a.nrows()];
         for i in 0..self.dofs() {
             x[2 * i] = q.get(i).copied().unwrap_or(0.0);
             let mut shift = 0.0;
@@ -327,6 +404,17 @@ impl FirstOrder {
                 shift += self.beta[(i, k)] * uk;
             }
             x[2 * i + 1] = v.get(i).copied().unwrap_or(0.0) - shift;
+        }
+        for (offset, w) in &self.weighted {
+            let along = |values: &[f64]| -> f64 {
+                w.coordinate
+                    .0
+                    .iter()
+                    .map(|&(dof, c)| c * values.get(dof).copied().unwrap_or(0.0))
+                    .sum()
+            };
+            let start = w.filter.start(along(v));
+            x[*offset..*offset + start.len()].copy_from_slice(start.as_slice());
         }
         x
     }

@@ -81,15 +81,25 @@ fn figures(name: &'static str, pair: [C64; 2], participation: Vec<f64>) -> Mode 
     }
 }
 
-/// The modes of x' = A x + ..., x = (q_1, w_1, q_2, w_2, ...), with the diagonal mass
-/// matrix `masses`, one per motion and in the motions' order.
+/// The modes of x' = A x + ..., x = (q_1, w_1, q_2, w_2, ..., appended states), with
+/// the diagonal mass matrix `masses`, one per motion and in the motions' order. The
+/// appended states (weightings) are driven by the mechanism and do not act on it, so
+/// the mechanism's modes are those of A's leading block.
 pub fn modes(
     a: &DMatrix<f64>,
     masses: &[f64],
     motions: &[Motion],
 ) -> Result<Vec<Mode>, ModelError> {
     let n = masses.len();
-    if a.nrows() != 2 * n || motions.len() != n {
+    if a.nrows() < 2 * n || !a.is_square() || motions.len() != n {
+        return Err(ModelError::new(format!(
+            "{} motions for {n} degrees of freedom and {} states",
+            motions.len(),
+            a.nrows()
+        )));
+    }
+    let a = &a.view((0, 0), (2 * n, 2 * n)).into_owned();
+    if motions.len() != n {
         return Err(ModelError::new(format!(
             "{} motions for {n} degrees of freedom and {} states",
             motions.len(),

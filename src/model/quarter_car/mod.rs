@@ -12,7 +12,7 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::{require, CornerOutputs, Mount, Placement};
+use super::vehicle::{comfort_weighting, require, CornerOutputs, Mount, Placement, COMFORT};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
 
@@ -66,6 +66,28 @@ crate::variable_table! {
     F_wheel: parameter(0.0, "N", "dry friction of the wheel against the fixed frame; 0 for none"),
     contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
     tire_force_total: output("N", "total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero") <- [zr],
+    acc_s_wk: output("m/s2", "ride comfort: acc_s weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)"),
+    x_wk1: state("", "state 1 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk2: state("", "state 2 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk3: state("", "state 3 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk4: state("", "state 4 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk5: state("", "state 5 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk6: state("", "state 6 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk7: state("", "state 7 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    x_wk8: state("", "state 8 of the Wk weighting of acc_s, driven by the position of the body").without_unit(),
+    der_x_wk1: derivative(vr::x_wk1, "", "time derivative of x_wk1").named("der(x_wk1)").without_unit(),
+    der_x_wk2: derivative(vr::x_wk2, "", "time derivative of x_wk2").named("der(x_wk2)").without_unit(),
+    der_x_wk3: derivative(vr::x_wk3, "", "time derivative of x_wk3").named("der(x_wk3)").without_unit(),
+    der_x_wk4: derivative(vr::x_wk4, "", "time derivative of x_wk4").named("der(x_wk4)").without_unit(),
+    der_x_wk5: derivative(vr::x_wk5, "", "time derivative of x_wk5").named("der(x_wk5)").without_unit(),
+    der_x_wk6: derivative(vr::x_wk6, "", "time derivative of x_wk6").named("der(x_wk6)").without_unit(),
+    der_x_wk7: derivative(vr::x_wk7, "", "time derivative of x_wk7").named("der(x_wk7)").without_unit(),
+    der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
+    rms_acc_s_wk: output("m/s2", "RMS of acc_s_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_acc_s_wk: output("m/s2", "largest |acc_s_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step"),
+    rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
+    max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
 }
 
 static UNITS: [UnitDef; 9] = [
@@ -170,7 +192,8 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     let body_outputs = |out: &mut MechanicalOutputs| {
         out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
         out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;
-        out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])
+        out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])?;
+        out.define(vr::acc_s_wk, &[Term::Weighted(COMFORT, 1.0)])
     };
     let vehicle = Vehicle {
         spec: &SPEC,
@@ -179,6 +202,7 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
         corners: vec![(p.corner(), placement, effects)],
         springs: Vec::new(),
         frame_friction: vec![(body.clone(), body_friction)],
+        weighted: vec![comfort_weighting(body.clone())?],
         body_outputs: &body_outputs,
     };
     let motions = vec![
@@ -299,7 +323,7 @@ mod tests {
         let mut switches = 0;
         for seed in 1..=20u64 {
             let mut plant = plant();
-            let mut x = vec![0.0; 4];
+            let mut x = vec![0.0; 12];
             let mut state = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
             let mut random = || {
                 state ^= state << 13;
@@ -335,7 +359,7 @@ mod tests {
         assert!(most >= 3 && switches > 1000, "{most} {switches}");
         // The bound: two switches allowed, a step that needs more fails with a message.
         let mut plant = plant();
-        let mut x = vec![0.0; 4];
+        let mut x = vec![0.0; 12];
         let mut mode = 0;
         let tight = EventLimits {
             max_events: 1,

@@ -11,7 +11,7 @@ use super::{Corner, Placement};
 use crate::model::lti::switched::SwitchedPlant;
 use crate::model::lti::{MechanicalOutputs, Ports, Realisation};
 use crate::model::mechanical::modes::Motion;
-use crate::model::mechanical::{Coordinate, Mechanism};
+use crate::model::mechanical::{Coordinate, Mechanism, Weighted};
 use crate::model::piecewise::Element;
 use crate::model::{ModelError, ModelSpec};
 
@@ -30,6 +30,8 @@ pub struct Vehicle<'a> {
     pub springs: Vec<(Coordinate, f64)>,
     /// Dry friction of a coordinate against the fixed frame (a rig's body bearings).
     pub frame_friction: Vec<(Coordinate, f64)>,
+    /// Weightings appended after the degrees of freedom (the comfort weighting).
+    pub weighted: Vec<Weighted>,
     pub body_outputs: BodyOutputsFn<'a>,
 }
 
@@ -43,6 +45,7 @@ impl Vehicle<'_> {
         let ports = self.ports();
         let mut mechanism =
             Mechanism::new(&self.dofs, ports.inputs.len()).with_rotations(self.rotations);
+        mechanism.weighted = self.weighted.clone();
         for (corner, placement, _) in &self.corners {
             corner.attach(&mut mechanism, &ports, placement)?;
         }
@@ -87,6 +90,7 @@ impl Vehicle<'_> {
         let ports = self.ports();
         let mut base =
             Mechanism::new(&self.dofs, ports.inputs.len() + 1).with_rotations(self.rotations);
+        base.weighted = self.weighted.clone();
         let mut elements = Vec::new();
         let mut parts = Vec::new();
         for (corner, placement, effects) in &self.corners {

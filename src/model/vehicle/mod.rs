@@ -12,8 +12,9 @@ pub mod assembly;
 pub mod effects;
 
 use super::lti::{MechanicalOutputs, Ports, Term};
-use super::mechanical::{body_point, Coordinate, Mechanism};
+use super::mechanical::{body_point, Coordinate, Mechanism, Weighted};
 use super::piecewise::Travel;
+use super::weighting::WK;
 use super::ModelError;
 
 /// Check that a parameter is finite and satisfies `ok`, naming it and the rule.
@@ -247,6 +248,26 @@ pub struct BodyOutputs {
     pub pitch: [usize; 3],
     pub roll: Option<[usize; 3]>,
     pub acc_seat: usize,
+    /// acc_seat weighted by Wk: the vehicle's weighting [`COMFORT`].
+    pub acc_seat_wk: usize,
+}
+
+/// The index of the comfort weighting in a vehicle's mechanism (its only one).
+pub const COMFORT: usize = 0;
+
+/// ISO 2631-1's Wk on the vertical acceleration of `point`, for [`Mechanism::weigh`]:
+/// the comfort figure of seed 1's body acceleration.
+pub fn comfort_weighting(point: Coordinate) -> Result<Weighted, ModelError> {
+    let filter = WK
+        .filter()
+        .balanced()
+        .velocity_fed()
+        .ok_or_else(|| ModelError::new("the Wk weighting has a relative degree below 2"))?;
+    Ok(Weighted {
+        name: "wk",
+        coordinate: point,
+        filter,
+    })
 }
 
 /// A vehicle's rigid body, checked: sprung mass Ms, pitch inertia Iyy, axles at x = a
@@ -393,8 +414,13 @@ impl RigidBody {
             out.define(velocity, &[Velocity(&g, 1.0)])?;
             out.define(acceleration, &[Acceleration(&g, 1.0)])?;
         }
-        let seat = self.point(self.seat.0, self.seat.1);
-        out.define(vrs.acc_seat, &[Acceleration(&seat, 1.0)])
+        out.define(vrs.acc_seat, &[Acceleration(&self.seat_point(), 1.0)])?;
+        out.define(vrs.acc_seat_wk, &[Weighted(COMFORT, 1.0)])
+    }
+
+    /// The seat's vertical displacement.
+    pub fn seat_point(&self) -> Coordinate {
+        self.point(self.seat.0, self.seat.1)
     }
 }
 

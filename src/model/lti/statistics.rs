@@ -1,0 +1,445 @@
+//! Running statistics of a linear plant's outputs since the start of the run, declared
+//! by name in the variable table: an output `rms_<name>` is the RMS of output `<name>`
+//! (the square root of the integral of its square over the elapsed time), `max_<name>`
+//! the largest |<name>|. Each step adds its exact share ([`crate::solver::quadratic`]),
+//! so the figures do not depend on the step size. Owns the naming rule, the
+//! accumulators (they travel in the FMU state), their caches per step size, and the
+//! laziness that makes unread statistics almost free.
+
+#![forbid(unsafe_code)]
+
+use crate::model::{Causality, ModelError, ModelSpec};
+use crate::solver::quadratic::{largest_magnitude, stretch_integrals, StepIntegrals};
+use crate::solver::SolverError;
+use nalgebra::{DMatrix, DVector};
+
+/// What a statistic output reports.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Rms,
+    Max,
+}
+
+/// The statistic that output `vr` declares by its name, and the value reference of
+/// the output it is about; `None` for an ordinary output.
+pub fn declared(spec: &ModelSpec, vr: usize) -> Option<(Kind, usize)> {
+    let v = spec.variables.get(vr)?;
+    if v.causality != Causality::Output {
+        return None;
+    }
+    let (kind, of) = if let Some(of) = v.name.strip_prefix("rms_") {
+        (Kind::Rms, of)
+    } else {
+        (Kind::Max, v.name.strip_prefix("max_")?)
+    };
+    let source = spec
+        .variables
+        .iter()
+        .position(|s| s.name == of && s.causality == Causality::Output)?;
+    Some((kind, source))
+}
+
+/// One output the statistics are about.
+#[derive(Debug, Clone)]
+struct Source {
+    /// Its value reference.
+    vr: usize,
+    rms: Option<usize>,
+    max: Option<usize>,
+}
+
+/// How many (mode, step size) pairs keep their integrals, and how many stretches of
+/// distinct (mode, duration) wait to be integrated.
+const CACHE_SLOTS: usize = 4;
+const PENDING_SLOTS: usize = 8;
+
+/// w' = M w and the rows of the sources over w, for a mode.
+pub type System = (DMatrix<f64>, Vec<DVector<f64>>);
+
+/// Builds the [`System`] of a mode (the key) when a cache needs it.
+pub type Systems<'a> = &'a mut dyn FnMut(usize) -> Result<System, ModelError>;
+
+/// Stretches of one (mode, duration) not yet integrated: the sum of w0 w0' over them
+/// (each one's integral of y^2 is w0' Q w0, so their total is trace(Q sum)).
+#[derive(Debug, Clone)]
+struct Pending {
+    key: usize,
+    duration: f64,
+    outer: DMatrix<f64>,
+}
+
+/// A mode's system, its sources' rows and their rates M' c, balanced (w = D w~, M~ =
+/// D^-1 M D, c~ = c D): the Taylor series of the stretches converge over intervals as
+/// long as the plant's time scales allow, not as short as its largest entry would.
+#[derive(Debug, Clone)]
+struct ModeRows {
+    key: usize,
+    system: DMatrix<f64>,
+    rows: Vec<DVector<f64>>,
+    rates: Vec<DVector<f64>>,
+    /// D's diagonal.
+    scale: DVector<f64>,
+}
+
+/// The integrals, peaks and elapsed time of a [`Running`], without its caches.
+#[derive(Debug, Clone)]
+pub struct Accumulators {
+    integral: Vec<f64>,
+    peak: Vec<f64>,
+    elapsed: f64,
+}
+
+/// The accumulators and their caches. The integrals are taken lazily: each step adds
+/// its start state's outer product to a pending sum, and Van Loan's integrals are
+/// computed only when the statistics are read (or too many step sizes wait), so that
+/// a run that never reads them never pays for them.
+#[derive(Debug, Clone)]
+pub struct Running {
+    sources: Vec<Source>,
+    /// The integral of each source's square so far, less what is pending.
+    integral: Vec<f64>,
+    /// The largest magnitude of each source so far (0 before the first step).
+    peak: Vec<f64>,
+    elapsed: f64,
+    pending: Vec<Pending>,
+    forms: Vec<(usize, u64, StepIntegrals)>,
+    modes: Vec<ModeRows>,
+    /// Model Exchange: the time and the w = (x, u, u') of the last completed step.
+    pub last_completed: Option<(f64, Vec<f64>)>,
+}
+
+impl Running {
+    /// The statistics `spec` declares; `None` when there are none.
+    pub fn of(spec: &ModelSpec) -> Option<Running> {
+        let mut sources: Vec<Source> = Vec::new();
+        for vr in 0..spec.variables.len() {
+            let Some((kind, of)) = declared(spec, vr) else {
+                continue;
+            };
+            let index = match sources.iter().position(|s| s.vr == of) {
+                Some(index) => index,
+                None => {
+                    sources.push(Source {
+                        vr: of,
+                        rms: None,
+                        max: None,
+                    });
+                    sources.len() - 1
+                }
+            };
+            match kind {
+                Kind::Rms => sources[index].rms = Some(vr),
+                Kind::Max => sources[index].max = Some(vr),
+            }
+        }
+        (!sources.is_empty()).then(|| Running {
+            integral: vec![0.0; sources.len()],
+            peak: vec![0.0; sources.len()],
+            sources,
+            elapsed: 0.0,
+            pending: Vec::new(),
+            forms: Vec::new(),
+            modes: Vec::new(),
+            last_completed: None,
+        })
+    }
+
+    /// The value references of the outputs the statistics are about, in their order
+    /// (the rows a [`System`] holds follow it).
+    pub fn source_outputs(&self) -> Vec<usize> {
+        self.sources.iter().map(|s| s.vr).collect()
+    }
+
+    /// The rows of mode `key`, from the cache or built.
+    fn mode_rows(&mut self, key: usize, systems: Systems) -> Result<usize, ModelError> {
+        if let Some(slot) = self.modes.iter().position(|r| r.key == key) {
+            return Ok(slot);
+        }
+        // Every mode entered keeps its rows, as the switched plant keeps its modes: a
+        // run enters a few of them, again and again.
+        let (system, rows) = systems(key)?;
+        let (system, scale) = crate::numerics::linear::balance(&system);
+        let rows: Vec<DVector<f64>> = rows.iter().map(|c| c.component_mul(&scale)).collect();
+        let rates = rows.iter().map(|c| system.transpose() * c).collect();
+        self.modes.push(ModeRows {
+            key,
+            system,
+            rows,
+            rates,
+            scale,
+        });
+        Ok(self.modes.len() - 1)
+    }
+
+    /// The largest magnitudes over a stretch from w0 to w1 in mode `key`.
+    fn peaks(
+        &mut self,
+        key: usize,
+        ends: (&DVector<f64>, &DVector<f64>),
+        duration: f64,
+        systems: Systems,
+    ) -> Result<Vec<f64>, ModelError> {
+        let wanted: Vec<bool> = self.sources.iter().map(|s| s.max.is_some()).collect();
+        if !wanted.iter().any(|&w| w) {
+            return Ok(vec![0.0; self.sources.len()]);
+        }
+        let slot = self.mode_rows(key, systems)?;
+        let r = &self.modes[slot];
+        let ends = (
+            &ends.0.component_div(&r.scale),
+            &ends.1.component_div(&r.scale),
+        );
+        let found = largest_magnitude(&r.system, &r.rows, &r.rates, &wanted, ends, duration);
+        if found.iter().all(|v| v.is_finite()) {
+            Ok(found)
+        } else {
+            Err(ModelError::new(
+                "the running maxima over the step are not finite",
+            ))
+        }
+    }
+
+    fn take_peaks(&mut self, peaks: &[f64], duration: f64) {
+        for (peak, found) in self.peak.iter_mut().zip(peaks) {
+            *peak = peak.max(*found);
+        }
+        self.elapsed += duration;
+    }
+
+    /// A step of `duration` from w0 to w1 on the system of `key` whose length recurs
+    /// (a fixed-step run): its peaks now, its integrals pending until they are read.
+    /// Nothing changes on error.
+    pub fn add(
+        &mut self,
+        key: usize,
+        ends: (&DVector<f64>, &DVector<f64>),
+        duration: f64,
+        systems: Systems,
+    ) -> Result<(), ModelError> {
+        if !(duration.is_finite() && duration > 0.0) {
+            return Ok(());
+        }
+        let peaks = self.peaks(key, ends, duration, systems)?;
+        let matches = |p: &Pending| p.key == key && p.duration.to_bits() == duration.to_bits();
+        if !self.pending.iter().any(matches) && self.pending.len() == PENDING_SLOTS {
+            self.fold(systems)?;
+        }
+        let w0 = ends.0;
+        let slot = match self.pending.iter().position(matches) {
+            Some(slot) => slot,
+            None => {
+                let n = w0.len();
+                self.pending.push(Pending {
+                    key,
+                    duration,
+                    outer: DMatrix::zeros(n, n),
+                });
+                self.pending.len() - 1
+            }
+        };
+        self.pending[slot].outer.ger(1.0, w0, w0, 1.0);
+        self.take_peaks(&peaks, duration);
+        Ok(())
+    }
+
+    /// A stretch whose length is not seen again (an event's, an integrator's step):
+    /// integrated at once, by one exponential for all sources. Nothing changes on error.
+    pub fn add_piece(
+        &mut self,
+        key: usize,
+        ends: (&DVector<f64>, &DVector<f64>),
+        duration: f64,
+        systems: Systems,
+    ) -> Result<(), ModelError> {
+        if !(duration.is_finite() && duration > 0.0) {
+            return Ok(());
+        }
+        let peaks = self.peaks(key, ends, duration, systems)?;
+        let slot = self.mode_rows(key, systems)?;
+        let r = &self.modes[slot];
+        let start = ends.0.component_div(&r.scale);
+        let shares = stretch_integrals(&r.system, &r.rows, &start, duration).map_err(failed)?;
+        if shares.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::new(
+                "the running statistics over the step are not finite",
+            ));
+        }
+        for (total, share) in self.integral.iter_mut().zip(&shares) {
+            *total += share;
+        }
+        self.take_peaks(&peaks, duration);
+        Ok(())
+    }
+
+    /// Integrate everything pending (Van Loan's integrals per (mode, duration), cached).
+    pub fn fold(&mut self, systems: Systems) -> Result<(), ModelError> {
+        let mut totals = self.integral.clone();
+        for p in &self.pending {
+            let bits = p.duration.to_bits();
+            let slot = match self
+                .forms
+                .iter()
+                .position(|(k, b, _)| *k == p.key && *b == bits)
+            {
+                Some(slot) => slot,
+                None => {
+                    let (system, rows) = systems(p.key)?;
+                    let integrals =
+                        StepIntegrals::new(&system, &rows, p.duration).map_err(failed)?;
+                    if self.forms.len() == CACHE_SLOTS {
+                        self.forms.remove(0);
+                    }
+                    self.forms.push((p.key, bits, integrals));
+                    self.forms.len() - 1
+                }
+            };
+            let forms = &self.forms[slot].2;
+            for (k, total) in totals.iter_mut().enumerate() {
+                *total += forms.trace_with(k, &p.outer);
+            }
+        }
+        if totals.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::new(
+                "the running statistics over the steps are not finite",
+            ));
+        }
+        self.integral = totals;
+        self.pending.clear();
+        Ok(())
+    }
+
+    /// Write the statistics into `values` (after [`Running::fold`]): 0 before any time
+    /// has passed. They depend on the run so far only (the last step's end with the
+    /// inputs it held), never on an input set since: no direct feedthrough.
+    pub fn write(&self, values: &mut [f64]) {
+        for (k, source) in self.sources.iter().enumerate() {
+            let (rms, max) = if self.elapsed > 0.0 {
+                ((self.integral[k] / self.elapsed).sqrt(), self.peak[k])
+            } else {
+                (0.0, 0.0)
+            };
+            for (target, value) in [(source.rms, rms), (source.max, max)] {
+                if let Some(slot) = target.and_then(|vr| values.get_mut(vr)) {
+                    *slot = value;
+                }
+            }
+        }
+    }
+
+    /// The accumulators alone (not the caches), to put back after a failed step.
+    pub fn accumulators(&self) -> Accumulators {
+        Accumulators {
+            integral: self.integral.clone(),
+            peak: self.peak.clone(),
+            elapsed: self.elapsed,
+        }
+    }
+
+    /// Put back what [`Running::accumulators`] took (add_piece leaves nothing pending).
+    pub fn set_accumulators(&mut self, saved: Accumulators) {
+        self.integral = saved.integral;
+        self.peak = saved.peak;
+        self.elapsed = saved.elapsed;
+    }
+
+    /// Drop the cached integrals and transitions (the plant's matrices changed); what
+    /// is pending must be folded first.
+    pub fn forget_cache(&mut self) {
+        self.forms.clear();
+        self.modes.clear();
+    }
+
+    /// The accumulators for the FMU state: elapsed time, integrals, peaks, then each
+    /// pending sum as (key, duration, its entries).
+    pub fn save(&self) -> Vec<f64> {
+        let mut saved = vec![self.elapsed];
+        saved.extend(&self.integral);
+        saved.extend(&self.peak);
+        saved.push(self.pending.len() as f64);
+        for p in &self.pending {
+            saved.push(p.key as f64);
+            saved.push(p.duration);
+            saved.extend(p.outer.iter());
+        }
+        saved
+    }
+
+    /// Take back accumulators from [`Running::save`] for a plant whose w has `length`
+    /// entries and whose keys are below `keys`, refusing numbers no run makes; returns
+    /// how many numbers it took.
+    pub fn restore(
+        &mut self,
+        saved: &[f64],
+        length: usize,
+        keys: usize,
+    ) -> Result<usize, ModelError> {
+        let bad = |why: String| ModelError::new(format!("the saved running statistics {why}"));
+        let n = self.sources.len();
+        let head = 2 + 2 * n;
+        if saved.len() < head {
+            return Err(bad(format!(
+                "have {} numbers, at least {head} expected",
+                saved.len()
+            )));
+        }
+        if let Some(v) = saved[..1 + 2 * n]
+            .iter()
+            .find(|v| !(v.is_finite() && **v >= 0.0))
+        {
+            return Err(bad(format!("hold {v}, not a finite number >= 0")));
+        }
+        let count = saved[head - 1];
+        if !(count.fract() == 0.0 && (0.0..=PENDING_SLOTS as f64).contains(&count)) {
+            return Err(bad(format!(
+                "have {count} pending sums, not 0 to {PENDING_SLOTS}"
+            )));
+        }
+        let each = 2 + length * length;
+        let total = head + count as usize * each;
+        if saved.len() < total {
+            return Err(bad(format!(
+                "have {} numbers, {total} expected",
+                saved.len()
+            )));
+        }
+        let mut pending = Vec::new();
+        for chunk in saved[head..total].chunks_exact(each) {
+            let (key, duration) = (chunk[0], chunk[1]);
+            let fits = key.fract() == 0.0
+                && key >= 0.0
+                && key < keys as f64
+                && duration.is_finite()
+                && duration > 0.0;
+            if !fits || chunk[2..].iter().any(|v| !v.is_finite()) {
+                return Err(bad("hold a pending sum no run makes".to_string()));
+            }
+            pending.push(Pending {
+                key: key as usize,
+                duration,
+                outer: DMatrix::from_column_slice(length, length, &chunk[2..]),
+            });
+        }
+        self.elapsed = saved[0];
+        self.integral.copy_from_slice(&saved[1..1 + n]);
+        self.peak.copy_from_slice(&saved[1 + n..1 + 2 * n]);
+        self.pending = pending;
+        self.last_completed = None;
+        Ok(total)
+    }
+}
+
+fn failed(e: SolverError) -> ModelError {
+    ModelError::new(format!("the running statistics over a step: {e}"))
+}
+
+/// w' = M w for w = (x, u, u') with x' = A x + B u and the inputs ramping at u'.
+pub fn ramp_system(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, m) = (a.nrows(), b.ncols());
+    let mut big = DMatrix::zeros(n + 2 * m, n + 2 * m);
+    big.view_mut((0, 0), (n, n)).copy_from(a);
+    big.view_mut((0, n), (n, m)).copy_from(b);
+    for k in 0..m {
+        big[(n + k, n + m + k)] = 1.0;
+    }
+    big
+}
