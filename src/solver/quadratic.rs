@@ -23,13 +23,13 @@ use nalgebra::{DMatrix, DVector};
 /// The integrals of one step size for a set of rows.
 #[derive(Debug, Clone)]
 pub struct StepIntegrals {
-    pub step_size: f64,
     /// Q_k, one per row asked for.
     pub forms: Vec<DMatrix<f64>>,
 }
 
-/// The infinity norm of M: a bound on its eigenvalues' size.
-fn norm_inf(m: &DMatrix<f64>) -> f64 {
+/// The infinity norm of M: a bound on its eigenvalues' size (the callers that step
+/// often keep it per system).
+pub fn norm_inf(m: &DMatrix<f64>) -> f64 {
     m.row_iter()
         .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
         .fold(0.0, f64::max)
@@ -38,10 +38,10 @@ fn norm_inf(m: &DMatrix<f64>) -> f64 {
 /// Most sub-intervals of one step (a step of 4096 times the fastest time scale).
 const MOST_SUB_INTERVALS: f64 = 4096.0;
 
-/// Sub-intervals of a step of `h` short against the fastest dynamics (|M| t <= 2), for
-/// the maxima: 1 for the short steps of a usual run.
-pub fn sub_intervals(m: &DMatrix<f64>, h: f64) -> usize {
-    let size = norm_inf(m) * h;
+/// Sub-intervals of a step of `h` short against the fastest dynamics (|M| t <= 2, with
+/// `norm` = [`norm_inf`] of M): 1 for the short steps of a usual run.
+pub fn sub_intervals(norm: f64, h: f64) -> usize {
+    let size = norm * h;
     if size.is_finite() {
         (size / 2.0).ceil().clamp(1.0, MOST_SUB_INTERVALS) as usize
     } else {
@@ -100,10 +100,7 @@ impl StepIntegrals {
         if !forms.iter().all(|q| q.iter().all(|v| v.is_finite())) {
             return Err(SolverError::NonFinite);
         }
-        Ok(StepIntegrals {
-            step_size: h,
-            forms,
-        })
+        Ok(StepIntegrals { forms })
     }
 
     /// The integral of y_k^2 over the step from w0.
@@ -130,16 +127,16 @@ impl StepIntegrals {
 /// products per sub-interval, where Van Loan's form would take one exponential of
 /// twice the size. Steps longer than 4096 time scales take [`gramian`].
 pub fn stretch_integrals(
-    m: &DMatrix<f64>,
+    (m, norm): (&DMatrix<f64>, f64),
     rows: &[DVector<f64>],
     w0: &DVector<f64>,
     h: f64,
 ) -> Result<Vec<f64>, SolverError> {
     let n = m.nrows();
     halving(m, h, w0.len() == n && rows.iter().all(|c| c.len() == n))?;
-    let count = sub_intervals(m, h);
+    let count = sub_intervals(norm, h);
     let width = h / count as f64;
-    if norm_inf(m) * width > 2.0 * (1.0 + 1e-12) {
+    if norm * width > 2.0 * (1.0 + 1e-12) {
         let w = gramian(m, w0, h)?;
         return Ok(rows.iter().map(|c| c.dot(&(&w * c)).max(0.0)).collect());
     }
@@ -219,14 +216,14 @@ const TAYLOR_TERMS: usize = 31;
 /// changes sign inside one, located by Brent's method on the solution's Taylor series
 /// there, y(t) = sum_j (c M^j w) t^j / j!, summed to below rounding.
 pub fn largest_magnitude(
-    m: &DMatrix<f64>,
+    (m, norm): (&DMatrix<f64>, f64),
     rows: &[DVector<f64>],
     rates: &[DVector<f64>],
     wanted: &[bool],
     (w0, w1): (&DVector<f64>, &DVector<f64>),
     h: f64,
 ) -> Vec<f64> {
-    let count = sub_intervals(m, h);
+    let count = sub_intervals(norm, h);
     let width = h / count as f64;
     let sub = if count > 1 { expm(&(m * width)) } else { None };
     let mut largest: Vec<f64> = rows
@@ -234,7 +231,7 @@ pub fn largest_magnitude(
         .zip(wanted)
         .map(|(c, &on)| if on { c.dot(w0).abs() } else { 0.0 })
         .collect();
-    let taylor = norm_inf(m) * width <= 2.0 * (1.0 + 1e-12);
+    let taylor = norm * width <= 2.0 * (1.0 + 1e-12);
     let mut w = w0.clone();
     for j in 0..count {
         // The last sub-interval ends at the known w1.
@@ -344,7 +341,7 @@ mod tests {
             let rate = m.transpose() * &c;
             let w1 = expm(&(&m * h)).expect("expm") * &w0;
             let peak = largest_magnitude(
-                &m,
+                (&m, norm_inf(&m)),
                 std::slice::from_ref(&c),
                 std::slice::from_ref(&rate),
                 &[true],

@@ -9,7 +9,7 @@
 #![forbid(unsafe_code)]
 
 use crate::model::{Causality, ModelError, ModelSpec};
-use crate::solver::quadratic::{largest_magnitude, stretch_integrals, StepIntegrals};
+use crate::solver::quadratic::{largest_magnitude, norm_inf, stretch_integrals, StepIntegrals};
 use crate::solver::SolverError;
 use nalgebra::{DMatrix, DVector};
 
@@ -79,6 +79,8 @@ struct ModeRows {
     rates: Vec<DVector<f64>>,
     /// D's diagonal.
     scale: DVector<f64>,
+    /// |M~| (infinity norm), for the sub-intervals of the maxima and the series.
+    norm: f64,
 }
 
 /// The integrals, peaks and elapsed time of a [`Running`], without its caches.
@@ -96,6 +98,8 @@ pub struct Accumulators {
 #[derive(Debug, Clone)]
 pub struct Running {
     sources: Vec<Source>,
+    /// Whether each source has a maximum asked for.
+    wanted: Vec<bool>,
     /// The integral of each source's square so far, less what is pending.
     integral: Vec<f64>,
     /// The largest magnitude of each source so far (0 before the first step).
@@ -133,6 +137,7 @@ impl Running {
             }
         }
         (!sources.is_empty()).then(|| Running {
+            wanted: sources.iter().map(|s| s.max.is_some()).collect(),
             integral: vec![0.0; sources.len()],
             peak: vec![0.0; sources.len()],
             sources,
@@ -163,6 +168,7 @@ impl Running {
         let rates = rows.iter().map(|c| system.transpose() * c).collect();
         self.modes.push(ModeRows {
             key,
+            norm: norm_inf(&system),
             system,
             rows,
             rates,
@@ -179,8 +185,7 @@ impl Running {
         duration: f64,
         systems: Systems,
     ) -> Result<Vec<f64>, ModelError> {
-        let wanted: Vec<bool> = self.sources.iter().map(|s| s.max.is_some()).collect();
-        if !wanted.iter().any(|&w| w) {
+        if !self.wanted.iter().any(|&w| w) {
             return Ok(vec![0.0; self.sources.len()]);
         }
         let slot = self.mode_rows(key, systems)?;
@@ -189,7 +194,8 @@ impl Running {
             &ends.0.component_div(&r.scale),
             &ends.1.component_div(&r.scale),
         );
-        let found = largest_magnitude(&r.system, &r.rows, &r.rates, &wanted, ends, duration);
+        let system = (&r.system, r.norm);
+        let found = largest_magnitude(system, &r.rows, &r.rates, &self.wanted, ends, duration);
         if found.iter().all(|v| v.is_finite()) {
             Ok(found)
         } else {
@@ -258,7 +264,8 @@ impl Running {
         let slot = self.mode_rows(key, systems)?;
         let r = &self.modes[slot];
         let start = ends.0.component_div(&r.scale);
-        let shares = stretch_integrals(&r.system, &r.rows, &start, duration).map_err(failed)?;
+        let shares =
+            stretch_integrals((&r.system, r.norm), &r.rows, &start, duration).map_err(failed)?;
         if shares.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::new(
                 "the running statistics over the step are not finite",
