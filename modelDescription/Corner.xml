@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{00f4190b-9714-5105-9c76-86e85c90e602}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Corner" guid="{dd70d8aa-7cd2-590f-bf85-20da48c1c502}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -145,26 +145,42 @@
     <ScalarVariable name="max_susp_defl" valueReference="36" description="largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="semi_active" valueReference="37" description="semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_min" valueReference="38" description="least coefficient of the semi-active damper (&gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_max" valueReference="39" description="largest coefficient of the semi-active damper" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="4000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd" valueReference="40" description="damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied" valueReference="41" description="damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies="6 7 8 9 19 20"/>
+      <Unknown index="10" dependencies="6 7 8 9 19 20 41"/>
       <Unknown index="11" dependencies="19"/>
       <Unknown index="12" dependencies="8 20"/>
-      <Unknown index="13" dependencies="6 7 8 9 19 20"/>
+      <Unknown index="13" dependencies="6 7 8 9 19 20 41"/>
       <Unknown index="14" dependencies="6 19"/>
       <Unknown index="15" dependencies="8 19"/>
-      <Unknown index="16" dependencies="6 7 8 19 20"/>
+      <Unknown index="16" dependencies="6 7 8 19 20 41"/>
       <Unknown index="17" dependencies="8 19 20"/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies="8 19 20"/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
+      <Unknown index="42" dependencies="41"/>
     </Outputs>
     <Derivatives>
       <Unknown index="21" dependencies="8 20"/>
-      <Unknown index="22" dependencies="6 7 8 9 19 20"/>
+      <Unknown index="22" dependencies="6 7 8 9 19 20 41"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>
@@ -184,6 +200,7 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
+      <Unknown index="42"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

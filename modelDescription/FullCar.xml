@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{6e98ee70-cede-513b-a6d3-5e5abb48ba97}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{85928527-ad76-54d8-884c-8d6a9345bc16}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -550,6 +550,39 @@
     <ScalarVariable name="max_susp_defl_rr" valueReference="164" description="largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="semi_active" valueReference="165" description="semi-active dampers: each one's coefficient is its command input Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_min" valueReference="166" description="least coefficient of a semi-active damper (&gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_max" valueReference="167" description="largest coefficient of a semi-active damper" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="4000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd_fl" valueReference="168" description="Front left damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied_fl" valueReference="169" description="Front left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_fl" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd_fr" valueReference="170" description="Front right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied_fr" valueReference="171" description="Front right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_fr" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd_rl" valueReference="172" description="Rear left damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied_rl" valueReference="173" description="Rear left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rl" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd_rr" valueReference="174" description="Rear right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied_rr" valueReference="175" description="Rear right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rr" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -559,38 +592,38 @@
       <Unknown index="33" dependencies="84"/>
       <Unknown index="34" dependencies="86"/>
       <Unknown index="35" dependencies="88"/>
-      <Unknown index="36" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
-      <Unknown index="37" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
-      <Unknown index="38" dependencies="22 23 24 25 26 27 28 29 87 88 89 90 91 92 93 94 95 96"/>
+      <Unknown index="36" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96 169 171 173 175"/>
+      <Unknown index="37" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96 169 171 173 175"/>
+      <Unknown index="38" dependencies="22 23 24 25 26 27 28 29 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
       <Unknown index="39" dependencies="89"/>
       <Unknown index="40" dependencies="22 90"/>
-      <Unknown index="41" dependencies="22 26 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="41" dependencies="22 26 83 84 85 86 87 88 89 90 91 169"/>
       <Unknown index="42" dependencies="83 85 87 89"/>
       <Unknown index="43" dependencies="22 89"/>
-      <Unknown index="44" dependencies="22 83 84 85 86 87 88 89 90"/>
+      <Unknown index="44" dependencies="22 83 84 85 86 87 88 89 90 169"/>
       <Unknown index="45" dependencies="22 89 90"/>
       <Unknown index="46" dependencies="91"/>
       <Unknown index="47" dependencies="23 92"/>
-      <Unknown index="48" dependencies="23 27 83 84 85 86 87 88 89 91 92"/>
+      <Unknown index="48" dependencies="23 27 83 84 85 86 87 88 89 91 92 171"/>
       <Unknown index="49" dependencies="83 85 87 91"/>
       <Unknown index="50" dependencies="23 91"/>
-      <Unknown index="51" dependencies="23 83 84 85 86 87 88 91 92"/>
+      <Unknown index="51" dependencies="23 83 84 85 86 87 88 91 92 171"/>
       <Unknown index="52" dependencies="23 91 92"/>
       <Unknown index="53" dependencies="93"/>
       <Unknown index="54" dependencies="24 94"/>
-      <Unknown index="55" dependencies="24 28 83 84 85 86 87 88 93 94 95"/>
+      <Unknown index="55" dependencies="24 28 83 84 85 86 87 88 93 94 95 173"/>
       <Unknown index="56" dependencies="83 85 87 93"/>
       <Unknown index="57" dependencies="24 93"/>
-      <Unknown index="58" dependencies="24 83 84 85 86 87 88 93 94"/>
+      <Unknown index="58" dependencies="24 83 84 85 86 87 88 93 94 173"/>
       <Unknown index="59" dependencies="24 93 94"/>
       <Unknown index="60" dependencies="95"/>
       <Unknown index="61" dependencies="25 96"/>
-      <Unknown index="62" dependencies="25 29 83 84 85 86 87 88 93 95 96"/>
+      <Unknown index="62" dependencies="25 29 83 84 85 86 87 88 93 95 96 175"/>
       <Unknown index="63" dependencies="83 85 87 95"/>
       <Unknown index="64" dependencies="25 95"/>
-      <Unknown index="65" dependencies="25 83 84 85 86 87 88 95 96"/>
+      <Unknown index="65" dependencies="25 83 84 85 86 87 88 95 96 175"/>
       <Unknown index="66" dependencies="25 95 96"/>
-      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96"/>
+      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
       <Unknown index="127" dependencies=""/>
       <Unknown index="128" dependencies="22 89 90"/>
       <Unknown index="129" dependencies=""/>
@@ -614,22 +647,26 @@
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
       <Unknown index="165" dependencies=""/>
+      <Unknown index="170" dependencies="169"/>
+      <Unknown index="172" dependencies="171"/>
+      <Unknown index="174" dependencies="173"/>
+      <Unknown index="176" dependencies="175"/>
     </Outputs>
     <Derivatives>
       <Unknown index="97" dependencies="84"/>
-      <Unknown index="98" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
+      <Unknown index="98" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96 169 171 173 175"/>
       <Unknown index="99" dependencies="86"/>
-      <Unknown index="100" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96"/>
+      <Unknown index="100" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 89 90 91 92 93 94 95 96 169 171 173 175"/>
       <Unknown index="101" dependencies="88"/>
-      <Unknown index="102" dependencies="22 23 24 25 26 27 28 29 87 88 89 90 91 92 93 94 95 96"/>
+      <Unknown index="102" dependencies="22 23 24 25 26 27 28 29 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
       <Unknown index="103" dependencies="22 90"/>
-      <Unknown index="104" dependencies="22 26 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="104" dependencies="22 26 83 84 85 86 87 88 89 90 91 169"/>
       <Unknown index="105" dependencies="23 92"/>
-      <Unknown index="106" dependencies="23 27 83 84 85 86 87 88 89 91 92"/>
+      <Unknown index="106" dependencies="23 27 83 84 85 86 87 88 89 91 92 171"/>
       <Unknown index="107" dependencies="24 94"/>
-      <Unknown index="108" dependencies="24 28 83 84 85 86 87 88 93 94 95"/>
+      <Unknown index="108" dependencies="24 28 83 84 85 86 87 88 93 94 95 173"/>
       <Unknown index="109" dependencies="25 96"/>
-      <Unknown index="110" dependencies="25 29 83 84 85 86 87 88 93 95 96"/>
+      <Unknown index="110" dependencies="25 29 83 84 85 86 87 88 93 95 96 175"/>
       <Unknown index="144" dependencies="84 86 88 137"/>
       <Unknown index="145" dependencies="84 86 88 136 137"/>
       <Unknown index="146" dependencies="84 86 88 139"/>
@@ -759,6 +796,10 @@
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
+      <Unknown index="170"/>
+      <Unknown index="172"/>
+      <Unknown index="174"/>
+      <Unknown index="176"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

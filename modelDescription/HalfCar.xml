@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{728208f0-ba8e-59d3-9312-bfa09184d3fd}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{64fc5c00-35ae-5068-93d8-17e666f9699e}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -382,6 +382,27 @@
     <ScalarVariable name="max_susp_defl_r" valueReference="109" description="largest |susp_defl_r| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="semi_active" valueReference="110" description="semi-active dampers: each one's coefficient is its command input Bs_cmd_f, Bs_cmd_r clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_min" valueReference="111" description="least coefficient of a semi-active damper (both sides of an axle, &gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_max" valueReference="112" description="largest coefficient of a semi-active damper (both sides of an axle)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="8000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd_f" valueReference="113" description="Front damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="3000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied_f" valueReference="114" description="Front damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd_r" valueReference="115" description="Rear damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="2800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied_r" valueReference="116" description="Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -389,23 +410,23 @@
       <Unknown index="21" dependencies="52"/>
       <Unknown index="22" dependencies="51"/>
       <Unknown index="23" dependencies="53"/>
-      <Unknown index="24" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
-      <Unknown index="25" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="24" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
+      <Unknown index="25" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
       <Unknown index="26" dependencies="54"/>
       <Unknown index="27" dependencies="16 55"/>
-      <Unknown index="28" dependencies="16 18 50 51 52 53 54 55"/>
+      <Unknown index="28" dependencies="16 18 50 51 52 53 54 55 114"/>
       <Unknown index="29" dependencies="50 52 54"/>
       <Unknown index="30" dependencies="16 54"/>
-      <Unknown index="31" dependencies="16 50 51 52 53 54 55"/>
+      <Unknown index="31" dependencies="16 50 51 52 53 54 55 114"/>
       <Unknown index="32" dependencies="16 54 55"/>
       <Unknown index="33" dependencies="56"/>
       <Unknown index="34" dependencies="17 57"/>
-      <Unknown index="35" dependencies="17 19 50 51 52 53 56 57"/>
+      <Unknown index="35" dependencies="17 19 50 51 52 53 56 57 116"/>
       <Unknown index="36" dependencies="50 52 56"/>
       <Unknown index="37" dependencies="17 56"/>
-      <Unknown index="38" dependencies="17 50 51 52 53 56 57"/>
+      <Unknown index="38" dependencies="17 50 51 52 53 56 57 116"/>
       <Unknown index="39" dependencies="17 56 57"/>
-      <Unknown index="40" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="40" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies="16 54 55"/>
       <Unknown index="84" dependencies=""/>
@@ -419,16 +440,18 @@
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
+      <Unknown index="115" dependencies="114"/>
+      <Unknown index="117" dependencies="116"/>
     </Outputs>
     <Derivatives>
       <Unknown index="58" dependencies="51"/>
-      <Unknown index="59" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="59" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
       <Unknown index="60" dependencies="53"/>
-      <Unknown index="61" dependencies="16 17 18 19 50 51 52 53 54 55 56 57"/>
+      <Unknown index="61" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
       <Unknown index="62" dependencies="16 55"/>
-      <Unknown index="63" dependencies="16 18 50 51 52 53 54 55"/>
+      <Unknown index="63" dependencies="16 18 50 51 52 53 54 55 114"/>
       <Unknown index="64" dependencies="17 57"/>
-      <Unknown index="65" dependencies="17 19 50 51 52 53 56 57"/>
+      <Unknown index="65" dependencies="17 19 50 51 52 53 56 57 116"/>
       <Unknown index="95" dependencies="51 53 88"/>
       <Unknown index="96" dependencies="51 53 87 88"/>
       <Unknown index="97" dependencies="51 53 90"/>
@@ -513,6 +536,8 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
+      <Unknown index="115"/>
+      <Unknown index="117"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

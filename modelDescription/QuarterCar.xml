@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{8a28992f-40ed-56a6-ac38-e9606ee544b3}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{4bd3fabf-5c83-580e-9e45-a7fd34f6f012}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -253,6 +253,21 @@
     <ScalarVariable name="max_susp_defl" valueReference="70" description="largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="semi_active" valueReference="71" description="semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_min" valueReference="72" description="least coefficient of the semi-active damper (&gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_max" valueReference="73" description="largest coefficient of the semi-active damper" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="4000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_cmd" valueReference="74" description="damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Bs_applied" valueReference="75" description="damping coefficient in force: Bs, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -260,11 +275,11 @@
       <Unknown index="14" dependencies="30"/>
       <Unknown index="15" dependencies="29"/>
       <Unknown index="16" dependencies="11 31"/>
-      <Unknown index="17" dependencies="11 12 28 29 30 31"/>
-      <Unknown index="18" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="17" dependencies="11 12 28 29 30 31 75"/>
+      <Unknown index="18" dependencies="11 12 28 29 30 31 75"/>
       <Unknown index="19" dependencies="28 30"/>
       <Unknown index="20" dependencies="11 30"/>
-      <Unknown index="21" dependencies="11 28 29 30 31"/>
+      <Unknown index="21" dependencies="11 28 29 30 31 75"/>
       <Unknown index="22" dependencies="11 30 31"/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies="11 30 31"/>
@@ -274,12 +289,13 @@
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
+      <Unknown index="76" dependencies="75"/>
     </Outputs>
     <Derivatives>
       <Unknown index="32" dependencies="29"/>
-      <Unknown index="33" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="33" dependencies="11 12 28 29 30 31 75"/>
       <Unknown index="34" dependencies="11 31"/>
-      <Unknown index="35" dependencies="11 12 28 29 30 31"/>
+      <Unknown index="35" dependencies="11 12 28 29 30 31 75"/>
       <Unknown index="59" dependencies="29 52"/>
       <Unknown index="60" dependencies="29 51 52"/>
       <Unknown index="61" dependencies="29 54"/>
@@ -336,6 +352,7 @@
       <Unknown index="69"/>
       <Unknown index="70"/>
       <Unknown index="71"/>
+      <Unknown index="76"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -51,10 +51,25 @@ fn declared_dependencies_cover_the_real_feedthrough() {
             indices(entry, Causality::Output),
         );
         let mut seen = vec![vec![false; spec.variables.len()]; spec.variables.len()];
-        for _ in 0..20 {
+        let switches: Vec<usize> = (0..spec.variables.len())
+            .filter(|&i| {
+                let v = &spec.variables[i];
+                v.causality == Causality::Parameter && v.var_type == VarType::Boolean
+            })
+            .collect();
+        for round in 0..20 {
             let mut values = random_parameters(entry, &mut rng);
+            // The second half with one switch on at a time (what a switch brings, the
+            // damper commands of semi_active, must be declared too).
+            if round >= 10 && !switches.is_empty() {
+                values[switches[round % switches.len()]] = 1.0;
+            }
             for &i in &inputs {
-                values[i] = 0.02 * (rng.next() - 0.5);
+                values[i] = match spec.variables[i].unit {
+                    // A damper command inside the semi-active bounds, where it acts.
+                    Some("N.s/m") => 1000.0 + 1000.0 * rng.next(),
+                    _ => 0.02 * (rng.next() - 0.5),
+                };
             }
             let mut slopes = vec![0.0; values.len()];
             let mut model = (entry.create)();

@@ -113,9 +113,13 @@ def test_model_exchange_jacobians_are_the_analysis_matrices(model):
         # The analysis covers the plant's linear outputs; the quarter car's contact flag
         # and total tire force (tire_force plus the static load) are outside it, and so
         # are the comfort weighting (its states come last) and the running statistics:
-        # tests/test_ride_metrics.py checks those.
+        # tests/test_ride_metrics.py checks those. The damper commands are no linear
+        # inputs (they scale the damper; while it is passive their columns are zero, which
+        # the last check below sees) and Bs_applied* only reports them.
+        commands = [n for n in inputs if n.startswith("Bs_cmd")]
+        inputs = [n for n in inputs if n not in commands]
         assert report["inputs"] == inputs
-        outside = {n for n in outputs if n.endswith("_wk") or n.startswith(("rms_", "max_"))}
+        outside = {n for n in outputs if n.endswith("_wk") or n.startswith(("rms_", "max_", "Bs_applied"))}
         assert set(outputs) - set(report["outputs"]) - outside <= {"contact", "tire_force_total"}
         outputs = report["outputs"]
         states, derivatives = states[:len(report["states"])], derivatives[:len(report["states"])]
@@ -130,6 +134,8 @@ def test_model_exchange_jacobians_are_the_analysis_matrices(model):
         seed = np.linspace(-1.0, 1.0, len(states) + len(inputs))
         combined = fmu.getDirectionalDerivative(slave.refs(derivatives), slave.refs(states + inputs), list(seed))
         assert np.allclose(combined, np.hstack([A, B]) @ seed, rtol=1e-12, atol=1e-9)
+        if commands:
+            assert np.all(jacobian(fmu, slave, derivatives + outputs, commands) == 0)
     finally:
         slave.close()
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{00f4190b-9714-5105-9c76-86e85c90e602}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{dd70d8aa-7cd2-590f-bf85-20da48c1c502}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -34,7 +34,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="37" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="42" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Mu" valueReference="0" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="1" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
     <Float64 name="Bs" valueReference="2" description="suspension damping coefficient B_s" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="1500.0"/>
@@ -72,23 +72,29 @@
     <Float64 name="rms_tire_force" valueReference="34" description="RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="rms_susp_defl" valueReference="35" description="RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="max_susp_defl" valueReference="36" description="largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="semi_active" valueReference="37" description="semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_min" valueReference="38" description="least coefficient of the semi-active damper (&gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="300.0"/>
+    <Float64 name="Bs_max" valueReference="39" description="largest coefficient of the semi-active damper" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="4000.0"/>
+    <Float64 name="Bs_cmd" valueReference="40" description="damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
+    <Float64 name="Bs_applied" valueReference="41" description="damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="9" dependencies="5 6 7 8 18 19"/>
+    <Output valueReference="9" dependencies="5 6 7 8 18 19 40"/>
     <Output valueReference="10" dependencies="18"/>
     <Output valueReference="11" dependencies="7 19"/>
-    <Output valueReference="12" dependencies="5 6 7 8 18 19"/>
+    <Output valueReference="12" dependencies="5 6 7 8 18 19 40"/>
     <Output valueReference="13" dependencies="5 18"/>
     <Output valueReference="14" dependencies="7 18"/>
-    <Output valueReference="15" dependencies="5 6 7 18 19"/>
+    <Output valueReference="15" dependencies="5 6 7 18 19 40"/>
     <Output valueReference="16" dependencies="7 18 19"/>
     <Output valueReference="32" dependencies=""/>
     <Output valueReference="33" dependencies="7 18 19"/>
     <Output valueReference="34" dependencies=""/>
     <Output valueReference="35" dependencies=""/>
     <Output valueReference="36" dependencies=""/>
+    <Output valueReference="41" dependencies="40"/>
     <ContinuousStateDerivative valueReference="20" dependencies="7 19"/>
-    <ContinuousStateDerivative valueReference="21" dependencies="5 6 7 8 18 19"/>
+    <ContinuousStateDerivative valueReference="21" dependencies="5 6 7 8 18 19 40"/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
@@ -106,5 +112,6 @@
     <InitialUnknown valueReference="34"/>
     <InitialUnknown valueReference="35"/>
     <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="41"/>
   </ModelStructure>
 </fmiModelDescription>

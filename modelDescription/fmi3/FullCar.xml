@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{6e98ee70-cede-513b-a6d3-5e5abb48ba97}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{85928527-ad76-54d8-884c-8d6a9345bc16}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -55,7 +55,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="165" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="176" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="450.0"/>
     <Float64 name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
@@ -221,6 +221,17 @@
     <Float64 name="rms_tire_force_rr" valueReference="162" description="RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="rms_susp_defl_rr" valueReference="163" description="RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="max_susp_defl_rr" valueReference="164" description="largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="semi_active" valueReference="165" description="semi-active dampers: each one's coefficient is its command input Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_min" valueReference="166" description="least coefficient of a semi-active damper (&gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="300.0"/>
+    <Float64 name="Bs_max" valueReference="167" description="largest coefficient of a semi-active damper" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="4000.0"/>
+    <Float64 name="Bs_cmd_fl" valueReference="168" description="Front left damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
+    <Float64 name="Bs_applied_fl" valueReference="169" description="Front left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_fl" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Float64 name="Bs_cmd_fr" valueReference="170" description="Front right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
+    <Float64 name="Bs_applied_fr" valueReference="171" description="Front right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_fr" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Float64 name="Bs_cmd_rl" valueReference="172" description="Rear left damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1400.0"/>
+    <Float64 name="Bs_applied_rl" valueReference="173" description="Rear left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rl" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Float64 name="Bs_cmd_rr" valueReference="174" description="Rear right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1400.0"/>
+    <Float64 name="Bs_applied_rr" valueReference="175" description="Rear right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rr" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies="82"/>
@@ -229,38 +240,38 @@
     <Output valueReference="32" dependencies="83"/>
     <Output valueReference="33" dependencies="85"/>
     <Output valueReference="34" dependencies="87"/>
-    <Output valueReference="35" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95"/>
-    <Output valueReference="36" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95"/>
-    <Output valueReference="37" dependencies="21 22 23 24 25 26 27 28 86 87 88 89 90 91 92 93 94 95"/>
+    <Output valueReference="35" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95 168 170 172 174"/>
+    <Output valueReference="36" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95 168 170 172 174"/>
+    <Output valueReference="37" dependencies="21 22 23 24 25 26 27 28 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <Output valueReference="38" dependencies="88"/>
     <Output valueReference="39" dependencies="21 89"/>
-    <Output valueReference="40" dependencies="21 25 82 83 84 85 86 87 88 89 90"/>
+    <Output valueReference="40" dependencies="21 25 82 83 84 85 86 87 88 89 90 168"/>
     <Output valueReference="41" dependencies="82 84 86 88"/>
     <Output valueReference="42" dependencies="21 88"/>
-    <Output valueReference="43" dependencies="21 82 83 84 85 86 87 88 89"/>
+    <Output valueReference="43" dependencies="21 82 83 84 85 86 87 88 89 168"/>
     <Output valueReference="44" dependencies="21 88 89"/>
     <Output valueReference="45" dependencies="90"/>
     <Output valueReference="46" dependencies="22 91"/>
-    <Output valueReference="47" dependencies="22 26 82 83 84 85 86 87 88 90 91"/>
+    <Output valueReference="47" dependencies="22 26 82 83 84 85 86 87 88 90 91 170"/>
     <Output valueReference="48" dependencies="82 84 86 90"/>
     <Output valueReference="49" dependencies="22 90"/>
-    <Output valueReference="50" dependencies="22 82 83 84 85 86 87 90 91"/>
+    <Output valueReference="50" dependencies="22 82 83 84 85 86 87 90 91 170"/>
     <Output valueReference="51" dependencies="22 90 91"/>
     <Output valueReference="52" dependencies="92"/>
     <Output valueReference="53" dependencies="23 93"/>
-    <Output valueReference="54" dependencies="23 27 82 83 84 85 86 87 92 93 94"/>
+    <Output valueReference="54" dependencies="23 27 82 83 84 85 86 87 92 93 94 172"/>
     <Output valueReference="55" dependencies="82 84 86 92"/>
     <Output valueReference="56" dependencies="23 92"/>
-    <Output valueReference="57" dependencies="23 82 83 84 85 86 87 92 93"/>
+    <Output valueReference="57" dependencies="23 82 83 84 85 86 87 92 93 172"/>
     <Output valueReference="58" dependencies="23 92 93"/>
     <Output valueReference="59" dependencies="94"/>
     <Output valueReference="60" dependencies="24 95"/>
-    <Output valueReference="61" dependencies="24 28 82 83 84 85 86 87 92 94 95"/>
+    <Output valueReference="61" dependencies="24 28 82 83 84 85 86 87 92 94 95 174"/>
     <Output valueReference="62" dependencies="82 84 86 94"/>
     <Output valueReference="63" dependencies="24 94"/>
-    <Output valueReference="64" dependencies="24 82 83 84 85 86 87 94 95"/>
+    <Output valueReference="64" dependencies="24 82 83 84 85 86 87 94 95 174"/>
     <Output valueReference="65" dependencies="24 94 95"/>
-    <Output valueReference="66" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95"/>
+    <Output valueReference="66" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <Output valueReference="126" dependencies=""/>
     <Output valueReference="127" dependencies="21 88 89"/>
     <Output valueReference="128" dependencies=""/>
@@ -284,20 +295,24 @@
     <Output valueReference="162" dependencies=""/>
     <Output valueReference="163" dependencies=""/>
     <Output valueReference="164" dependencies=""/>
+    <Output valueReference="169" dependencies="168"/>
+    <Output valueReference="171" dependencies="170"/>
+    <Output valueReference="173" dependencies="172"/>
+    <Output valueReference="175" dependencies="174"/>
     <ContinuousStateDerivative valueReference="96" dependencies="83"/>
-    <ContinuousStateDerivative valueReference="97" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95"/>
+    <ContinuousStateDerivative valueReference="97" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <ContinuousStateDerivative valueReference="98" dependencies="85"/>
-    <ContinuousStateDerivative valueReference="99" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95"/>
+    <ContinuousStateDerivative valueReference="99" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <ContinuousStateDerivative valueReference="100" dependencies="87"/>
-    <ContinuousStateDerivative valueReference="101" dependencies="21 22 23 24 25 26 27 28 86 87 88 89 90 91 92 93 94 95"/>
+    <ContinuousStateDerivative valueReference="101" dependencies="21 22 23 24 25 26 27 28 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <ContinuousStateDerivative valueReference="102" dependencies="21 89"/>
-    <ContinuousStateDerivative valueReference="103" dependencies="21 25 82 83 84 85 86 87 88 89 90"/>
+    <ContinuousStateDerivative valueReference="103" dependencies="21 25 82 83 84 85 86 87 88 89 90 168"/>
     <ContinuousStateDerivative valueReference="104" dependencies="22 91"/>
-    <ContinuousStateDerivative valueReference="105" dependencies="22 26 82 83 84 85 86 87 88 90 91"/>
+    <ContinuousStateDerivative valueReference="105" dependencies="22 26 82 83 84 85 86 87 88 90 91 170"/>
     <ContinuousStateDerivative valueReference="106" dependencies="23 93"/>
-    <ContinuousStateDerivative valueReference="107" dependencies="23 27 82 83 84 85 86 87 92 93 94"/>
+    <ContinuousStateDerivative valueReference="107" dependencies="23 27 82 83 84 85 86 87 92 93 94 172"/>
     <ContinuousStateDerivative valueReference="108" dependencies="24 95"/>
-    <ContinuousStateDerivative valueReference="109" dependencies="24 28 82 83 84 85 86 87 92 94 95"/>
+    <ContinuousStateDerivative valueReference="109" dependencies="24 28 82 83 84 85 86 87 92 94 95 174"/>
     <ContinuousStateDerivative valueReference="143" dependencies="83 85 87 136"/>
     <ContinuousStateDerivative valueReference="144" dependencies="83 85 87 135 136"/>
     <ContinuousStateDerivative valueReference="145" dependencies="83 85 87 138"/>
@@ -425,5 +440,9 @@
     <InitialUnknown valueReference="162"/>
     <InitialUnknown valueReference="163"/>
     <InitialUnknown valueReference="164"/>
+    <InitialUnknown valueReference="169"/>
+    <InitialUnknown valueReference="171"/>
+    <InitialUnknown valueReference="173"/>
+    <InitialUnknown valueReference="175"/>
   </ModelStructure>
 </fmiModelDescription>

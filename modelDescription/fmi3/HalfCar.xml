@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{728208f0-ba8e-59d3-9312-bfa09184d3fd}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{64fc5c00-35ae-5068-93d8-17e666f9699e}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -52,7 +52,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="110" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="117" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Iyy" valueReference="1" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
     <Float64 name="a" valueReference="2" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.2"/>
@@ -163,29 +163,36 @@
     <Float64 name="rms_tire_force_r" valueReference="107" description="RMS of tire_force_r since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="rms_susp_defl_r" valueReference="108" description="RMS of susp_defl_r since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="max_susp_defl_r" valueReference="109" description="largest |susp_defl_r| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="semi_active" valueReference="110" description="semi-active dampers: each one's coefficient is its command input Bs_cmd_f, Bs_cmd_r clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_min" valueReference="111" description="least coefficient of a semi-active damper (both sides of an axle, &gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="600.0"/>
+    <Float64 name="Bs_max" valueReference="112" description="largest coefficient of a semi-active damper (both sides of an axle)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="8000.0"/>
+    <Float64 name="Bs_cmd_f" valueReference="113" description="Front damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="3000.0"/>
+    <Float64 name="Bs_applied_f" valueReference="114" description="Front damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_f" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Float64 name="Bs_cmd_r" valueReference="115" description="Rear damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="2800.0"/>
+    <Float64 name="Bs_applied_r" valueReference="116" description="Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="19" dependencies="49"/>
     <Output valueReference="20" dependencies="51"/>
     <Output valueReference="21" dependencies="50"/>
     <Output valueReference="22" dependencies="52"/>
-    <Output valueReference="23" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
-    <Output valueReference="24" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="23" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
+    <Output valueReference="24" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
     <Output valueReference="25" dependencies="53"/>
     <Output valueReference="26" dependencies="15 54"/>
-    <Output valueReference="27" dependencies="15 17 49 50 51 52 53 54"/>
+    <Output valueReference="27" dependencies="15 17 49 50 51 52 53 54 113"/>
     <Output valueReference="28" dependencies="49 51 53"/>
     <Output valueReference="29" dependencies="15 53"/>
-    <Output valueReference="30" dependencies="15 49 50 51 52 53 54"/>
+    <Output valueReference="30" dependencies="15 49 50 51 52 53 54 113"/>
     <Output valueReference="31" dependencies="15 53 54"/>
     <Output valueReference="32" dependencies="55"/>
     <Output valueReference="33" dependencies="16 56"/>
-    <Output valueReference="34" dependencies="16 18 49 50 51 52 55 56"/>
+    <Output valueReference="34" dependencies="16 18 49 50 51 52 55 56 115"/>
     <Output valueReference="35" dependencies="49 51 55"/>
     <Output valueReference="36" dependencies="16 55"/>
-    <Output valueReference="37" dependencies="16 49 50 51 52 55 56"/>
+    <Output valueReference="37" dependencies="16 49 50 51 52 55 56 115"/>
     <Output valueReference="38" dependencies="16 55 56"/>
-    <Output valueReference="39" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
+    <Output valueReference="39" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
     <Output valueReference="81" dependencies=""/>
     <Output valueReference="82" dependencies="15 53 54"/>
     <Output valueReference="83" dependencies=""/>
@@ -199,14 +206,16 @@
     <Output valueReference="107" dependencies=""/>
     <Output valueReference="108" dependencies=""/>
     <Output valueReference="109" dependencies=""/>
+    <Output valueReference="114" dependencies="113"/>
+    <Output valueReference="116" dependencies="115"/>
     <ContinuousStateDerivative valueReference="57" dependencies="50"/>
-    <ContinuousStateDerivative valueReference="58" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
+    <ContinuousStateDerivative valueReference="58" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
     <ContinuousStateDerivative valueReference="59" dependencies="52"/>
-    <ContinuousStateDerivative valueReference="60" dependencies="15 16 17 18 49 50 51 52 53 54 55 56"/>
+    <ContinuousStateDerivative valueReference="60" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
     <ContinuousStateDerivative valueReference="61" dependencies="15 54"/>
-    <ContinuousStateDerivative valueReference="62" dependencies="15 17 49 50 51 52 53 54"/>
+    <ContinuousStateDerivative valueReference="62" dependencies="15 17 49 50 51 52 53 54 113"/>
     <ContinuousStateDerivative valueReference="63" dependencies="16 56"/>
-    <ContinuousStateDerivative valueReference="64" dependencies="16 18 49 50 51 52 55 56"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="16 18 49 50 51 52 55 56 115"/>
     <ContinuousStateDerivative valueReference="94" dependencies="50 52 87"/>
     <ContinuousStateDerivative valueReference="95" dependencies="50 52 86 87"/>
     <ContinuousStateDerivative valueReference="96" dependencies="50 52 89"/>
@@ -289,5 +298,7 @@
     <InitialUnknown valueReference="107"/>
     <InitialUnknown valueReference="108"/>
     <InitialUnknown valueReference="109"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="116"/>
   </ModelStructure>
 </fmiModelDescription>

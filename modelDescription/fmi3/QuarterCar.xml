@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{8a28992f-40ed-56a6-ac38-e9606ee544b3}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{4bd3fabf-5c83-580e-9e45-a7fd34f6f012}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -40,7 +40,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="71" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="76" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (body corner)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="250.0"/>
     <Float64 name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
@@ -112,17 +112,22 @@
     <Float64 name="rms_tire_force" valueReference="68" description="RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="rms_susp_defl" valueReference="69" description="RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="max_susp_defl" valueReference="70" description="largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="semi_active" valueReference="71" description="semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="Bs_min" valueReference="72" description="least coefficient of the semi-active damper (&gt;= 0: it can only dissipate)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="300.0"/>
+    <Float64 name="Bs_max" valueReference="73" description="largest coefficient of the semi-active damper" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="4000.0"/>
+    <Float64 name="Bs_cmd" valueReference="74" description="damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
+    <Float64 name="Bs_applied" valueReference="75" description="damping coefficient in force: Bs, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="27"/>
     <Output valueReference="13" dependencies="29"/>
     <Output valueReference="14" dependencies="28"/>
     <Output valueReference="15" dependencies="10 30"/>
-    <Output valueReference="16" dependencies="10 11 27 28 29 30"/>
-    <Output valueReference="17" dependencies="10 11 27 28 29 30"/>
+    <Output valueReference="16" dependencies="10 11 27 28 29 30 74"/>
+    <Output valueReference="17" dependencies="10 11 27 28 29 30 74"/>
     <Output valueReference="18" dependencies="27 29"/>
     <Output valueReference="19" dependencies="10 29"/>
-    <Output valueReference="20" dependencies="10 27 28 29 30"/>
+    <Output valueReference="20" dependencies="10 27 28 29 30 74"/>
     <Output valueReference="21" dependencies="10 29 30"/>
     <Output valueReference="47" dependencies=""/>
     <Output valueReference="48" dependencies="10 29 30"/>
@@ -132,10 +137,11 @@
     <Output valueReference="68" dependencies=""/>
     <Output valueReference="69" dependencies=""/>
     <Output valueReference="70" dependencies=""/>
+    <Output valueReference="75" dependencies="74"/>
     <ContinuousStateDerivative valueReference="31" dependencies="28"/>
-    <ContinuousStateDerivative valueReference="32" dependencies="10 11 27 28 29 30"/>
+    <ContinuousStateDerivative valueReference="32" dependencies="10 11 27 28 29 30 74"/>
     <ContinuousStateDerivative valueReference="33" dependencies="10 30"/>
-    <ContinuousStateDerivative valueReference="34" dependencies="10 11 27 28 29 30"/>
+    <ContinuousStateDerivative valueReference="34" dependencies="10 11 27 28 29 30 74"/>
     <ContinuousStateDerivative valueReference="58" dependencies="28 51"/>
     <ContinuousStateDerivative valueReference="59" dependencies="28 50 51"/>
     <ContinuousStateDerivative valueReference="60" dependencies="28 53"/>
@@ -190,5 +196,6 @@
     <InitialUnknown valueReference="68"/>
     <InitialUnknown valueReference="69"/>
     <InitialUnknown valueReference="70"/>
+    <InitialUnknown valueReference="75"/>
   </ModelStructure>
 </fmiModelDescription>

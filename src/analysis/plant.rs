@@ -69,17 +69,6 @@ fn error(e: impl std::fmt::Display) -> AnalysisError {
     AnalysisError(e.to_string())
 }
 
-fn names(entry: &ModelEntry, causality: Causality) -> Vec<(usize, &'static str)> {
-    entry
-        .spec
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == causality)
-        .map(|(i, v)| (i, v.name))
-        .collect()
-}
-
 fn columns(m: &DMatrix<f64>, which: &[usize]) -> DMatrix<f64> {
     DMatrix::from_fn(m.nrows(), which.len(), |i, j| m[(i, which[j])])
 }
@@ -139,16 +128,21 @@ pub fn analyze(entry: &ModelEntry, values: &[f64]) -> Result<PlantAnalysis, Anal
         .realise
         .ok_or_else(|| error(format!("{} is not a linear plant", entry.spec.model_name)))?;
     // Seed 1's analyses are of the plant: its comfort weighting is left out.
-    let (realisation, kept) = realise(values).map_err(error)?.without_weightings();
+    let ports = Ports::of(entry.spec);
+    let (realisation, kept, linear_inputs) =
+        realise(values).map_err(error)?.without_weightings(&ports);
     let (a, b, c, d) = (
         &realisation.a,
         &realisation.b,
         &realisation.c,
         &realisation.d,
     );
-    let inputs = names(entry, Causality::Input);
+    let inputs: Vec<(usize, &'static str)> = linear_inputs
+        .iter()
+        .map(|&k| (ports.inputs[k], entry.spec.variables[ports.inputs[k]].name))
+        .collect();
     // The realisation's rows are the linear outputs (not the running statistics).
-    let outputs: Vec<(usize, &'static str)> = Ports::of(entry.spec)
+    let outputs: Vec<(usize, &'static str)> = ports
         .outputs
         .iter()
         .map(|&vr| (vr, entry.spec.variables[vr].name))

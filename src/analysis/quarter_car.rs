@@ -130,9 +130,10 @@ pub fn d_matrix(ss: &StateSpace) -> DMatrix<f64> {
 /// (zu), that holds the larger share of its kinetic energy.
 pub fn modes(parameters: &Parameters) -> Result<Vec<Mode>, AnalysisError> {
     let values = quarter_car::SPEC.start_values();
-    let (realisation, _) = quarter_car::realise(parameters, [0.0; 4], &values)
+    let ports = crate::model::lti::Ports::of(&quarter_car::SPEC);
+    let (realisation, _, _) = quarter_car::realise(parameters, [0.0; 4], &values)
         .map_err(|e| AnalysisError(e.to_string()))?
-        .without_weightings();
+        .without_weightings(&ports);
     let Some(mechanics) = &realisation.mechanics else {
         return Err(AnalysisError(
             "the quarter car has no modal description".into(),

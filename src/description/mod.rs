@@ -447,8 +447,9 @@ mod tests {
             xml.contains("<Unknown index=\"13\" dependencies=\"28\"/>"),
             "{xml}"
         );
-        // acc_s (vr 16) depends on zr (11), Fa (12) and all four states.
-        assert!(xml.contains("<Unknown index=\"17\" dependencies=\"11 12 28 29 30 31\"/>"));
+        // acc_s (vr 16) depends on zr (11), Fa (12), all four states and the damper
+        // command Bs_cmd (vr 74), which scales the damper.
+        assert!(xml.contains("<Unknown index=\"17\" dependencies=\"11 12 28 29 30 31 75\"/>"));
         // der(x_zu) (vr 33) on zr through the tire damper and on x_vu (vr 30).
         assert!(xml.contains("<Unknown index=\"34\" dependencies=\"11 31\"/>"));
         assert!(!xml.contains("xmlns"));

@@ -1077,6 +1077,10 @@ impl Instance {
                 ));
             }
         }
+        // The realisation in force must be the one for the inputs set since.
+        if let Err(status) = self.refresh_outputs(function) {
+            return status;
+        }
         let mut derivatives = vec![0.0; self.values.len()];
         if let Err(error) =
             self.model

@@ -11,6 +11,7 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
+use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{require, Corner as CornerParameters, CornerOutputs, Mount, Placement};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
@@ -24,13 +25,13 @@ crate::variable_table! {
     v_mount: input(0.0, "m/s", "velocity of the body at the suspension mount"),
     zr: input(0.0, "m", "road displacement Z_r under the tire"),
     Fa: input(0.0, "N", "actuator force F_a; + pushes the body up and the wheel down"),
-    F_mount: output("N", "force of the suspension on the body, + up: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount) + F_a") <- [z_mount, v_mount, zr, Fa],
+    F_mount: output("N", "force of the suspension on the body, + up: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount) + F_a") <- [z_mount, v_mount, zr, Fa, Bs_cmd],
     zu: output("m", "unsprung-mass displacement Z_u"),
     vu: output("m/s", "unsprung-mass velocity Z_u'") <- [zr],
-    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [z_mount, v_mount, zr, Fa],
+    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [z_mount, v_mount, zr, Fa, Bs_cmd],
     susp_defl: output("m", "suspension deflection z_mount - Z_u") <- [z_mount],
     tire_defl: output("m", "tire deflection Z_u - Z_r") <- [zr],
-    susp_force: output("N", "suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)") <- [z_mount, v_mount, zr],
+    susp_force: output("N", "suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)") <- [z_mount, v_mount, zr, Bs_cmd],
     tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')") <- [zr],
     start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of at zero"),
     x_zu: state("m", "state: unsprung-mass displacement zu"),
@@ -52,6 +53,11 @@ crate::variable_table! {
     rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)"),
+    Bs_min: parameter(300.0, "N.s/m", "least coefficient of the semi-active damper (>= 0: it can only dissipate)").tunable(),
+    Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
+    Bs_cmd: input(1500.0, "N.s/m", "damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied: output("N.s/m", "damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd") <- [Bs_cmd],
 }
 
 static UNITS: [UnitDef; 7] = [
@@ -106,6 +112,12 @@ const EFFECTS: CornerEffectParameters = CornerEffectParameters {
     f_wheel: None,
 };
 
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
+    switch: vr::semi_active,
+    min: vr::Bs_min,
+    max: vr::Bs_max,
+};
+
 impl LinearPlant for Corner {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -144,6 +156,10 @@ impl LinearPlant for Corner {
                 mount_force: Some(vr::F_mount),
             },
             static_load: body_load + corner.mu * gravity,
+            damper_command: Some(DamperCommand {
+                input: vr::Bs_cmd,
+                applied: vr::Bs_applied,
+            }),
         };
         let vehicle = Vehicle {
             spec: &SPEC,
@@ -153,6 +169,7 @@ impl LinearPlant for Corner {
             springs: Vec::new(),
             frame_friction: Vec::new(),
             weighted: Vec::new(),
+            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
             body_outputs: &|_| Ok(()),
         };
         let motions = vec![Motion {

@@ -11,6 +11,7 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
+use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{
     comfort_weighting, require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount,
     Placement, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
@@ -53,38 +54,38 @@ crate::variable_table! {
     vs: output("m/s", "body heave velocity"),
     pitch_rate: output("rad/s", "body pitch rate"),
     roll_rate: output("rad/s", "body roll rate"),
-    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
-    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
-    roll_acc: output("rad/s2", "body roll acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
+    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    roll_acc: output("rad/s2", "body roll acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     zu_fl: output("m", "front left unsprung-mass displacement"),
     vu_fl: output("m/s", "front left unsprung-mass velocity") <- [zr_fl],
-    acc_u_fl: output("m/s2", "front left unsprung-mass acceleration") <- [zr_fl, Fa_fl],
+    acc_u_fl: output("m/s2", "front left unsprung-mass acceleration") <- [zr_fl, Fa_fl, Bs_cmd_fl],
     susp_defl_fl: output("m", "front left suspension deflection: body at the corner minus zu_fl"),
     tire_defl_fl: output("m", "front left tire deflection zu_fl - zr_fl") <- [zr_fl],
-    susp_force_fl: output("N", "front left suspension force on the body") <- [zr_fl],
+    susp_force_fl: output("N", "front left suspension force on the body") <- [zr_fl, Bs_cmd_fl],
     tire_force_fl: output("N", "front left dynamic tire force") <- [zr_fl],
     zu_fr: output("m", "front right unsprung-mass displacement"),
     vu_fr: output("m/s", "front right unsprung-mass velocity") <- [zr_fr],
-    acc_u_fr: output("m/s2", "front right unsprung-mass acceleration") <- [zr_fr, Fa_fr],
+    acc_u_fr: output("m/s2", "front right unsprung-mass acceleration") <- [zr_fr, Fa_fr, Bs_cmd_fr],
     susp_defl_fr: output("m", "front right suspension deflection: body at the corner minus zu_fr"),
     tire_defl_fr: output("m", "front right tire deflection zu_fr - zr_fr") <- [zr_fr],
-    susp_force_fr: output("N", "front right suspension force on the body") <- [zr_fr],
+    susp_force_fr: output("N", "front right suspension force on the body") <- [zr_fr, Bs_cmd_fr],
     tire_force_fr: output("N", "front right dynamic tire force") <- [zr_fr],
     zu_rl: output("m", "rear left unsprung-mass displacement"),
     vu_rl: output("m/s", "rear left unsprung-mass velocity") <- [zr_rl],
-    acc_u_rl: output("m/s2", "rear left unsprung-mass acceleration") <- [zr_rl, Fa_rl],
+    acc_u_rl: output("m/s2", "rear left unsprung-mass acceleration") <- [zr_rl, Fa_rl, Bs_cmd_rl],
     susp_defl_rl: output("m", "rear left suspension deflection: body at the corner minus zu_rl"),
     tire_defl_rl: output("m", "rear left tire deflection zu_rl - zr_rl") <- [zr_rl],
-    susp_force_rl: output("N", "rear left suspension force on the body") <- [zr_rl],
+    susp_force_rl: output("N", "rear left suspension force on the body") <- [zr_rl, Bs_cmd_rl],
     tire_force_rl: output("N", "rear left dynamic tire force") <- [zr_rl],
     zu_rr: output("m", "rear right unsprung-mass displacement"),
     vu_rr: output("m/s", "rear right unsprung-mass velocity") <- [zr_rr],
-    acc_u_rr: output("m/s2", "rear right unsprung-mass acceleration") <- [zr_rr, Fa_rr],
+    acc_u_rr: output("m/s2", "rear right unsprung-mass acceleration") <- [zr_rr, Fa_rr, Bs_cmd_rr],
     susp_defl_rr: output("m", "rear right suspension deflection: body at the corner minus zu_rr"),
     tire_defl_rr: output("m", "rear right tire deflection zu_rr - zr_rr") <- [zr_rr],
-    susp_force_rr: output("N", "rear right suspension force on the body") <- [zr_rr],
+    susp_force_rr: output("N", "rear right suspension force on the body") <- [zr_rr, Bs_cmd_rr],
     tire_force_rr: output("N", "rear right dynamic tire force") <- [zr_rr],
-    acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr],
+    acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
     heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
     pitch_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the pitch mode"),
@@ -183,6 +184,17 @@ crate::variable_table! {
     rms_tire_force_rr: output("N", "RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     rms_susp_defl_rr: output("m", "RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     max_susp_defl_rr: output("m", "largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    semi_active: boolean_parameter(false, "semi-active dampers: each one's coefficient is its command input Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)"),
+    Bs_min: parameter(300.0, "N.s/m", "least coefficient of a semi-active damper (>= 0: it can only dissipate)").tunable(),
+    Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of a semi-active damper").tunable(),
+    Bs_cmd_fl: input(1500.0, "N.s/m", "Front left damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied_fl: output("N.s/m", "Front left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_fl") <- [Bs_cmd_fl],
+    Bs_cmd_fr: input(1500.0, "N.s/m", "Front right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied_fr: output("N.s/m", "Front right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_fr") <- [Bs_cmd_fr],
+    Bs_cmd_rl: input(1400.0, "N.s/m", "Rear left damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied_rl: output("N.s/m", "Rear left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rl") <- [Bs_cmd_rl],
+    Bs_cmd_rr: input(1400.0, "N.s/m", "Rear right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied_rr: output("N.s/m", "Rear right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rr") <- [Bs_cmd_rr],
 }
 
 static UNITS: [UnitDef; 14] = [
@@ -282,6 +294,12 @@ const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
     f_wheel: None,
 };
 
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
+    switch: vr::semi_active,
+    min: vr::Bs_min,
+    max: vr::Bs_max,
+};
+
 impl LinearPlant for FullCar {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -341,6 +359,10 @@ impl LinearPlant for FullCar {
                     mount_force: None,
                 },
                 static_load: front_weight / 2.0 + front.mu * gravity,
+                damper_command: Some(DamperCommand {
+                    input: vr::Bs_cmd_fl,
+                    applied: vr::Bs_applied_fl,
+                }),
             },
             Placement {
                 wheel: WHEELS[1],
@@ -360,6 +382,10 @@ impl LinearPlant for FullCar {
                     mount_force: None,
                 },
                 static_load: front_weight / 2.0 + front.mu * gravity,
+                damper_command: Some(DamperCommand {
+                    input: vr::Bs_cmd_fr,
+                    applied: vr::Bs_applied_fr,
+                }),
             },
             Placement {
                 wheel: WHEELS[2],
@@ -379,6 +405,10 @@ impl LinearPlant for FullCar {
                     mount_force: None,
                 },
                 static_load: rear_weight / 2.0 + rear.mu * gravity,
+                damper_command: Some(DamperCommand {
+                    input: vr::Bs_cmd_rl,
+                    applied: vr::Bs_applied_rl,
+                }),
             },
             Placement {
                 wheel: WHEELS[3],
@@ -398,6 +428,10 @@ impl LinearPlant for FullCar {
                     mount_force: None,
                 },
                 static_load: rear_weight / 2.0 + rear.mu * gravity,
+                damper_command: Some(DamperCommand {
+                    input: vr::Bs_cmd_rr,
+                    applied: vr::Bs_applied_rr,
+                }),
             },
         ];
         // The anti-roll bars: a torsion spring on body roll minus axle roll.
@@ -427,6 +461,7 @@ impl LinearPlant for FullCar {
             springs: springs.into(),
             frame_friction: Vec::new(),
             weighted: vec![comfort_weighting(body.seat_point())?],
+            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
             body_outputs: &body_outputs,
         };
         let pair = |left: usize, right: usize, sign: f64| {

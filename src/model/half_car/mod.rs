@@ -11,6 +11,7 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
+use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount, Placement,
     RigidBody, HEAVE, PITCH,
@@ -41,23 +42,23 @@ crate::variable_table! {
     pitch: output("rad", "body pitch angle, positive nose down"),
     vs: output("m/s", "body heave velocity"),
     pitch_rate: output("rad/s", "body pitch rate"),
-    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r],
-    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_f, zr_r, Fa_f, Fa_r],
+    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
+    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
     zu_f: output("m", "front unsprung-mass displacement"),
     vu_f: output("m/s", "front unsprung-mass velocity") <- [zr_f],
-    acc_u_f: output("m/s2", "front unsprung-mass acceleration") <- [zr_f, Fa_f],
+    acc_u_f: output("m/s2", "front unsprung-mass acceleration") <- [zr_f, Fa_f, Bs_cmd_f],
     susp_defl_f: output("m", "front suspension deflection: body at the front axle minus zu_f"),
     tire_defl_f: output("m", "front tire deflection zu_f - zr_f") <- [zr_f],
-    susp_force_f: output("N", "front suspension force on the body") <- [zr_f],
+    susp_force_f: output("N", "front suspension force on the body") <- [zr_f, Bs_cmd_f],
     tire_force_f: output("N", "front dynamic tire force") <- [zr_f],
     zu_r: output("m", "rear unsprung-mass displacement"),
     vu_r: output("m/s", "rear unsprung-mass velocity") <- [zr_r],
-    acc_u_r: output("m/s2", "rear unsprung-mass acceleration") <- [zr_r, Fa_r],
+    acc_u_r: output("m/s2", "rear unsprung-mass acceleration") <- [zr_r, Fa_r, Bs_cmd_r],
     susp_defl_r: output("m", "rear suspension deflection: body at the rear axle minus zu_r"),
     tire_defl_r: output("m", "rear tire deflection zu_r - zr_r") <- [zr_r],
-    susp_force_r: output("N", "rear suspension force on the body") <- [zr_r],
+    susp_force_r: output("N", "rear suspension force on the body") <- [zr_r, Bs_cmd_r],
     tire_force_r: output("N", "rear dynamic tire force") <- [zr_r],
-    acc_seat: output("m/s2", "vertical acceleration at the seat, x_seat ahead of the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r],
+    acc_seat: output("m/s2", "vertical acceleration at the seat, x_seat ahead of the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
     heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
     heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
     pitch_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the pitch mode"),
@@ -128,6 +129,13 @@ crate::variable_table! {
     rms_tire_force_r: output("N", "RMS of tire_force_r since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     rms_susp_defl_r: output("m", "RMS of susp_defl_r since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     max_susp_defl_r: output("m", "largest |susp_defl_r| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    semi_active: boolean_parameter(false, "semi-active dampers: each one's coefficient is its command input Bs_cmd_f, Bs_cmd_r clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)"),
+    Bs_min: parameter(600.0, "N.s/m", "least coefficient of a semi-active damper (both sides of an axle, >= 0: it can only dissipate)").tunable(),
+    Bs_max: parameter(8000.0, "N.s/m", "largest coefficient of a semi-active damper (both sides of an axle)").tunable(),
+    Bs_cmd_f: input(3000.0, "N.s/m", "Front damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied_f: output("N.s/m", "Front damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_f") <- [Bs_cmd_f],
+    Bs_cmd_r: input(2800.0, "N.s/m", "Rear damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied_r: output("N.s/m", "Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r") <- [Bs_cmd_r],
 }
 
 static UNITS: [UnitDef; 13] = [
@@ -221,6 +229,12 @@ const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
     f_wheel: None,
 };
 
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
+    switch: vr::semi_active,
+    min: vr::Bs_min,
+    max: vr::Bs_max,
+};
+
 impl LinearPlant for HalfCar {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -256,6 +270,10 @@ impl LinearPlant for HalfCar {
                 mount_force: None,
             },
             static_load: front_weight + front.mu * gravity,
+            damper_command: Some(DamperCommand {
+                input: vr::Bs_cmd_f,
+                applied: vr::Bs_applied_f,
+            }),
         };
         let rear_place = Placement {
             wheel: WHEEL_R,
@@ -275,6 +293,10 @@ impl LinearPlant for HalfCar {
                 mount_force: None,
             },
             static_load: rear_weight + rear.mu * gravity,
+            damper_command: Some(DamperCommand {
+                input: vr::Bs_cmd_r,
+                applied: vr::Bs_applied_r,
+            }),
         };
         let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
         let vehicle = Vehicle {
@@ -288,6 +310,7 @@ impl LinearPlant for HalfCar {
             springs: Vec::new(),
             frame_friction: Vec::new(),
             weighted: vec![comfort_weighting(body.seat_point())?],
+            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
             body_outputs: &body_outputs,
         };
         let motions = vec![

@@ -47,24 +47,44 @@ pub struct Realisation {
     /// How many of the last states are weightings the plant drives (they do not act
     /// on it): the comfort filter.
     pub weighting_states: usize,
+    /// Value references of the inputs this realisation was built for, held over each
+    /// step: the semi-active dampers' commands, which enter A (empty for most plants).
+    pub scheduling: Vec<usize>,
+    /// Each damper command input with the output that reports the coefficient in
+    /// force: no linear input and output of the plant (the analyses leave them out).
+    pub commands: Vec<(usize, usize)>,
 }
 
 impl Realisation {
-    /// The plant without its weightings, for seed 1's analyses of the plant itself:
-    /// the leading states, and the outputs that do not read a weighting (their rows
-    /// in the second value, in output order).
-    pub fn without_weightings(&self) -> (Realisation, Vec<usize>) {
+    /// The plant without its weightings and damper commands, for seed 1's analyses of
+    /// the plant itself: the leading states, the outputs that do not read a weighting
+    /// and do not report a command (their rows in the second value, in output order),
+    /// and the inputs that are no command (their columns in the third, for `ports`).
+    pub fn without_weightings(&self, ports: &Ports) -> (Realisation, Vec<usize>, Vec<usize>) {
         let n = self.a.nrows() - self.weighting_states;
+        let reports = |i: usize| {
+            self.commands
+                .iter()
+                .any(|&(_, out)| ports.outputs.get(i) == Some(&out))
+        };
         let kept: Vec<usize> = (0..self.c.nrows())
-            .filter(|&i| (n..self.c.ncols()).all(|j| self.c[(i, j)] == 0.0))
+            .filter(|&i| (n..self.c.ncols()).all(|j| self.c[(i, j)] == 0.0) && !reports(i))
             .collect();
-        let pick =
-            |m: &DMatrix<f64>| DMatrix::from_fn(kept.len(), m.ncols(), |i, j| m[(kept[i], j)]);
+        let inputs: Vec<usize> = (0..self.b.ncols())
+            .filter(|&k| {
+                self.commands
+                    .iter()
+                    .all(|&(vr, _)| ports.inputs.get(k) != Some(&vr))
+            })
+            .collect();
+        let pick = |m: &DMatrix<f64>| {
+            DMatrix::from_fn(kept.len(), inputs.len(), |i, j| m[(kept[i], inputs[j])])
+        };
         let plant = Realisation {
             state_names: self.state_names[..n].to_vec(),
             a: self.a.view((0, 0), (n, n)).into_owned(),
-            b: self.b.rows(0, n).into_owned(),
-            c: pick(&self.c).columns(0, n).into_owned(),
+            b: DMatrix::from_fn(n, inputs.len(), |i, j| self.b[(i, inputs[j])]),
+            c: DMatrix::from_fn(kept.len(), n, |i, j| self.c[(kept[i], j)]),
             d: pick(&self.d),
             e: pick(&self.e),
             output_constants: kept.iter().map(|&i| self.output_constants[i]).collect(),
@@ -72,8 +92,10 @@ impl Realisation {
             switched: None,
             mechanics: self.mechanics.clone(),
             weighting_states: 0,
+            scheduling: Vec::new(),
+            commands: Vec::new(),
         };
-        (plant, kept)
+        (plant, kept, inputs)
     }
 }
 
@@ -375,6 +397,8 @@ impl MechanicalOutputs {
             output_constants: constants,
             initial_state,
             switched: None,
+            scheduling: Vec::new(),
+            commands: Vec::new(),
             weighting_states: first_order
                 .weighted
                 .iter()
@@ -462,6 +486,10 @@ struct Prepared {
     /// The running statistics the table declares, with (for the linear plant) w' = M w
     /// over w = z and the rows of their outputs.
     statistics: Option<Box<Statistics>>,
+    /// The inputs this realisation was built for ([`Realisation::scheduling`]) and
+    /// the bits of their values then.
+    scheduling: Vec<usize>,
+    schedule_key: Vec<u64>,
 }
 
 /// The running statistics of a plant and what the linear plant steps them with.
@@ -501,6 +529,7 @@ impl Prepared {
         spec: &ModelSpec,
         continuous: &[(usize, usize)],
         state: &[f64],
+        values: &[f64],
     ) -> Self {
         let ports = Ports::of(spec);
         let n = realisation.a.nrows();
@@ -563,6 +592,8 @@ impl Prepared {
         });
         Prepared {
             statistics,
+            schedule_key: schedule_key(&realisation.scheduling, values),
+            scheduling: realisation.scheduling.clone(),
             rows: SparseRows::new(&[&c, &d, &e]),
             targets,
             constants,
@@ -599,11 +630,57 @@ impl Prepared {
     fn state(&self) -> &[f64] {
         &self.z[..self.states]
     }
+
+    /// Whether this realisation is the one for the scheduling inputs in `values`.
+    #[inline]
+    fn scheduled_for(&self, values: &[f64]) -> bool {
+        self.scheduling
+            .iter()
+            .zip(&self.schedule_key)
+            .all(|(&vr, &bits)| values.get(vr).map(|v| v.to_bits()) == Some(bits))
+    }
+
+    /// Take over the run of `before`, a realisation of the same plant for other
+    /// scheduling inputs at the same instant: its state, its mode and its statistics.
+    fn continue_from(&mut self, before: &mut Prepared) -> Result<(), ModelError> {
+        let n = self.states.min(before.states);
+        self.z[..n].copy_from_slice(&before.z[..n]);
+        let continuous = self.continuous();
+        if let (Some(now), Some(was)) = (self.switched.as_deref_mut(), before.switched.as_deref()) {
+            now.mode = was.mode;
+            now.prepare_current(&self.ports, continuous)?;
+        }
+        fold_statistics(before)?;
+        if let (Some(now), Some(was)) = (
+            self.statistics.as_deref_mut(),
+            before.statistics.as_deref_mut(),
+        ) {
+            std::mem::swap(&mut now.running, &mut was.running);
+            // The caches hold the other realisation's integrals.
+            now.running.forget_cache();
+        }
+        Ok(())
+    }
 }
+
+/// The bits of the scheduling inputs' values: a realisation is reused only for the
+/// very same numbers.
+fn schedule_key(scheduling: &[usize], values: &[f64]) -> Vec<u64> {
+    scheduling
+        .iter()
+        .map(|&vr| values.get(vr).map_or(0, |v| v.to_bits()))
+        .collect()
+}
+
+/// How many realisations of a scheduled plant stay ready for held inputs that come
+/// back (an on/off law toggles between two): beyond them, the oldest goes.
+const SCHEDULE_VARIANTS: usize = 4;
 
 /// Any [`LinearPlant`] as a [`Model`].
 pub struct Linear<P> {
     prepared: Option<Prepared>,
+    /// A scheduled plant's realisations for other held inputs, the latest first.
+    variants: Vec<Prepared>,
     plant: PhantomData<fn() -> P>,
 }
 
@@ -611,6 +688,7 @@ impl<P> Default for Linear<P> {
     fn default() -> Self {
         Linear {
             prepared: None,
+            variants: Vec::new(),
             plant: PhantomData,
         }
     }
@@ -642,8 +720,30 @@ impl<P: LinearPlant> Linear<P> {
                 start.len()
             )));
         }
-        let prepared = Prepared::new(&realisation, P::spec(), &continuous, start);
+        let prepared = Prepared::new(&realisation, P::spec(), &continuous, start, values);
         Ok((prepared, realisation))
+    }
+
+    /// Make the realisation in force the one for the scheduling inputs in `values`
+    /// (a no-op for a plant without them): a command that changed brings its own step
+    /// matrices, from the variants when it was held before.
+    fn schedule(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        let Some(current) = self.prepared.as_mut() else {
+            return Ok(());
+        };
+        if current.scheduled_for(values) {
+            return Ok(());
+        }
+        let key = schedule_key(&current.scheduling, values);
+        let mut next = match self.variants.iter().position(|v| v.schedule_key == key) {
+            Some(i) => self.variants.remove(i),
+            None => Self::prepare(values, Some(current.state()))?.0,
+        };
+        next.continue_from(current)?;
+        let before = std::mem::replace(current, next);
+        self.variants.insert(0, before);
+        self.variants.truncate(SCHEDULE_VARIANTS);
+        Ok(())
     }
 
     /// The modal figures into the calculated parameters.
@@ -767,6 +867,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             s.running.last_completed = Some((time, w));
         }
         self.prepared = Some(prepared);
+        self.variants.clear();
         Ok(())
     }
 
@@ -777,6 +878,7 @@ impl<P: LinearPlant> Model for Linear<P> {
         _t: f64,
         h: f64,
     ) -> Result<(), ModelError> {
+        self.schedule(values)?;
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
         let continuous = prepared.continuous();
         if let Some(running) = prepared.switched.as_mut() {
@@ -815,6 +917,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             a,
             b,
             statistics,
+            scheduling,
             ..
         } = prepared;
         let system = || Ok((a.clone(), b.clone()));
@@ -829,13 +932,25 @@ impl<P: LinearPlant> Model for Linear<P> {
             for k in 0..m {
                 w1[*states + k] += h * w0[*states + m + k];
             }
-            s.add((&w0, &w1), h, true)?;
+            // A scheduled plant's steps are rarely of one realisation for long: each
+            // is integrated at once.
+            s.add((&w0, &w1), h, scheduling.is_empty())?;
         }
         z[..*states].copy_from_slice(next);
         Ok(())
     }
 
     fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+        if self.schedule(values).is_err() {
+            if let Some(prepared) = self.prepared.as_ref() {
+                for &vr in &prepared.targets {
+                    if let Some(slot) = values.get_mut(vr) {
+                        *slot = f64::NAN;
+                    }
+                }
+            }
+            return;
+        }
         let Some(prepared) = self.prepared.as_mut() else {
             return;
         };
@@ -981,6 +1096,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             running.mode = mode as usize;
             running.prepare_current(&prepared.ports, continuous)?;
         }
+        self.variants.clear();
         let length = prepared
             .switched
             .as_deref()
@@ -1023,6 +1139,7 @@ impl<P: LinearPlant> Model for Linear<P> {
     }
 
     fn completed_integrator_step(&mut self, values: &[f64], time: f64) -> Result<(), ModelError> {
+        self.schedule(values)?;
         let Some(prepared) = self.prepared.as_mut() else {
             return Ok(());
         };
@@ -1077,6 +1194,13 @@ impl<P: LinearPlant> Model for Linear<P> {
         out: &mut [f64],
     ) -> Result<(), ModelError> {
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
+        if let Some(&known) = knowns.iter().find(|k| prepared.scheduling.contains(k)) {
+            let name = P::spec().variables.get(known).map_or("?", |v| v.name);
+            return Err(ModelError::for_variable(
+                name,
+                format!("no directional derivative with respect to {name}: a damper command scales the plant's matrices, it does not enter them linearly"),
+            ));
+        }
         // The unknowns are linear in z = (x, u, u'): seed the known columns of z (u'
         // is no known) and apply each unknown's row (the current mode's when switched).
         let n = prepared.states;
@@ -1134,6 +1258,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             next.switched = Some(next_running);
             carry_statistics(prepared, &mut next);
             self.prepared = Some(next);
+            self.variants.clear();
             return Ok(());
         }
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
@@ -1154,6 +1279,7 @@ impl<P: LinearPlant> Model for Linear<P> {
         }
         carry_statistics(prepared, &mut next);
         self.prepared = Some(next);
+        self.variants.clear();
         Ok(())
     }
 }

@@ -35,12 +35,51 @@ fn sample(spec: &ModelSpec, k: usize) -> Vec<f64> {
     values
 }
 
+/// The samples of [`sample`] again with each Boolean parameter switched on alone, so
+/// that what a switch brings (a damper command's scheduling) counts too.
+fn samples(spec: &ModelSpec) -> Vec<Vec<f64>> {
+    let mut all: Vec<Vec<f64>> = (0..4).map(|k| sample(spec, k)).collect();
+    for (vr, v) in spec.variables.iter().enumerate() {
+        if v.causality == Causality::Parameter && v.var_type == VarType::Boolean {
+            let mut values = sample(spec, 1);
+            values[vr] = 1.0;
+            all.push(values);
+        }
+    }
+    all
+}
+
+/// The realisations of a plant whose scheduling inputs moved off their values in
+/// `values`, one per scheduling input: the entries that change with it depend on it.
+fn rescheduled(
+    realise: Realiser,
+    values: &[f64],
+    scheduling: &[usize],
+) -> Vec<(usize, Realisation)> {
+    scheduling
+        .iter()
+        .filter_map(|&vr| {
+            let mut moved = values.to_vec();
+            moved[vr] = 1.37 * moved[vr] + 0.01;
+            realise(&moved).ok().map(|r| (vr, r))
+        })
+        .collect()
+}
+
 /// The structure of a plant, or `None` when no sample could be realised.
 pub fn structure(spec: &ModelSpec, realise: Realiser) -> Option<Structure> {
     let ports = Ports::of(spec);
     let continuous = spec.continuous_states();
-    let realisations: Vec<Realisation> = (0..4)
-        .filter_map(|k| realise(&sample(spec, k)).ok())
+    let mut scheduled_by: Vec<(usize, Realisation, Realisation)> = Vec::new();
+    let realisations: Vec<Realisation> = samples(spec)
+        .iter()
+        .filter_map(|values| {
+            let r = realise(values).ok()?;
+            for (vr, moved) in rescheduled(realise, values, &r.scheduling) {
+                scheduled_by.push((vr, r.clone(), moved));
+            }
+            Some(r)
+        })
         .filter(|r| {
             r.a.nrows() == continuous.len()
                 && r.c.nrows() == ports.outputs.len()
@@ -80,7 +119,18 @@ pub fn structure(spec: &ModelSpec, realise: Realiser) -> Option<Structure> {
                     .filter(|&(k, _)| nonzero(&|r: &Realisation| r.b[(row, k)]))
                     .map(|(_, &vr)| vr),
             );
+            knowns.extend(
+                scheduled_by
+                    .iter()
+                    .filter(|(_, r, moved)| {
+                        r.a.nrows() == moved.a.nrows()
+                            && (r.a.row(row) != moved.a.row(row)
+                                || r.b.row(row) != moved.b.row(row))
+                    })
+                    .map(|(vr, _, _)| *vr),
+            );
             knowns.sort_unstable();
+            knowns.dedup();
             (derivative, knowns)
         })
         .collect();

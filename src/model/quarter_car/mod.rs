@@ -12,6 +12,7 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
+use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{comfort_weighting, require, CornerOutputs, Mount, Placement, COMFORT};
 use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
@@ -33,11 +34,11 @@ crate::variable_table! {
     zu: output("m", "unsprung-mass displacement Z_u"),
     vs: output("m/s", "sprung-mass velocity Z_s'"),
     vu: output("m/s", "unsprung-mass velocity Z_u'") <- [zr],
-    acc_s: output("m/s2", "sprung-mass acceleration Z_s'' (ride comfort, seed 1)") <- [zr, Fa],
-    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [zr, Fa],
+    acc_s: output("m/s2", "sprung-mass acceleration Z_s'' (ride comfort, seed 1)") <- [zr, Fa, Bs_cmd],
+    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [zr, Fa, Bs_cmd],
     susp_defl: output("m", "suspension deflection Z_s - Z_u (rattle space)"),
     tire_defl: output("m", "tire deflection Z_u - Z_r (road holding)") <- [zr],
-    susp_force: output("N", "suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')") <- [zr],
+    susp_force: output("N", "suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')") <- [zr, Bs_cmd],
     tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')") <- [zr],
     body_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)"),
     wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)"),
@@ -88,6 +89,11 @@ crate::variable_table! {
     rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)"),
+    Bs_min: parameter(300.0, "N.s/m", "least coefficient of the semi-active damper (>= 0: it can only dissipate)").tunable(),
+    Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
+    Bs_cmd: input(1500.0, "N.s/m", "damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
+    Bs_applied: output("N.s/m", "damping coefficient in force: Bs, or with semi_active the clamped Bs_cmd") <- [Bs_cmd],
 }
 
 static UNITS: [UnitDef; 9] = [
@@ -156,6 +162,12 @@ const EFFECTS: CornerEffectParameters = CornerEffectParameters {
     f_wheel: Some(vr::F_wheel),
 };
 
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
+    switch: vr::semi_active,
+    min: vr::Bs_min,
+    max: vr::Bs_max,
+};
+
 /// The realisation of a (validated) parameter set, starting from the physical state
 /// (zs0, vs0, zu0, vu0) = `start` under the inputs in `values`, with the effects the
 /// values switch on.
@@ -188,6 +200,10 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
             mount_force: None,
         },
         static_load: (p.ms + p.mu) * gravity,
+        damper_command: Some(DamperCommand {
+            input: vr::Bs_cmd,
+            applied: vr::Bs_applied,
+        }),
     };
     let body_outputs = |out: &mut MechanicalOutputs| {
         out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
@@ -203,6 +219,7 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
         springs: Vec::new(),
         frame_friction: vec![(body.clone(), body_friction)],
         weighted: vec![comfort_weighting(body.clone())?],
+        semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
         body_outputs: &body_outputs,
     };
     let motions = vec![
@@ -331,21 +348,21 @@ mod tests {
                 state ^= state << 17;
                 (state >> 11) as f64 / (1u64 << 53) as f64
             };
-            let u0 = [0.0, 0.0, 1.0];
+            let u0 = [0.0, 0.0, 1500.0, 1.0];
             let mut mode = plant
                 .piecewise
-                .consistent_mode(&x, &u0, &[0.0; 3])
+                .consistent_mode(&x, &u0, &[0.0; 4])
                 .expect("mode");
             for _ in 0..1000 {
                 let zr = 0.12 * (random() - 0.5);
                 let slope = 5.0 * (random() - 0.5);
-                let u = [zr, 0.0, 1.0];
+                let u = [zr, 0.0, 1500.0, 1.0];
                 let report = step(
                     &mut plant.piecewise,
                     &mut mode,
                     &mut x,
                     &u,
-                    &[slope, 0.0, 0.0],
+                    &[slope, 0.0, 0.0, 0.0],
                     2e-3,
                     &DEFAULT_LIMITS,
                 )
@@ -372,8 +389,8 @@ mod tests {
                 &mut plant.piecewise,
                 &mut mode,
                 &mut x,
-                &[zr, 0.0, 1.0],
-                &[0.0; 3],
+                &[zr, 0.0, 1500.0, 1.0],
+                &[0.0; 4],
                 0.05,
                 &tight,
             ) {

@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 use super::effects::{push, CornerEffects};
+use super::semi_active::SemiActive;
 use super::{Corner, Placement};
 use crate::model::lti::switched::SwitchedPlant;
 use crate::model::lti::{MechanicalOutputs, Ports, Realisation};
@@ -32,6 +33,9 @@ pub struct Vehicle<'a> {
     pub frame_friction: Vec<(Coordinate, f64)>,
     /// Weightings appended after the degrees of freedom (the comfort weighting).
     pub weighted: Vec<Weighted>,
+    /// With semi-active dampers: their bounds (each corner's command is in its
+    /// placement).
+    pub semi_active: Option<SemiActive>,
     pub body_outputs: BodyOutputsFn<'a>,
 }
 
@@ -65,12 +69,13 @@ impl Vehicle<'_> {
     /// (empty: at rest) under the inputs in `values`; with an effect on, the switched
     /// plant too.
     pub fn realise(
-        &self,
+        mut self,
         q0: &[f64],
         v0: &[f64],
         values: &[f64],
         motions: Vec<Motion>,
     ) -> Result<Realisation, ModelError> {
+        let scheduling = self.command_dampers(values)?;
         let mechanism = self.linear_mechanism()?;
         let mut out = MechanicalOutputs::new(&mechanism, self.ports())?;
         (self.body_outputs)(&mut out)?;
@@ -81,7 +86,38 @@ impl Vehicle<'_> {
         if self.switched() {
             realisation.switched = Some(self.switched_plant()?);
         }
+        realisation.scheduling = scheduling;
+        realisation.commands = self
+            .corners
+            .iter()
+            .filter_map(|(_, placement, _)| placement.damper_command)
+            .map(|c| (c.input, c.applied))
+            .collect();
         Ok(realisation)
+    }
+
+    /// With semi-active dampers: each commanded corner's Bs becomes its command's
+    /// coefficient; the commands are the realisation's scheduling inputs.
+    fn command_dampers(&mut self, values: &[f64]) -> Result<Vec<usize>, ModelError> {
+        let Some(damper) = self.semi_active else {
+            return Ok(Vec::new());
+        };
+        let mut commands = Vec::new();
+        for (corner, placement, effects) in &mut self.corners {
+            let Some(command) = placement.damper_command.map(|c| c.input) else {
+                continue;
+            };
+            if effects.rebound_rate.is_some() {
+                let name = self.spec.variables[command].name;
+                return Err(ModelError::for_variable(
+                    name,
+                    "a semi-active damper's rate is its command, so two_rate_damper must be off",
+                ));
+            }
+            corner.bs = damper.coefficient(values[command]);
+            commands.push(command);
+        }
+        Ok(commands)
     }
 
     /// The plant with its effects as switched elements: the base mechanism has the

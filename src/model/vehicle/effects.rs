@@ -259,6 +259,9 @@ impl Corner {
         suspension.extend(parts.stops.map(|e| ElementForce(e, 1.0)));
         suspension.extend(parts.strut_friction.map(|e| ElementForce(e, 1.0)));
         out.define(o.susp_force, &suspension)?;
+        if let Some(command) = at.damper_command {
+            out.define(command.applied, &[Constant(self.bs)])?;
+        }
         if let Some(mount_force) = o.mount_force {
             suspension.push(Input(at.force, 1.0));
             out.define(mount_force, &suspension)?;

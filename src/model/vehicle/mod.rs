@@ -10,6 +10,7 @@
 
 pub mod assembly;
 pub mod effects;
+pub mod semi_active;
 
 use super::lti::{MechanicalOutputs, Ports, Term};
 use super::mechanical::{body_point, Coordinate, Mechanism, Weighted};
@@ -126,6 +127,9 @@ pub struct Placement {
     /// The tire's static load [N]: the corner's share of the body's weight and the
     /// wheel's own weight.
     pub static_load: f64,
+    /// The damper's command input and the output of the coefficient in force
+    /// ([`semi_active`]).
+    pub damper_command: Option<semi_active::DamperCommand>,
 }
 
 /// Value references of the outputs every corner has.
