@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{85928527-ad76-54d8-884c-8d6a9345bc16}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{75946cf8-47c3-58c7-a80e-abd0a625901b}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -583,6 +583,30 @@
     <ScalarVariable name="Bs_applied_rr" valueReference="175" description="Rear right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rr" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
+    <ScalarVariable name="vs_fl" valueReference="176" description="body vertical velocity at the front left suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s_fl" valueReference="177" description="body vertical acceleration at the front left suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs_fr" valueReference="178" description="body vertical velocity at the front right suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s_fr" valueReference="179" description="body vertical acceleration at the front right suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs_rl" valueReference="180" description="body vertical velocity at the rear left suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s_rl" valueReference="181" description="body vertical acceleration at the rear left suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs_rr" valueReference="182" description="body vertical velocity at the rear right suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s_rr" valueReference="183" description="body vertical acceleration at the rear right suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -651,6 +675,14 @@
       <Unknown index="172" dependencies="171"/>
       <Unknown index="174" dependencies="173"/>
       <Unknown index="176" dependencies="175"/>
+      <Unknown index="177" dependencies="84 86 88"/>
+      <Unknown index="178" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
+      <Unknown index="179" dependencies="84 86 88"/>
+      <Unknown index="180" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
+      <Unknown index="181" dependencies="84 86 88"/>
+      <Unknown index="182" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
+      <Unknown index="183" dependencies="84 86 88"/>
+      <Unknown index="184" dependencies="22 23 24 25 26 27 28 29 83 84 85 86 87 88 89 90 91 92 93 94 95 96 169 171 173 175"/>
     </Outputs>
     <Derivatives>
       <Unknown index="97" dependencies="84"/>
@@ -800,6 +832,14 @@
       <Unknown index="172"/>
       <Unknown index="174"/>
       <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{64fc5c00-35ae-5068-93d8-17e666f9699e}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{78bf7858-206f-55f5-8400-97d69466726a}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -403,6 +403,18 @@
     <ScalarVariable name="Bs_applied_r" valueReference="116" description="Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
+    <ScalarVariable name="vs_f" valueReference="117" description="body vertical velocity at the front axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s_f" valueReference="118" description="body vertical acceleration at the front axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="vs_r" valueReference="119" description="body vertical velocity at the rear axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -442,6 +454,10 @@
       <Unknown index="110" dependencies=""/>
       <Unknown index="115" dependencies="114"/>
       <Unknown index="117" dependencies="116"/>
+      <Unknown index="118" dependencies="51 53"/>
+      <Unknown index="119" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
+      <Unknown index="120" dependencies="51 53"/>
+      <Unknown index="121" dependencies="16 17 18 19 50 51 52 53 54 55 56 57 114 116"/>
     </Outputs>
     <Derivatives>
       <Unknown index="58" dependencies="51"/>
@@ -538,6 +554,10 @@
       <Unknown index="110"/>
       <Unknown index="115"/>
       <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -56,7 +56,9 @@ def run_fmu(model, params, times, zr, fa, outputs):
         fmu.setupExperiment(startTime=0.0, stopTime=times[-1])
         fmu.enterInitializationMode()
         drive.set_parameters(slave, params)
-        vehicle_inputs = [v.name for v in slave.description.modelVariables if v.causality == "input"]
+        # The damper commands act only with semi_active on (tests/test_semi_active.py).
+        vehicle_inputs = [v.name for v in slave.description.modelVariables
+                          if v.causality == "input" and not v.name.startswith("Bs_cmd")]
         in_refs = slave.refs(vehicle_inputs)
         fmu.setReal(in_refs, list(zr[0]) + list(fa[0]))
         fmu.exitInitializationMode()
@@ -240,7 +242,8 @@ def test_start_in_equilibrium_starts_at_rest_on_the_road(model):
         inputs = [v.name for v in variables if v.causality == "input"]
         # The running statistics (rms_*, max_*) are of the run, not of the state: 0 before
         # the first step, then the magnitude of a held output (tests/test_ride_metrics.py).
-        outputs = [v.name for v in variables if v.causality == "output" and not v.name.startswith(("rms_", "max_"))]
+        outputs = [v.name for v in variables if v.causality == "output"
+                   and not v.name.startswith(("rms_", "max_", "Bs_applied"))]
         values = [0.02 + 0.01 * i if n.startswith("zr") else 150.0 * (i + 1) for i, n in enumerate(inputs)]
         fmu.setupExperiment(startTime=0.0, stopTime=2.0)
         fmu.enterInitializationMode()
@@ -257,7 +260,7 @@ def test_start_in_equilibrium_starts_at_rest_on_the_road(model):
             if name.startswith(("acc", "pitch_acc", "roll_acc")) or name.endswith("_rate") or name.startswith("v"):
                 assert abs(start[name]) <= 1e-9 * scale, name
         if model == "QuarterCar":
-            zr, fa = values
+            zr, fa = values[:2]
             assert start["zu"] == pytest.approx(zr, rel=1e-12)
             assert start["zs"] == pytest.approx(zr + fa / 16000.0, rel=1e-12)
             assert start["tire_force"] == pytest.approx(0.0, abs=1e-9)

@@ -118,7 +118,8 @@ class Vehicle:
             zu = q[self.nb + i]
             y.update({f"zu_{c}": zu, f"vu_{c}": v[self.nb + i], f"acc_u_{c}": acc[self.nb + i],
                       f"susp_defl_{c}": self.body_point(q, x_, y_) - zu, f"tire_defl_{c}": zu - zr[i],
-                      f"susp_force_{c}": susp[i], f"tire_force_{c}": tire[i]})
+                      f"susp_force_{c}": susp[i], f"tire_force_{c}": tire[i],
+                      f"vs_{c}": self.body_point(v, x_, y_), f"acc_s_{c}": self.body_point(acc, x_, y_)})
         return y
 
     def simulate(self, times, zr, fa):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{85928527-ad76-54d8-884c-8d6a9345bc16}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{75946cf8-47c3-58c7-a80e-abd0a625901b}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -55,7 +55,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="176" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="184" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Ixx" valueReference="1" description="roll inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="450.0"/>
     <Float64 name="Iyy" valueReference="2" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
@@ -232,6 +232,14 @@
     <Float64 name="Bs_applied_rl" valueReference="173" description="Rear left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rl" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
     <Float64 name="Bs_cmd_rr" valueReference="174" description="Rear right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1400.0"/>
     <Float64 name="Bs_applied_rr" valueReference="175" description="Rear right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rr" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Float64 name="vs_fl" valueReference="176" description="body vertical velocity at the front left suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_fl" valueReference="177" description="body vertical acceleration at the front left suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs_fr" valueReference="178" description="body vertical velocity at the front right suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_fr" valueReference="179" description="body vertical acceleration at the front right suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs_rl" valueReference="180" description="body vertical velocity at the rear left suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_rl" valueReference="181" description="body vertical acceleration at the rear left suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs_rr" valueReference="182" description="body vertical velocity at the rear right suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_rr" valueReference="183" description="body vertical acceleration at the rear right suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies="82"/>
@@ -299,6 +307,14 @@
     <Output valueReference="171" dependencies="170"/>
     <Output valueReference="173" dependencies="172"/>
     <Output valueReference="175" dependencies="174"/>
+    <Output valueReference="176" dependencies="83 85 87"/>
+    <Output valueReference="177" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
+    <Output valueReference="178" dependencies="83 85 87"/>
+    <Output valueReference="179" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
+    <Output valueReference="180" dependencies="83 85 87"/>
+    <Output valueReference="181" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
+    <Output valueReference="182" dependencies="83 85 87"/>
+    <Output valueReference="183" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 86 87 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <ContinuousStateDerivative valueReference="96" dependencies="83"/>
     <ContinuousStateDerivative valueReference="97" dependencies="21 22 23 24 25 26 27 28 82 83 84 85 88 89 90 91 92 93 94 95 168 170 172 174"/>
     <ContinuousStateDerivative valueReference="98" dependencies="85"/>
@@ -444,5 +460,13 @@
     <InitialUnknown valueReference="171"/>
     <InitialUnknown valueReference="173"/>
     <InitialUnknown valueReference="175"/>
+    <InitialUnknown valueReference="176"/>
+    <InitialUnknown valueReference="177"/>
+    <InitialUnknown valueReference="178"/>
+    <InitialUnknown valueReference="179"/>
+    <InitialUnknown valueReference="180"/>
+    <InitialUnknown valueReference="181"/>
+    <InitialUnknown valueReference="182"/>
+    <InitialUnknown valueReference="183"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{64fc5c00-35ae-5068-93d8-17e666f9699e}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{78bf7858-206f-55f5-8400-97d69466726a}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -52,7 +52,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="117" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="121" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (the whole body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1200.0"/>
     <Float64 name="Iyy" valueReference="1" description="pitch inertia of the body about its centre of gravity" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1800.0"/>
     <Float64 name="a" valueReference="2" description="distance from the centre of gravity forward to the front axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.2"/>
@@ -170,6 +170,10 @@
     <Float64 name="Bs_applied_f" valueReference="114" description="Front damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_f" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
     <Float64 name="Bs_cmd_r" valueReference="115" description="Rear damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="2800.0"/>
     <Float64 name="Bs_applied_r" valueReference="116" description="Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Float64 name="vs_f" valueReference="117" description="body vertical velocity at the front axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_f" valueReference="118" description="body vertical acceleration at the front axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs_r" valueReference="119" description="body vertical velocity at the rear axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="19" dependencies="49"/>
@@ -208,6 +212,10 @@
     <Output valueReference="109" dependencies=""/>
     <Output valueReference="114" dependencies="113"/>
     <Output valueReference="116" dependencies="115"/>
+    <Output valueReference="117" dependencies="50 52"/>
+    <Output valueReference="118" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
+    <Output valueReference="119" dependencies="50 52"/>
+    <Output valueReference="120" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
     <ContinuousStateDerivative valueReference="57" dependencies="50"/>
     <ContinuousStateDerivative valueReference="58" dependencies="15 16 17 18 49 50 51 52 53 54 55 56 113 115"/>
     <ContinuousStateDerivative valueReference="59" dependencies="52"/>
@@ -300,5 +308,9 @@
     <InitialUnknown valueReference="109"/>
     <InitialUnknown valueReference="114"/>
     <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
   </ModelStructure>
 </fmiModelDescription>

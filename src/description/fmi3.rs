@@ -34,12 +34,12 @@ pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
         description: spec.description,
         generation_tool: GENERATION_TOOL.to_string(),
         variable_naming_convention: "flat",
-        model_exchange: xml3::ModelExchange {
+        model_exchange: spec.model_exchange.then(|| xml3::ModelExchange {
             common: common(),
             // The running statistics accumulate at completed steps.
             needs_completed_integrator_step: crate::model::lti::statistics::Running::of(spec)
                 .is_some(),
-        },
+        }),
         co_simulation: xml3::CoSimulation {
             common: common(),
             can_handle_variable_communication_step_size: CAPABILITIES

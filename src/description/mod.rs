@@ -92,7 +92,7 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
         generation_tool: tool,
         variable_naming_convention: "flat",
         number_of_event_indicators: 0,
-        model_exchange: xml::ModelExchange {
+        model_exchange: spec.model_exchange.then(|| xml::ModelExchange {
             model_identifier: spec.model_identifier,
             needs_execution_tool: false,
             // The running statistics accumulate at completed steps.
@@ -105,7 +105,7 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
             can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
             can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
             provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
-        },
+        }),
         co_simulation: xml::CoSimulation {
             model_identifier: spec.model_identifier,
             needs_execution_tool: false,

@@ -20,8 +20,8 @@ pub struct FmiModelDescription {
     pub variable_naming_convention: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
     pub number_of_event_indicators: u32,
-    #[serde(rename = "ModelExchange")]
-    pub model_exchange: ModelExchange,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    pub model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]

@@ -21,8 +21,8 @@ pub struct FmiModelDescription {
     pub generation_tool: String,
     #[serde(rename = "@variableNamingConvention")]
     pub variable_naming_convention: &'static str,
-    #[serde(rename = "ModelExchange")]
-    pub model_exchange: ModelExchange,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    pub model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]

@@ -12,6 +12,7 @@ pub mod fmu_state;
 
 use crate::description::cached_guid;
 use crate::model::{ModelEntry, MODELS};
+use crate::runtime::instance::Interface;
 use crate::runtime::instance::{Instance, INSTANCE_MAGIC};
 use crate::runtime::state::{mask, InstanceState, StateMask};
 use crate::runtime::Status;
@@ -117,6 +118,17 @@ pub fn model_for_token(function: &str, token: &str) -> Result<&'static ModelEntr
                 known.join(", ")
             )
         })
+}
+
+/// Refuse Model Exchange for a model that offers Co-Simulation only.
+pub fn offered(entry: &ModelEntry, interface: Interface, function: &str) -> Result<(), String> {
+    if interface == Interface::ModelExchange && !entry.spec.model_exchange {
+        return Err(format!(
+            "{function}: {} offers Co-Simulation only (its modelDescription has no ModelExchange element)",
+            entry.spec.model_name
+        ));
+    }
+    Ok(())
 }
 
 /// fmi2FreeInstance and fmi3FreeInstance.

@@ -8,8 +8,8 @@
 use super::logger::Logger;
 use super::types::*;
 use crate::ffi::{
-    c_string, fmu_state, free_instance, model_for_token, null_array, set_debug_logging, slice,
-    slice_mut, state_array, with_instance,
+    c_string, fmu_state, free_instance, model_for_token, null_array, offered, set_debug_logging,
+    slice, slice_mut, state_array, with_instance,
 };
 use crate::interface::logging::Category;
 use crate::model::VarType;
@@ -96,7 +96,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             log_instantiation_error(logger, &name, "fmi2Instantiate: fmuGUID is NULL");
             return ptr::null_mut();
         };
-        let entry = match model_for_token("fmi2Instantiate: GUID", &guid) {
+        let entry = match model_for_token("fmi2Instantiate: GUID", &guid)
+            .and_then(|entry| offered(entry, interface, "fmi2Instantiate").map(|_| entry))
+        {
             Ok(entry) => entry,
             Err(message) => {
                 log_instantiation_error(logger, &name, &message);

@@ -12,8 +12,8 @@ use super::logger::Logger;
 use super::state;
 use super::types::*;
 use crate::ffi::{
-    c_string, fmu_state, free_instance, model_for_token, null_array, set_debug_logging, slice,
-    slice_mut, state_array, with_instance,
+    c_string, fmu_state, free_instance, model_for_token, null_array, offered, set_debug_logging,
+    slice, slice_mut, state_array, with_instance,
 };
 use crate::interface::logging::Category;
 use crate::model::VarType;
@@ -75,7 +75,9 @@ unsafe fn instantiate(
         let Some(token) = c_string(token) else {
             return refuse(format!("{function}: instantiationToken is NULL"));
         };
-        let entry = match model_for_token(&format!("{function}: instantiationToken"), &token) {
+        let entry = match model_for_token(&format!("{function}: instantiationToken"), &token)
+            .and_then(|entry| offered(entry, interface, function).map(|_| entry))
+        {
             Ok(entry) => entry,
             Err(message) => return refuse(message),
         };

@@ -4,6 +4,7 @@
 #![forbid(unsafe_code)]
 
 pub mod body;
+pub mod controller;
 pub mod corner;
 pub mod full_car;
 pub mod half_car;
@@ -243,6 +244,7 @@ pub static MODELS: &[&ModelEntry] = &[
     &corner::ENTRY,
     &body::ENTRY,
     &vehicle_road::ENTRY,
+    &controller::ENTRY,
 ];
 
 /// The model with this model identifier.

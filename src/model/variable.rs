@@ -232,6 +232,18 @@ impl Variable {
         }
     }
 
+    /// An output that changes only at instants (a sampled controller's held command).
+    pub const fn discrete_output(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            variability: Variability::Discrete,
+            ..Variable::output(name, unit, description)
+        }
+    }
+
     /// A dimensionless output (a 0/1 flag such as `contact`): no unit.
     pub const fn flag_output(name: &'static str, description: &'static str) -> Self {
         Variable {
@@ -457,6 +469,9 @@ pub struct ModelSpec {
     pub default_experiment: DefaultExperiment,
     /// HTML fragment for documentation/index.html: equations and sources.
     pub documentation_html: &'static str,
+    /// Whether the model offers Model Exchange besides Co-Simulation (a sampled
+    /// controller does not: see `model::controller`).
+    pub model_exchange: bool,
 }
 
 impl ModelSpec {

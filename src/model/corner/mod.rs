@@ -84,6 +84,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         step_size: 1e-3,
     },
     documentation_html: include_str!("documentation.html"),
+    model_exchange: true,
 };
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<Corner>(&SPEC);
@@ -154,6 +155,7 @@ impl LinearPlant for Corner {
                 contact: vr::contact,
                 tire_force_total: vr::tire_force_total,
                 mount_force: Some(vr::F_mount),
+                mount_motion: None,
             },
             static_load: body_load + corner.mu * gravity,
             damper_command: Some(DamperCommand {

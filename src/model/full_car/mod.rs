@@ -195,6 +195,14 @@ crate::variable_table! {
     Bs_applied_rl: output("N.s/m", "Rear left damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rl") <- [Bs_cmd_rl],
     Bs_cmd_rr: input(1400.0, "N.s/m", "Rear right damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
     Bs_applied_rr: output("N.s/m", "Rear right damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_rr") <- [Bs_cmd_rr],
+    vs_fl: output("m/s", "body vertical velocity at the front left suspension mount (a corner controller's vs)"),
+    acc_s_fl: output("m/s2", "body vertical acceleration at the front left suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    vs_fr: output("m/s", "body vertical velocity at the front right suspension mount (a corner controller's vs)"),
+    acc_s_fr: output("m/s2", "body vertical acceleration at the front right suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    vs_rl: output("m/s", "body vertical velocity at the rear left suspension mount (a corner controller's vs)"),
+    acc_s_rl: output("m/s2", "body vertical acceleration at the rear left suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    vs_rr: output("m/s", "body vertical velocity at the rear right suspension mount (a corner controller's vs)"),
+    acc_s_rr: output("m/s2", "body vertical acceleration at the rear right suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
 }
 
 static UNITS: [UnitDef; 14] = [
@@ -228,6 +236,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         step_size: 1e-3,
     },
     documentation_html: include_str!("documentation.html"),
+    model_exchange: true,
 };
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<FullCar>(&SPEC);
@@ -357,6 +366,7 @@ impl LinearPlant for FullCar {
                     contact: vr::contact_fl,
                     tire_force_total: vr::tire_force_total_fl,
                     mount_force: None,
+                    mount_motion: Some((vr::vs_fl, vr::acc_s_fl)),
                 },
                 static_load: front_weight / 2.0 + front.mu * gravity,
                 damper_command: Some(DamperCommand {
@@ -380,6 +390,7 @@ impl LinearPlant for FullCar {
                     contact: vr::contact_fr,
                     tire_force_total: vr::tire_force_total_fr,
                     mount_force: None,
+                    mount_motion: Some((vr::vs_fr, vr::acc_s_fr)),
                 },
                 static_load: front_weight / 2.0 + front.mu * gravity,
                 damper_command: Some(DamperCommand {
@@ -403,6 +414,7 @@ impl LinearPlant for FullCar {
                     contact: vr::contact_rl,
                     tire_force_total: vr::tire_force_total_rl,
                     mount_force: None,
+                    mount_motion: Some((vr::vs_rl, vr::acc_s_rl)),
                 },
                 static_load: rear_weight / 2.0 + rear.mu * gravity,
                 damper_command: Some(DamperCommand {
@@ -426,6 +438,7 @@ impl LinearPlant for FullCar {
                     contact: vr::contact_rr,
                     tire_force_total: vr::tire_force_total_rr,
                     mount_force: None,
+                    mount_motion: Some((vr::vs_rr, vr::acc_s_rr)),
                 },
                 static_load: rear_weight / 2.0 + rear.mu * gravity,
                 damper_command: Some(DamperCommand {

@@ -136,6 +136,10 @@ crate::variable_table! {
     Bs_applied_f: output("N.s/m", "Front damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_f") <- [Bs_cmd_f],
     Bs_cmd_r: input(2800.0, "N.s/m", "Rear damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
     Bs_applied_r: output("N.s/m", "Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r") <- [Bs_cmd_r],
+    vs_f: output("m/s", "body vertical velocity at the front axle suspension mount (a corner controller's vs)"),
+    acc_s_f: output("m/s2", "body vertical acceleration at the front axle suspension mount (a corner controller's acc_s)") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
+    vs_r: output("m/s", "body vertical velocity at the rear axle suspension mount (a corner controller's vs)"),
+    acc_s_r: output("m/s2", "body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
 }
 
 static UNITS: [UnitDef; 13] = [
@@ -168,6 +172,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         step_size: 1e-3,
     },
     documentation_html: include_str!("documentation.html"),
+    model_exchange: true,
 };
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<HalfCar>(&SPEC);
@@ -268,6 +273,7 @@ impl LinearPlant for HalfCar {
                 contact: vr::contact_f,
                 tire_force_total: vr::tire_force_total_f,
                 mount_force: None,
+                mount_motion: Some((vr::vs_f, vr::acc_s_f)),
             },
             static_load: front_weight + front.mu * gravity,
             damper_command: Some(DamperCommand {
@@ -291,6 +297,7 @@ impl LinearPlant for HalfCar {
                 contact: vr::contact_r,
                 tire_force_total: vr::tire_force_total_r,
                 mount_force: None,
+                mount_motion: Some((vr::vs_r, vr::acc_s_r)),
             },
             static_load: rear_weight + rear.mu * gravity,
             damper_command: Some(DamperCommand {

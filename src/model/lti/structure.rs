@@ -35,13 +35,13 @@ fn sample(spec: &ModelSpec, k: usize) -> Vec<f64> {
     values
 }
 
-/// The samples of [`sample`] again with each Boolean parameter switched on alone, so
-/// that what a switch brings (a damper command's scheduling) counts too.
+/// The samples of [`sample`], then the defaults with each Boolean parameter switched
+/// on alone, so that what a switch brings (a damper command's scheduling) counts too.
 fn samples(spec: &ModelSpec) -> Vec<Vec<f64>> {
     let mut all: Vec<Vec<f64>> = (0..4).map(|k| sample(spec, k)).collect();
     for (vr, v) in spec.variables.iter().enumerate() {
         if v.causality == Causality::Parameter && v.var_type == VarType::Boolean {
-            let mut values = sample(spec, 1);
+            let mut values = sample(spec, 0);
             values[vr] = 1.0;
             all.push(values);
         }

@@ -122,6 +122,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         step_size: 1e-3,
     },
     documentation_html: include_str!("documentation.html"),
+    model_exchange: true,
 };
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<QuarterCar>(&SPEC);
@@ -198,6 +199,7 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
             contact: vr::contact,
             tire_force_total: vr::tire_force_total,
             mount_force: None,
+            mount_motion: None,
         },
         static_load: (p.ms + p.mu) * gravity,
         damper_command: Some(DamperCommand {

@@ -34,6 +34,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         step_size: 1e-3,
     },
     documentation_html: include_str!("documentation.html"),
+    model_exchange: true,
 };
 
 pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<ProfileSource<Road>>);

@@ -259,6 +259,10 @@ impl Corner {
         suspension.extend(parts.stops.map(|e| ElementForce(e, 1.0)));
         suspension.extend(parts.strut_friction.map(|e| ElementForce(e, 1.0)));
         out.define(o.susp_force, &suspension)?;
+        if let (Some((velocity, acceleration)), Mount::Body(point)) = (o.mount_motion, &at.mount) {
+            out.define(velocity, &[Velocity(point, 1.0)])?;
+            out.define(acceleration, &[Acceleration(point, 1.0)])?;
+        }
         if let Some(command) = at.damper_command {
             out.define(command.applied, &[Constant(self.bs)])?;
         }

@@ -152,6 +152,9 @@ pub struct CornerOutputs {
     pub tire_force_total: usize,
     /// For a mount outside the plant: the force on it, the suspension's and F_a.
     pub mount_force: Option<usize>,
+    /// For a mount on a body of the plant: the outputs of that point's vertical
+    /// velocity and acceleration (what a corner's controller measures).
+    pub mount_motion: Option<(usize, usize)>,
 }
 
 impl Placement {
