@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{c40fab4e-d7d8-5768-90af-5c937c5e04fd}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{ed21137d-a13c-5f66-8a1e-a7537c23bf4b}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -57,17 +57,17 @@
     <ScalarVariable name="alpha" valueReference="7" description="hybrid law: the weighting, 1 skyhook only, 0 groundhook only" causality="parameter" variability="tunable" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="K_susp_defl" valueReference="8" description="state feedback gain on susp_defl in Fa = -(K_susp_defl susp_defl + K_vs vs + K_tire_defl tire_defl + K_vu vu)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+    <ScalarVariable name="K_susp_defl" valueReference="8" description="state feedback gain on susp_defl in Fa = -(K_susp_defl susp_defl + K_vs vs + K_tire_defl tire_defl + K_vu vu); the defaults are suspension analyze --lqr for the default QuarterCar and weights" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="8995.389955961757"/>
     </ScalarVariable>
     <ScalarVariable name="K_vs" valueReference="9" description="state feedback gain on vs" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" start="2135.5747073697294"/>
     </ScalarVariable>
     <ScalarVariable name="K_tire_defl" valueReference="10" description="state feedback gain on tire_defl" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" start="-9259.947297086777"/>
     </ScalarVariable>
     <ScalarVariable name="K_vu" valueReference="11" description="state feedback gain on vu" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" start="382.9861943717709"/>
     </ScalarVariable>
     <ScalarVariable name="vs" valueReference="12" description="body velocity at the damper's mount (QuarterCar vs, HalfCar vs_f or vs_r, FullCar vs_fl ...)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>

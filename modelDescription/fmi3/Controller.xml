@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{c40fab4e-d7d8-5768-90af-5c937c5e04fd}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{ed21137d-a13c-5f66-8a1e-a7537c23bf4b}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -42,10 +42,10 @@
     <Float64 name="c_sky" valueReference="5" description="skyhook damping c_sky: the continuous skyhook follows the force c_sky vs, the ideal skyhook is Fa = -c_sky vs" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="2500.0"/>
     <Float64 name="G_hybrid" valueReference="6" description="hybrid law: the gain G of the force G (alpha s_sky + (1 - alpha) s_gnd)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="2500.0"/>
     <Float64 name="alpha" valueReference="7" description="hybrid law: the weighting, 1 skyhook only, 0 groundhook only" causality="parameter" variability="tunable" initial="exact" start="0.5"/>
-    <Float64 name="K_susp_defl" valueReference="8" description="state feedback gain on susp_defl in Fa = -(K_susp_defl susp_defl + K_vs vs + K_tire_defl tire_defl + K_vu vu)" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="0.0"/>
-    <Float64 name="K_vs" valueReference="9" description="state feedback gain on vs" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.0"/>
-    <Float64 name="K_tire_defl" valueReference="10" description="state feedback gain on tire_defl" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="0.0"/>
-    <Float64 name="K_vu" valueReference="11" description="state feedback gain on vu" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="0.0"/>
+    <Float64 name="K_susp_defl" valueReference="8" description="state feedback gain on susp_defl in Fa = -(K_susp_defl susp_defl + K_vs vs + K_tire_defl tire_defl + K_vu vu); the defaults are suspension analyze --lqr for the default QuarterCar and weights" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="8995.389955961757"/>
+    <Float64 name="K_vs" valueReference="9" description="state feedback gain on vs" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="2135.5747073697294"/>
+    <Float64 name="K_tire_defl" valueReference="10" description="state feedback gain on tire_defl" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="-9259.947297086777"/>
+    <Float64 name="K_vu" valueReference="11" description="state feedback gain on vu" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="382.9861943717709"/>
     <Float64 name="vs" valueReference="12" description="body velocity at the damper's mount (QuarterCar vs, HalfCar vs_f or vs_r, FullCar vs_fl ...)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="vu" valueReference="13" description="wheel velocity at the corner (vu, vu_f, vu_fl ...)" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="acc_s" valueReference="14" description="body acceleration at the damper's mount (acc_s, acc_s_f, acc_s_fl ...), for ADD" causality="input" variability="continuous" unit="m/s2" start="0.0"/>

@@ -4,6 +4,7 @@
 #![forbid(unsafe_code)]
 
 pub use crate::numerics::linear;
+pub mod lqr;
 pub mod plant;
 pub mod quarter_car;
 pub mod random_road;

@@ -189,8 +189,28 @@ fn parse(args: &[String]) -> Result<(Parameters, Options), CliError> {
 }
 
 pub fn analyze(args: &[String]) -> Result<String, CliError> {
-    let (road, args) = super::analyze_road::take_road(args)?;
+    let (lqr, args) = super::analyze_lqr::take_lqr(args)?;
+    let (road, args) = super::analyze_road::take_road(&args)?;
     let (model, rest) = take_model(&args)?;
+    if let Some(weights) = lqr {
+        if road.is_some() {
+            return Err(CliError::usage(
+                "--lqr does not go with --road: run them separately",
+            ));
+        }
+        if model.is_some_and(|e| e.spec.model_identifier != "QuarterCar") {
+            return Err(CliError::usage(
+                "--lqr is for the QuarterCar (a car's corners take its gains each)",
+            ));
+        }
+        let (parameters, options) = parse(&rest)?;
+        if options.bode.is_some() {
+            return Err(CliError::usage(
+                "--bode does not go with --lqr: run them separately",
+            ));
+        }
+        return super::analyze_lqr::analyze(&parameters, &weights, options.json);
+    }
     if let Some((road, speed)) = road {
         let entry = match model {
             Some(entry) => entry,

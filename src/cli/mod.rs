@@ -4,6 +4,7 @@
 #![forbid(unsafe_code)]
 
 mod analyze;
+mod analyze_lqr;
 mod analyze_plant;
 mod analyze_road;
 mod pack;
@@ -46,6 +47,8 @@ commands:
   analyze --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--json]
                                   exact stationary RMS of every output on an ISO 8608 road
                                   and the ISO 2631-1 Wk comfort figure
+  analyze --lqr [--q-travel Q] [--q-tire Q] [--r-force R] [--param NAME=VALUE]... [--json]
+                                  the LQR gains of the active QuarterCar for Controller.fmu
   sweep --grid NAME=LO:HI:COUNT... --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--out FILE.csv]
                                   the comfort, road-holding and travel figures of every
                                   design on a parameter grid, as CSV, on all cores
@@ -98,7 +101,12 @@ modes, stability, controllability, observability, transfer functions, static def
                       of class X (A to H, waviness 2) at V m/s, from a Lyapunov equation,
                       and the ISO 2631-1 Wk-weighted seat (or body) acceleration; a car's rear
                       wheels follow the front's track (a + b)/V later, FullCar's left and
-                      right tracks are independent; with --param and --json";
+                      right tracks are independent; with --param and --json
+  --lqr [--q-travel Q] [--q-tire Q] [--r-force R]
+                      instead: the LQR state feedback of the active QuarterCar, Fa = -K x with
+                      x = (susp_defl, vs, tire_defl, vu), minimising the integral of acc_s^2 +
+                      Q susp_defl^2 + Q tire_defl^2 + R Fa^2 (defaults 1e4, 1e5, 1e-8), for
+                      Controller.fmu's law 7; with --param and --json";
 
 /// `--help` or `-h` among the arguments.
 fn wants_help(args: &[String]) -> bool {
