@@ -143,3 +143,22 @@ def test_bounds_off_while_passive_are_not_checked():
         drive.initialize(slave, {"Bs_min": -1.0, "Bs_max": -2.0})
     finally:
         slave.close()
+
+
+def test_model_exchange_with_a_held_command_is_the_passive_damper():
+    """Under Model Exchange (CVode) the commanded damper (9000 clamped to 4000) runs as
+    the passive damper of 4000, and not as the default 1500."""
+    import fmpy
+
+    common = dict(stop_time=1.0, output_interval=0.01, output=["zs", "susp_force", "Bs_applied"])
+    road = np.array([(0.0, 0.0), (0.3, 0.0), (0.3, 0.02), (1.0, 0.02)], dtype=[("time", float), ("zr", float)])
+    me = fmpy.simulate_fmu(QUARTER_CAR, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                           start_values={"semi_active": True, "Bs_cmd": 9000.0}, input=road, **common)
+    passive = fmpy.simulate_fmu(QUARTER_CAR, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                                start_values={"Bs": 4000.0}, input=road, **common)
+    assert np.all(me["Bs_applied"] == 4000.0)
+    for name in ("zs", "susp_force"):
+        assert np.max(np.abs(me[name] - passive[name])) < 1e-9 * np.max(np.abs(passive[name])), name
+    default = fmpy.simulate_fmu(QUARTER_CAR, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                                input=road, **common)
+    assert np.max(np.abs(me["zs"] - default["zs"])) > 1e-3 * np.max(np.abs(default["zs"]))
