@@ -206,6 +206,37 @@ pub fn gramian(m: &DMatrix<f64>, w0: &DVector<f64>, h: f64) -> Result<DMatrix<f6
     }
 }
 
+/// A system w' = M w with its infinity norm, kept together by a caller that steps
+/// often.
+#[derive(Debug, Clone)]
+pub struct Propagator {
+    pub dense: DMatrix<f64>,
+    pub norm: f64,
+}
+
+impl Propagator {
+    pub fn new(dense: DMatrix<f64>) -> Self {
+        Propagator {
+            norm: norm_inf(&dense),
+            dense,
+        }
+    }
+}
+
+/// The Taylor coefficients' rows of output c: c, c M, c M^2, ... (as columns (M')^j c'),
+/// TAYLOR_TERMS of them in one buffer, term j at j n: then y's coefficients at any w are
+/// dot products, and locating a maximum costs no product by M.
+pub fn row_powers(m: &DMatrix<f64>, c: &DVector<f64>) -> Vec<f64> {
+    let n = c.len();
+    let mut list = Vec::with_capacity(TAYLOR_TERMS * n);
+    let mut row = c.clone();
+    for _ in 0..TAYLOR_TERMS {
+        list.extend(row.iter());
+        row = m.tr_mul(&row);
+    }
+    list
+}
+
 /// Taylor terms kept for the solution inside a sub-interval (|M| t <= 2 there, so the
 /// first term left out is below 2^31 / 31! ~ 1e-25 of the sum's size).
 const TAYLOR_TERMS: usize = 31;
@@ -216,13 +247,15 @@ const TAYLOR_TERMS: usize = 31;
 /// changes sign inside one, located by Brent's method on the solution's Taylor series
 /// there, y(t) = sum_j (c M^j w) t^j / j!, summed to below rounding.
 pub fn largest_magnitude(
-    (m, norm): (&DMatrix<f64>, f64),
+    system: &Propagator,
     rows: &[DVector<f64>],
     rates: &[DVector<f64>],
+    powers: &[Vec<f64>],
     wanted: &[bool],
     (w0, w1): (&DVector<f64>, &DVector<f64>),
     h: f64,
 ) -> Vec<f64> {
+    let (m, norm) = (&system.dense, system.norm);
     let count = sub_intervals(norm, h);
     let width = h / count as f64;
     let sub = if count > 1 { expm(&(m * width)) } else { None };
@@ -239,8 +272,6 @@ pub fn largest_magnitude(
             Some(sub) if j + 1 < count => sub * &w,
             _ => w1.clone(),
         };
-        // M^j w, computed once for the sub-interval if some y' changes sign in it.
-        let mut powers: Option<Vec<DVector<f64>>> = None;
         for (k, c) in rows.iter().enumerate() {
             if !wanted[k] {
                 continue;
@@ -248,25 +279,30 @@ pub fn largest_magnitude(
             largest[k] = largest[k].max(c.dot(&next).abs());
             let (r0, r1) = (rates[k].dot(&w), rates[k].dot(&next));
             if r0 * r1 < 0.0 {
-                let powers = powers.get_or_insert_with(|| {
-                    let mut list = Vec::with_capacity(TAYLOR_TERMS);
-                    list.push(w.clone());
-                    for _ in 1..TAYLOR_TERMS {
-                        let last = list.last().map_or_else(|| w.clone(), |v| m * v);
-                        list.push(last);
+                // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!, a_j = c M^j w.
+                let n = w.len();
+                let mut a = [0.0; TAYLOR_TERMS];
+                for (aj, row) in a.iter_mut().zip(powers[k].chunks_exact(n)) {
+                    *aj = row.iter().zip(w.as_slice()).map(|(ri, wi)| ri * wi).sum();
+                }
+                // As polynomials in t (a_(j+from) / j!), evaluated by Horner's rule.
+                let polynomial = |from: usize| {
+                    let mut p = [0.0; TAYLOR_TERMS];
+                    let mut factorial = 1.0;
+                    for (j, (pj, aj)) in p.iter_mut().zip(&a[from..]).enumerate() {
+                        if j > 0 {
+                            factorial *= j as f64;
+                        }
+                        *pj = aj / factorial;
                     }
-                    list
-                });
-                // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!.
-                let a: Vec<f64> = powers.iter().map(|v| c.dot(v)).collect();
+                    p
+                };
+                let (value_terms, rate_terms) = (polynomial(0), polynomial(1));
+                let horner = |p: &[f64; TAYLOR_TERMS], t: f64| {
+                    p.iter().rev().fold(0.0, |sum, pj| sum * t + pj)
+                };
                 let series = |t: f64, from: usize| {
-                    let mut sum = 0.0;
-                    let mut term = 1.0;
-                    for (j, aj) in a[from..].iter().enumerate() {
-                        sum += aj * term;
-                        term *= t / (j + 1) as f64;
-                    }
-                    sum
+                    horner(if from == 0 { &value_terms } else { &rate_terms }, t)
                 };
                 let value = if taylor {
                     let (t, _) =
@@ -341,9 +377,10 @@ mod tests {
             let rate = m.transpose() * &c;
             let w1 = expm(&(&m * h)).expect("expm") * &w0;
             let peak = largest_magnitude(
-                (&m, norm_inf(&m)),
+                &Propagator::new(m.clone()),
                 std::slice::from_ref(&c),
                 std::slice::from_ref(&rate),
+                &[row_powers(&m, &c)],
                 &[true],
                 (&w0, &w1),
                 h,

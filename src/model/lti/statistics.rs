@@ -9,7 +9,9 @@
 #![forbid(unsafe_code)]
 
 use crate::model::{Causality, ModelError, ModelSpec};
-use crate::solver::quadratic::{largest_magnitude, norm_inf, stretch_integrals, StepIntegrals};
+use crate::solver::quadratic::{
+    largest_magnitude, row_powers, stretch_integrals, Propagator, StepIntegrals,
+};
 use crate::solver::SolverError;
 use nalgebra::{DMatrix, DVector};
 
@@ -74,13 +76,16 @@ struct Pending {
 #[derive(Debug, Clone)]
 struct ModeRows {
     key: usize,
-    system: DMatrix<f64>,
+    /// M~ with its nonzero entries and |M~| (infinity norm), for the sub-intervals of
+    /// the maxima and the series.
+    system: Propagator,
     rows: Vec<DVector<f64>>,
     rates: Vec<DVector<f64>>,
+    /// For each source with a maximum: its Taylor rows c M^j ([`row_powers`]); empty
+    /// for the others.
+    powers: Vec<Vec<f64>>,
     /// D's diagonal.
     scale: DVector<f64>,
-    /// |M~| (infinity norm), for the sub-intervals of the maxima and the series.
-    norm: f64,
 }
 
 /// The integrals, peaks and elapsed time of a [`Running`], without its caches.
@@ -166,10 +171,21 @@ impl Running {
         let (system, scale) = crate::numerics::linear::balance(&system);
         let rows: Vec<DVector<f64>> = rows.iter().map(|c| c.component_mul(&scale)).collect();
         let rates = rows.iter().map(|c| system.transpose() * c).collect();
+        let powers = rows
+            .iter()
+            .zip(&self.wanted)
+            .map(|(c, &on)| {
+                if on {
+                    row_powers(&system, c)
+                } else {
+                    Vec::new()
+                }
+            })
+            .collect();
         self.modes.push(ModeRows {
             key,
-            norm: norm_inf(&system),
-            system,
+            powers,
+            system: Propagator::new(system),
             rows,
             rates,
             scale,
@@ -194,8 +210,15 @@ impl Running {
             &ends.0.component_div(&r.scale),
             &ends.1.component_div(&r.scale),
         );
-        let system = (&r.system, r.norm);
-        let found = largest_magnitude(system, &r.rows, &r.rates, &self.wanted, ends, duration);
+        let found = largest_magnitude(
+            &r.system,
+            &r.rows,
+            &r.rates,
+            &r.powers,
+            &self.wanted,
+            ends,
+            duration,
+        );
         if found.iter().all(|v| v.is_finite()) {
             Ok(found)
         } else {
@@ -264,8 +287,8 @@ impl Running {
         let slot = self.mode_rows(key, systems)?;
         let r = &self.modes[slot];
         let start = ends.0.component_div(&r.scale);
-        let shares =
-            stretch_integrals((&r.system, r.norm), &r.rows, &start, duration).map_err(failed)?;
+        let shares = stretch_integrals((&r.system.dense, r.system.norm), &r.rows, &start, duration)
+            .map_err(failed)?;
         if shares.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::new(
                 "the running statistics over the step are not finite",
