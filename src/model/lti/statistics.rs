@@ -62,7 +62,8 @@ pub type System = (DMatrix<f64>, Vec<DVector<f64>>);
 pub type Systems<'a> = &'a mut dyn FnMut(usize) -> Result<System, ModelError>;
 
 /// Stretches of one (mode, duration) not yet integrated: the sum of w0 w0' over them
-/// (each one's integral of y^2 is w0' Q w0, so their total is trace(Q sum)).
+/// (each one's integral of y^2 is w0' Q w0, so their total is trace(Q sum)). A slot
+/// stays after its sum is integrated, empty (0 x 0), to mark a length that recurs.
 #[derive(Debug, Clone)]
 struct Pending {
     key: usize,
@@ -235,9 +236,12 @@ impl Running {
         self.elapsed += duration;
     }
 
-    /// A step of `duration` from w0 to w1 on the system of `key` whose length recurs
-    /// (a fixed-step run): its peaks now, its integrals pending until they are read.
-    /// Nothing changes on error.
+    /// A step of `duration` from w0 to w1 on the system of `key` in a run whose step
+    /// lengths may recur (Co-Simulation): a length seen before (a slot has it) waits in
+    /// its pending sum until the statistics are read, one Van Loan per length; a new
+    /// length is integrated at once by its Taylor series and remembered, so a run that
+    /// changes its step every step never forms Van Loan's integrals. Nothing changes
+    /// on error.
     pub fn add(
         &mut self,
         key: usize,
@@ -248,26 +252,36 @@ impl Running {
         if !(duration.is_finite() && duration > 0.0) {
             return Ok(());
         }
-        let peaks = self.peaks(key, ends, duration, systems)?;
         let matches = |p: &Pending| p.key == key && p.duration.to_bits() == duration.to_bits();
-        if !self.pending.iter().any(matches) && self.pending.len() == PENDING_SLOTS {
-            self.fold(systems)?;
-        }
-        let w0 = ends.0;
-        let slot = match self.pending.iter().position(matches) {
-            Some(slot) => slot,
-            None => {
-                let n = w0.len();
-                self.pending.push(Pending {
-                    key,
-                    duration,
-                    outer: DMatrix::zeros(n, n),
-                });
-                self.pending.len() - 1
-            }
+        let Some(slot) = self.pending.iter().position(matches) else {
+            self.remember(key, duration, systems)?;
+            return self.add_piece(key, ends, duration, systems);
         };
-        self.pending[slot].outer.ger(1.0, w0, w0, 1.0);
+        let peaks = self.peaks(key, ends, duration, systems)?;
+        let w0 = ends.0;
+        let outer = &mut self.pending[slot].outer;
+        if outer.nrows() != w0.len() {
+            *outer = DMatrix::zeros(w0.len(), w0.len());
+        }
+        outer.ger(1.0, w0, w0, 1.0);
         self.take_peaks(&peaks, duration);
+        Ok(())
+    }
+
+    /// Keep a slot for a new step length; the oldest goes when all are taken, what
+    /// they hold integrated first.
+    fn remember(&mut self, key: usize, duration: f64, systems: Systems) -> Result<(), ModelError> {
+        if self.pending.len() == PENDING_SLOTS {
+            if self.pending[0].outer.nrows() > 0 {
+                self.fold(systems)?;
+            }
+            self.pending.remove(0);
+        }
+        self.pending.push(Pending {
+            key,
+            duration,
+            outer: DMatrix::zeros(0, 0),
+        });
         Ok(())
     }
 
@@ -304,7 +318,7 @@ impl Running {
     /// Integrate everything pending (Van Loan's integrals per (mode, duration), cached).
     pub fn fold(&mut self, systems: Systems) -> Result<(), ModelError> {
         let mut totals = self.integral.clone();
-        for p in &self.pending {
+        for p in self.pending.iter().filter(|p| p.outer.nrows() > 0) {
             let bits = p.duration.to_bits();
             let slot = match self
                 .forms
@@ -334,7 +348,9 @@ impl Running {
             ));
         }
         self.integral = totals;
-        self.pending.clear();
+        for p in &mut self.pending {
+            p.outer = DMatrix::zeros(0, 0);
+        }
         Ok(())
     }
 
@@ -380,7 +396,7 @@ impl Running {
     }
 
     /// The accumulators for the FMU state: elapsed time, integrals, peaks, then each
-    /// pending sum as (key, duration, its entries).
+    /// pending slot as (key, duration, whether it holds a sum, the sum's entries if so).
     pub fn save(&self) -> Vec<f64> {
         let mut saved = vec![self.elapsed];
         saved.extend(&self.integral);
@@ -389,6 +405,7 @@ impl Running {
         for p in &self.pending {
             saved.push(p.key as f64);
             saved.push(p.duration);
+            saved.push(if p.outer.nrows() > 0 { 1.0 } else { 0.0 });
             saved.extend(p.outer.iter());
         }
         saved
@@ -424,31 +441,44 @@ impl Running {
                 "have {count} pending sums, not 0 to {PENDING_SLOTS}"
             )));
         }
-        let each = 2 + length * length;
-        let total = head + count as usize * each;
-        if saved.len() < total {
-            return Err(bad(format!(
-                "have {} numbers, {total} expected",
-                saved.len()
-            )));
-        }
         let mut pending = Vec::new();
-        for chunk in saved[head..total].chunks_exact(each) {
-            let (key, duration) = (chunk[0], chunk[1]);
+        let mut at = head;
+        for _ in 0..count as usize {
+            let Some(&[key, duration, filled]) = saved.get(at..at + 3) else {
+                return Err(bad(format!(
+                    "have {} numbers, more expected for pending sum {}",
+                    saved.len(),
+                    pending.len() + 1
+                )));
+            };
+            let size = match filled {
+                0.0 => 0,
+                1.0 => length,
+                _ => return Err(bad("hold a pending sum no run makes".to_string())),
+            };
+            let entries = saved.get(at + 3..at + 3 + size * size).ok_or_else(|| {
+                bad(format!(
+                    "have {} numbers, {} expected",
+                    saved.len(),
+                    at + 3 + size * size
+                ))
+            })?;
             let fits = key.fract() == 0.0
                 && key >= 0.0
                 && key < keys as f64
                 && duration.is_finite()
                 && duration > 0.0;
-            if !fits || chunk[2..].iter().any(|v| !v.is_finite()) {
+            if !fits || entries.iter().any(|v| !v.is_finite()) {
                 return Err(bad("hold a pending sum no run makes".to_string()));
             }
             pending.push(Pending {
                 key: key as usize,
                 duration,
-                outer: DMatrix::from_column_slice(length, length, &chunk[2..]),
+                outer: DMatrix::from_column_slice(size, size, entries),
             });
+            at += 3 + size * size;
         }
+        let total = at;
         self.elapsed = saved[0];
         self.integral.copy_from_slice(&saved[1..1 + n]);
         self.peak.copy_from_slice(&saved[1 + n..1 + 2 * n]);
