@@ -74,19 +74,30 @@ def record_of(model):
     return signals + [comfort] + tires + travels
 
 
+def defaults(model):
+    """A plant's parameter start values, from its committed model description."""
+    import fmpy
+
+    description = fmpy.read_model_description(str(ROOT / "modelDescription" / f"{model}.xml"))
+    return {v.name: float(v.start) for v in description.modelVariables
+            if v.causality == "parameter" and v.type == "Real"}
+
+
+def corner_of(model, corner):
+    """A corner's quarter car (Ms Mu Ks Bs Kt Bt) from the plant's defaults: a car's
+    corner carries its axle's share of the body's mass, halved."""
+    p = defaults(model)
+    if model == "QuarterCar":
+        return {k: p[k] for k in ("Ms", "Mu", "Ks", "Bs", "Kt", "Bt")}
+    axle = corner[1]
+    share = (p["b"] if axle == "f" else p["a"]) / (p["a"] + p["b"]) / 2
+    return {"Ms": p["Ms"] * share, **{k: p[f"{k}_{axle}"] for k in ("Mu", "Ks", "Bs", "Kt", "Bt")}}
+
+
 def corner_gains(model, corner):
     """The LQR gains of a corner, from `suspension analyze --lqr`."""
-    if model == "QuarterCar":
-        params = {}
-    else:
-        axle = corner[1]
-        # FullCar's defaults: a corner carries its axle's share of the body, halved.
-        ms, a, b = 1200.0, 1.2, 1.4
-        share = (b if axle == "f" else a) / (a + b) / 2
-        params = {"Ms": ms * share, "Mu": 35.0, "Ks": {"f": 18000.0, "r": 20000.0}[axle],
-                  "Bs": {"f": 1500.0, "r": 1400.0}[axle], "Kt": 160000.0, "Bt": 0.0}
     args = [str(SUSPENSION), "analyze", "--lqr", "--json"]
-    for k, v in params.items():
+    for k, v in corner_of(model, corner).items():
         args += ["--param", f"{k}={v!r}"]
     run = subprocess.run(args, capture_output=True, text=True)
     if run.returncode != 0:
@@ -106,11 +117,10 @@ class System:
         plant = {"start_in_equilibrium": True, "semi_active": law in SEMI_ACTIVE, **BOUNDS}
         self.components = {"road": (ROAD[model], road), "plant": (model, plant)}
         self.connections = []
-        passive_rates = {"": 1500.0, "_fl": 1500.0, "_fr": 1500.0, "_rl": 1400.0, "_rr": 1400.0}
         for c in corners:
             name = "controller" + c
             params = {"law": LAWS[law], "sample_time": sample_time, "c_min": BOUNDS["Bs_min"],
-                      "c_max": BOUNDS["Bs_max"], "c_passive": passive_rates[c]}
+                      "c_max": BOUNDS["Bs_max"], "c_passive": corner_of(model, c)["Bs"]}
             if law == "lqr":
                 params.update(corner_gains(model, c))
             self.components[name] = ("Controller", params)
