@@ -241,95 +241,221 @@ pub fn row_powers(m: &DMatrix<f64>, c: &DVector<f64>) -> Vec<f64> {
 /// first term left out is below 2^31 / 31! ~ 1e-25 of the sum's size).
 const TAYLOR_TERMS: usize = 31;
 
-/// The largest |c_k w(t)| over [0, h] from w0 to w1 = e^{M h} w0 for each row c_k that
-/// is `wanted` (0 for the others), with `rates[k]` = M' c_k: at both ends, at the ends
-/// of [`sub_intervals`] (when the step is long against the dynamics), and where y'
-/// changes sign inside one, located by Brent's method on the solution's Taylor series
-/// there, y(t) = sum_j (c M^j w) t^j / j!, summed to below rounding.
-pub fn largest_magnitude(
-    system: &Propagator,
-    rows: &[DVector<f64>],
-    rates: &[DVector<f64>],
-    powers: &[Vec<f64>],
-    wanted: &[bool],
-    (w0, w1): (&DVector<f64>, &DVector<f64>),
-    h: f64,
-) -> Vec<f64> {
-    let (m, norm) = (&system.dense, system.norm);
-    let count = sub_intervals(norm, h);
-    let width = h / count as f64;
-    let sub = if count > 1 { expm(&(m * width)) } else { None };
-    let mut largest: Vec<f64> = rows
-        .iter()
-        .zip(wanted)
-        .map(|(c, &on)| if on { c.dot(w0).abs() } else { 0.0 })
-        .collect();
-    let taylor = norm * width <= 2.0 * (1.0 + 1e-12);
-    let mut w = w0.clone();
-    for j in 0..count {
-        // The last sub-interval ends at the known w1.
-        let next = match &sub {
-            Some(sub) if j + 1 < count => sub * &w,
-            _ => w1.clone(),
+/// Terms of the cheap bound that certifies a search unneeded: the cubic, then the tail.
+const BOUND_TERMS: usize = 4;
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// What locating the largest |c_k w| over a step needs for one system w' = M w, kept
+/// per mode: the rows c_k, their rates M' c_k, the Taylor rows ([`row_powers`]) of
+/// those with a maximum wanted, and for these the row g_k = |c_k M^4| e^{|M| t_max}
+/// (entries' magnitudes, t_max = 2 / ||M||_inf the longest sub-interval), with which
+/// |the series' terms past the cubic| <= t^4 / 4! g_k |w| over a sub-interval of t.
+#[derive(Debug, Clone)]
+pub struct MaximaRows {
+    pub rows: Vec<DVector<f64>>,
+    rates: Vec<DVector<f64>>,
+    powers: Vec<Vec<f64>>,
+    tails: Vec<Vec<f64>>,
+    wanted: Vec<bool>,
+}
+
+impl MaximaRows {
+    pub fn new(system: &Propagator, rows: Vec<DVector<f64>>, wanted: &[bool]) -> Self {
+        let m = &system.dense;
+        let n = m.nrows();
+        let wanted: Vec<bool> = (0..rows.len())
+            .map(|k| wanted.get(k).copied().unwrap_or(false))
+            .collect();
+        let powers: Vec<Vec<f64>> = rows
+            .iter()
+            .zip(&wanted)
+            .map(|(c, &on)| if on { row_powers(m, c) } else { Vec::new() })
+            .collect();
+        // |M| t_max has infinity norm 2: its exponential's series is summed to below
+        // rounding in TAYLOR_TERMS terms, each a row times |M| t_max.
+        let t_max = if system.norm > 0.0 {
+            2.0 / system.norm
+        } else {
+            0.0
         };
-        for (k, c) in rows.iter().enumerate() {
-            if !wanted[k] {
-                continue;
-            }
-            largest[k] = largest[k].max(c.dot(&next).abs());
-            let (r0, r1) = (rates[k].dot(&w), rates[k].dot(&next));
-            if r0 * r1 < 0.0 {
-                // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!, a_j = c M^j w.
-                let n = w.len();
-                let mut a = [0.0; TAYLOR_TERMS];
-                for (aj, row) in a.iter_mut().zip(powers[k].chunks_exact(n)) {
-                    *aj = row.iter().zip(w.as_slice()).map(|(ri, wi)| ri * wi).sum();
+        let magnitudes = m.map(|v| v.abs() * t_max);
+        let tails = powers
+            .iter()
+            .map(|p| {
+                let Some(row) = p.get(BOUND_TERMS * n..(BOUND_TERMS + 1) * n) else {
+                    return Vec::new();
+                };
+                let mut term = DVector::from_iterator(n, row.iter().map(|v| v.abs()));
+                let mut sum = term.clone();
+                for j in 1..TAYLOR_TERMS {
+                    term = magnitudes.tr_mul(&term) / j as f64;
+                    sum += &term;
                 }
-                // As polynomials in t (a_(j+from) / j!), evaluated by Horner's rule.
-                let polynomial = |from: usize| {
-                    let mut p = [0.0; TAYLOR_TERMS];
-                    let mut factorial = 1.0;
-                    for (j, (pj, aj)) in p.iter_mut().zip(&a[from..]).enumerate() {
-                        if j > 0 {
-                            factorial *= j as f64;
-                        }
-                        *pj = aj / factorial;
-                    }
-                    p
-                };
-                let (value_terms, rate_terms) = (polynomial(0), polynomial(1));
-                let horner = |p: &[f64; TAYLOR_TERMS], t: f64| {
-                    p.iter().rev().fold(0.0, |sum, pj| sum * t + pj)
-                };
-                let series = |t: f64, from: usize| {
-                    horner(if from == 0 { &value_terms } else { &rate_terms }, t)
-                };
-                let value = if taylor {
-                    let (t, _) =
-                        brent(|t| series(t, 1), (0.0, r0), (width, r1), 1e-13 * width, 100);
-                    series(t, 0).abs()
-                } else {
-                    // A sub-interval still long (a step of more than 4096 time scales):
-                    // the exponential itself at each trial point.
-                    let at = |t: f64, row: &DVector<f64>| match expm(&(m * t)) {
-                        Some(e) => row.dot(&(e * &w)),
-                        None => f64::NAN,
-                    };
-                    let (t, _) = brent(
-                        |t| at(t, &rates[k]),
-                        (0.0, r0),
-                        (width, r1),
-                        1e-13 * width,
-                        100,
-                    );
-                    at(t, c).abs()
-                };
-                if value.is_finite() {
-                    largest[k] = largest[k].max(value);
-                }
+                sum.iter().copied().collect()
+            })
+            .collect();
+        MaximaRows {
+            rates: rows.iter().map(|c| m.tr_mul(c)).collect(),
+            rows,
+            powers,
+            tails,
+            wanted,
+        }
+    }
+
+    /// Raise `largest[k]` (on entry the running peaks, or 0) to the largest |c_k w(t)|
+    /// over [0, h] from w0 to w1 = e^{M h} w0, for each row with a maximum wanted: at
+    /// both ends, at the ends of [`sub_intervals`] (a step long against the dynamics),
+    /// and where y' changes sign inside one. There y(t) = sum_j (c M^j w) t^j / j!; when
+    /// its cubic's largest |value| plus the bound of the rest,
+    /// ||c M^4||_1 ||w||_inf t^4 / 4! e^{|M| t}, stays below the peak already held, the
+    /// extremum cannot raise it and is not located; else Brent's method locates it on
+    /// the series summed to below rounding. Allocates only for a long step.
+    pub fn raise(
+        &self,
+        system: &Propagator,
+        (w0, w1): (&DVector<f64>, &DVector<f64>),
+        h: f64,
+        largest: &mut [f64],
+    ) {
+        let (m, norm) = (&system.dense, system.norm);
+        let count = sub_intervals(norm, h);
+        let width = h / count as f64;
+        for (k, c) in self.rows.iter().enumerate() {
+            if self.wanted[k] {
+                largest[k] = largest[k].max(dot(c.as_slice(), w0.as_slice()).abs());
             }
         }
-        w = next;
+        if count == 1 {
+            self.raise_inside(system, (w0, w1), width, largest);
+            return;
+        }
+        let sub = expm(&(m * width));
+        let mut w = w0.clone();
+        for j in 0..count {
+            // The last sub-interval ends at the known w1.
+            let next = match &sub {
+                Some(sub) if j + 1 < count => sub * &w,
+                _ => w1.clone(),
+            };
+            self.raise_inside(system, (&w, &next), width, largest);
+            w = next;
+        }
+    }
+
+    /// [`MaximaRows::raise`] over one sub-interval of `width` from w to next.
+    fn raise_inside(
+        &self,
+        system: &Propagator,
+        (w, next): (&DVector<f64>, &DVector<f64>),
+        width: f64,
+        largest: &mut [f64],
+    ) {
+        let (m, norm) = (&system.dense, system.norm);
+        let taylor = norm * width <= 2.0 * (1.0 + 1e-12);
+        let n = w.len();
+        let (ws, nexts) = (w.as_slice(), next.as_slice());
+        for (k, c) in self.rows.iter().enumerate() {
+            if !self.wanted[k] {
+                continue;
+            }
+            largest[k] = largest[k].max(dot(c.as_slice(), nexts).abs());
+            let (r0, r1) = (
+                dot(self.rates[k].as_slice(), ws),
+                dot(self.rates[k].as_slice(), nexts),
+            );
+            if r0 * r1 >= 0.0 {
+                continue;
+            }
+            let powers = &self.powers[k];
+            if taylor {
+                let a0 = dot(c.as_slice(), ws);
+                let (a2, a3) = (
+                    dot(&powers[2 * n..3 * n], ws),
+                    dot(&powers[3 * n..4 * n], ws),
+                );
+                let reach: f64 = self.tails[k].iter().zip(ws).map(|(g, v)| g * v.abs()).sum();
+                let tail = reach * width.powi(4) / 24.0;
+                let bound = (cubic_largest([a0, r0, a2, a3], width) + tail) * (1.0 + 1e-9);
+                if bound < largest[k] {
+                    continue;
+                }
+            }
+            // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!, a_j = c M^j w.
+            let mut a = [0.0; TAYLOR_TERMS];
+            for (aj, row) in a.iter_mut().zip(powers.chunks_exact(n)) {
+                *aj = dot(row, ws);
+            }
+            // As polynomials in t (a_(j+from) / j!), evaluated by Horner's rule.
+            let polynomial = |from: usize| {
+                let mut p = [0.0; TAYLOR_TERMS];
+                let mut factorial = 1.0;
+                for (j, (pj, aj)) in p.iter_mut().zip(&a[from..]).enumerate() {
+                    if j > 0 {
+                        factorial *= j as f64;
+                    }
+                    *pj = aj / factorial;
+                }
+                p
+            };
+            let (value_terms, rate_terms) = (polynomial(0), polynomial(1));
+            let horner =
+                |p: &[f64; TAYLOR_TERMS], t: f64| p.iter().rev().fold(0.0, |sum, pj| sum * t + pj);
+            let value = if taylor {
+                let rate = |t: f64| horner(&rate_terms, t);
+                let (t, _) = brent(rate, (0.0, r0), (width, r1), 1e-13 * width, 100);
+                horner(&value_terms, t).abs()
+            } else {
+                // A sub-interval still long (a step of more than 4096 time scales):
+                // the exponential itself at each trial point.
+                let at = |t: f64, row: &DVector<f64>| match expm(&(m * t)) {
+                    Some(e) => row.dot(&(e * w)),
+                    None => f64::NAN,
+                };
+                let (t, _) = brent(
+                    |t| at(t, &self.rates[k]),
+                    (0.0, r0),
+                    (width, r1),
+                    1e-13 * width,
+                    100,
+                );
+                at(t, c).abs()
+            };
+            if value.is_finite() {
+                largest[k] = largest[k].max(value);
+            }
+        }
+    }
+}
+
+/// The largest |p(t)| over [0, width] of the cubic p(t) = a0 + a1 t + a2 t^2 / 2 +
+/// a3 t^3 / 6: at the ends and where p' = a1 + a2 t + a3 t^2 / 2 vanishes inside.
+fn cubic_largest([a0, a1, a2, a3]: [f64; 4], width: f64) -> f64 {
+    let p = |t: f64| a0 + t * (a1 + t * (a2 / 2.0 + t * a3 / 6.0));
+    let mut largest = p(0.0).abs().max(p(width).abs());
+    let mut candidate = |t: f64| {
+        if t > 0.0 && t < width {
+            largest = largest.max(p(t).abs());
+        }
+    };
+    let (qa, qb, qc) = (a3 / 2.0, a2, a1);
+    if qa == 0.0 {
+        if qb != 0.0 {
+            candidate(-qc / qb);
+        }
+    } else {
+        let discriminant = qb * qb - 4.0 * qa * qc;
+        if discriminant >= 0.0 {
+            // The stable pair of roots: q = -(b + sign(b) sqrt(D)) / 2.
+            let q = -0.5 * (qb + qb.signum() * discriminant.sqrt());
+            candidate(q / qa);
+            if q != 0.0 {
+                candidate(qc / q);
+            }
+        }
     }
     largest
 }
@@ -374,17 +500,12 @@ mod tests {
                 (exact - simpson).abs() <= 1e-10 * simpson,
                 "{h}: {exact} vs {simpson}"
             );
-            let rate = m.transpose() * &c;
             let w1 = expm(&(&m * h)).expect("expm") * &w0;
-            let peak = largest_magnitude(
-                &Propagator::new(m.clone()),
-                std::slice::from_ref(&c),
-                std::slice::from_ref(&rate),
-                &[row_powers(&m, &c)],
-                &[true],
-                (&w0, &w1),
-                h,
-            )[0];
+            let system = Propagator::new(m.clone());
+            let maxima = MaximaRows::new(&system, vec![c.clone()], &[true]);
+            let mut peak = [0.0];
+            maxima.raise(&system, (&w0, &w1), h, &mut peak);
+            let peak = peak[0];
             let w = gramian(&m, &w0, h).expect("gramian");
             assert!(
                 (c.dot(&(&w * &c)) - exact).abs() <= 1e-10 * exact,
@@ -396,6 +517,41 @@ mod tests {
             assert!(
                 peak >= sampled - 1e-12 && peak - sampled < 1e-9,
                 "{h}: {peak} vs {sampled}"
+            );
+        }
+    }
+
+    /// A peak already held just above the interior maximum of a step leaves it there,
+    /// and one just below is raised to it: the bound that lets the search be skipped
+    /// never hides a larger value.
+    #[test]
+    fn a_held_peak_skips_the_search_only_when_the_step_cannot_exceed_it() {
+        let (w, zeta) = (7.0f64, 0.1f64);
+        let m = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w * w, -2.0 * zeta * w]);
+        let c = DVector::from_column_slice(&[1.0, 0.0]);
+        let w0 = DVector::from_column_slice(&[0.3, 0.2]);
+        let h = 0.03;
+        let w1 = expm(&(&m * h)).expect("expm") * &w0;
+        let system = Propagator::new(m.clone());
+        let maxima = MaximaRows::new(&system, vec![c.clone()], &[true]);
+        assert_eq!(sub_intervals(system.norm, h), 1);
+        let sampled = (0..=100000)
+            .map(|i| c.dot(&(expm(&(&m * (h * i as f64 / 100000.0))).expect("expm") * &w0)))
+            .fold(0.0, f64::max);
+        assert!(
+            sampled > w0[0] + 1e-3 && sampled > w1[0] + 1e-3,
+            "an interior peak"
+        );
+        for (held, expected) in [
+            (sampled * (1.0 - 1e-7), sampled),
+            (sampled * (1.0 + 1e-7), sampled * (1.0 + 1e-7)),
+        ] {
+            let mut peak = [held];
+            maxima.raise(&system, (&w0, &w1), h, &mut peak);
+            assert!(
+                (peak[0] - expected).abs() < 1e-12,
+                "held {held}: {} vs {expected}",
+                peak[0]
             );
         }
     }

@@ -417,15 +417,20 @@ impl MechanicalOutputs {
 /// y = M z as sparse rows over z = (x, u, u').
 #[derive(Debug, Clone, Default)]
 struct SparseRows {
-    columns: Vec<u16>,
-    coefficients: Vec<f64>,
-    /// End of each row in `columns`.
-    ends: Vec<u32>,
+    /// (column, coefficient) of the nonzero entries, row after row.
+    entries: Vec<(usize, f64)>,
+    /// End of each row in `entries`.
+    ends: Vec<usize>,
+    /// The number of columns: a z that long is read without a check per entry.
+    width: usize,
 }
 
 impl SparseRows {
     fn new(blocks: &[&DMatrix<f64>]) -> Self {
-        let mut rows = SparseRows::default();
+        let mut rows = SparseRows {
+            width: blocks.iter().map(|b| b.ncols()).sum(),
+            ..SparseRows::default()
+        };
         let count = blocks.first().map_or(0, |b| b.nrows());
         for i in 0..count {
             let mut offset = 0;
@@ -433,29 +438,31 @@ impl SparseRows {
                 for j in 0..block.ncols() {
                     let value = block[(i, j)];
                     if value != 0.0 {
-                        rows.columns.push((offset + j) as u16);
-                        rows.coefficients.push(value);
+                        rows.entries.push((offset + j, value));
                     }
                 }
                 offset += block.ncols();
             }
-            rows.ends.push(rows.columns.len() as u32);
+            rows.ends.push(rows.entries.len());
         }
         rows
     }
 
     #[inline]
     fn apply(&self, z: &[f64], mut write: impl FnMut(usize, f64)) {
+        if z.len() < self.width {
+            // A short z (never from the glue): its missing entries read as zero.
+            let mut padded = z.to_vec();
+            padded.resize(self.width, 0.0);
+            return self.apply(&padded, write);
+        }
+        let z = &z[..self.width];
         let mut start = 0;
         for (i, &end) in self.ends.iter().enumerate() {
-            let end = end as usize;
-            let mut sum = 0.0;
-            for (&column, &coefficient) in self.columns[start..end]
-                .iter()
-                .zip(&self.coefficients[start..end])
-            {
-                sum += coefficient * z.get(column as usize).copied().unwrap_or(0.0);
-            }
+            let row = self.entries.get(start..end).unwrap_or(&[]);
+            let sum = row.iter().fold(0.0, |sum, &(column, coefficient)| {
+                sum + coefficient * z.get(column).copied().unwrap_or(0.0)
+            });
             write(i, sum);
             start = end;
         }
@@ -498,22 +505,40 @@ struct Statistics {
     running: statistics::Running,
     system: DMatrix<f64>,
     rows: Vec<nalgebra::DVector<f64>>,
+    /// w0 and w1 of the step being added, kept so that a step allocates nothing.
+    ends: (nalgebra::DVector<f64>, nalgebra::DVector<f64>),
 }
 
 impl Statistics {
-    /// A step of the linear plant from w0 to w1: `recurring` when its length comes
-    /// again (Co-Simulation), else integrated at once (a Model Exchange step).
-    fn add(
-        &mut self,
-        ends: (&nalgebra::DVector<f64>, &nalgebra::DVector<f64>),
-        h: f64,
-        recurring: bool,
-    ) -> Result<(), ModelError> {
+    /// Set the step's ends from z = (x, u, u') at its start and the state `next` at
+    /// its end, where the inputs have ramped by h u'.
+    fn step_ends(&mut self, z: &[f64], next: &[f64], h: f64) {
+        let (w0, w1) = &mut self.ends;
+        if w0.len() != z.len() {
+            *w0 = nalgebra::DVector::zeros(z.len());
+            *w1 = nalgebra::DVector::zeros(z.len());
+        }
+        w0.copy_from_slice(z);
+        w1.copy_from_slice(z);
+        let states = next.len();
+        w1.rows_mut(0, states).copy_from_slice(next);
+        let m = (z.len() - states) / 2;
+        for k in 0..m {
+            w1[states + k] += h * z[states + m + k];
+        }
+    }
+
+    /// The step of the linear plant set by [`Statistics::step_ends`]: `recurring` when
+    /// its length comes again (Co-Simulation), else integrated at once (a Model
+    /// Exchange step).
+    fn add(&mut self, h: f64, recurring: bool) -> Result<(), ModelError> {
         let Statistics {
             running,
             system,
             rows,
+            ends,
         } = self;
+        let ends = (&ends.0, &ends.1);
         let systems = &mut |_| Ok((system.clone(), rows.clone()));
         if recurring {
             running.add(0, ends, h, systems)
@@ -588,6 +613,7 @@ impl Prepared {
                 running,
                 system: statistics::ramp_system(&realisation.a, &realisation.b),
                 rows,
+                ends: Default::default(),
             })
         });
         Prepared {
@@ -805,6 +831,7 @@ fn fold_statistics(prepared: &mut Prepared) -> Result<(), ModelError> {
         running,
         system,
         rows,
+        ..
     } = s;
     match prepared.switched.as_deref_mut() {
         Some(switched) => {
@@ -925,16 +952,10 @@ impl<P: LinearPlant> Model for Linear<P> {
             .step(system, z, ramped, h, next)
             .map_err(|e| ModelError::new(e.to_string()))?;
         if let Some(s) = statistics.as_deref_mut() {
-            let w0 = nalgebra::DVector::from_column_slice(z);
-            let mut w1 = w0.clone();
-            w1.rows_mut(0, *states).copy_from_slice(next);
-            let m = (w0.len() - *states) / 2;
-            for k in 0..m {
-                w1[*states + k] += h * w0[*states + m + k];
-            }
+            s.step_ends(z, next, h);
             // A scheduled plant's steps are rarely of one realisation for long: each
             // is integrated at once.
-            s.add((&w0, &w1), h, scheduling.is_empty())?;
+            s.add(h, scheduling.is_empty())?;
         }
         z[..*states].copy_from_slice(next);
         Ok(())
@@ -1154,11 +1175,11 @@ impl<P: LinearPlant> Model for Linear<P> {
         };
         if let Some((from, w0)) = s.running.last_completed.clone() {
             if time > from {
-                let ends = (
-                    &nalgebra::DVector::from_vec(w0),
-                    &nalgebra::DVector::from_column_slice(&w),
+                s.ends = (
+                    nalgebra::DVector::from_vec(w0),
+                    nalgebra::DVector::from_column_slice(&w),
                 );
-                s.add(ends, time - from, false)?;
+                s.add(time - from, false)?;
             }
         }
         s.running.last_completed = Some((time, w));

@@ -9,9 +9,7 @@
 #![forbid(unsafe_code)]
 
 use crate::model::{Causality, ModelError, ModelSpec};
-use crate::solver::quadratic::{
-    largest_magnitude, row_powers, stretch_integrals, Propagator, StepIntegrals,
-};
+use crate::solver::quadratic::{stretch_integrals, MaximaRows, Propagator, StepIntegrals};
 use crate::solver::SolverError;
 use nalgebra::{DMatrix, DVector};
 
@@ -71,20 +69,15 @@ struct Pending {
     outer: DMatrix<f64>,
 }
 
-/// A mode's system, its sources' rows and their rates M' c, balanced (w = D w~, M~ =
+/// A mode's system and its sources' rows for the maxima, balanced (w = D w~, M~ =
 /// D^-1 M D, c~ = c D): the Taylor series of the stretches converge over intervals as
 /// long as the plant's time scales allow, not as short as its largest entry would.
 #[derive(Debug, Clone)]
 struct ModeRows {
     key: usize,
-    /// M~ with its nonzero entries and |M~| (infinity norm), for the sub-intervals of
-    /// the maxima and the series.
+    /// M~ with |M~| (infinity norm), for the sub-intervals of the maxima and the series.
     system: Propagator,
-    rows: Vec<DVector<f64>>,
-    rates: Vec<DVector<f64>>,
-    /// For each source with a maximum: its Taylor rows c M^j ([`row_powers`]); empty
-    /// for the others.
-    powers: Vec<Vec<f64>>,
+    maxima: MaximaRows,
     /// D's diagonal.
     scale: DVector<f64>,
 }
@@ -114,6 +107,10 @@ pub struct Running {
     pending: Vec<Pending>,
     forms: Vec<(usize, u64, StepIntegrals)>,
     modes: Vec<ModeRows>,
+    /// Work space of a step, kept so that a step allocates nothing: the stretch's ends
+    /// balanced, and the peaks found.
+    scaled: (DVector<f64>, DVector<f64>),
+    found: Vec<f64>,
     /// Model Exchange: the time and the w = (x, u, u') of the last completed step.
     pub last_completed: Option<(f64, Vec<f64>)>,
 }
@@ -151,6 +148,8 @@ impl Running {
             pending: Vec::new(),
             forms: Vec::new(),
             modes: Vec::new(),
+            scaled: (DVector::zeros(0), DVector::zeros(0)),
+            found: Vec::new(),
             last_completed: None,
         })
     }
@@ -171,57 +170,45 @@ impl Running {
         let (system, rows) = systems(key)?;
         let (system, scale) = crate::numerics::linear::balance(&system);
         let rows: Vec<DVector<f64>> = rows.iter().map(|c| c.component_mul(&scale)).collect();
-        let rates = rows.iter().map(|c| system.transpose() * c).collect();
-        let powers = rows
-            .iter()
-            .zip(&self.wanted)
-            .map(|(c, &on)| {
-                if on {
-                    row_powers(&system, c)
-                } else {
-                    Vec::new()
-                }
-            })
-            .collect();
+        let system = Propagator::new(system);
         self.modes.push(ModeRows {
             key,
-            powers,
-            system: Propagator::new(system),
-            rows,
-            rates,
+            maxima: MaximaRows::new(&system, rows, &self.wanted),
+            system,
             scale,
         });
         Ok(self.modes.len() - 1)
     }
 
-    /// The largest magnitudes over a stretch from w0 to w1 in mode `key`.
+    /// The running peaks raised by a stretch from w0 to w1 in mode `key`, into
+    /// `self.found`; the peaks themselves stay as they were.
     fn peaks(
         &mut self,
         key: usize,
         ends: (&DVector<f64>, &DVector<f64>),
         duration: f64,
         systems: Systems,
-    ) -> Result<Vec<f64>, ModelError> {
+    ) -> Result<(), ModelError> {
+        self.found.clone_from(&self.peak);
         if !self.wanted.iter().any(|&w| w) {
-            return Ok(vec![0.0; self.sources.len()]);
+            return Ok(());
         }
         let slot = self.mode_rows(key, systems)?;
         let r = &self.modes[slot];
-        let ends = (
-            &ends.0.component_div(&r.scale),
-            &ends.1.component_div(&r.scale),
-        );
-        let found = largest_magnitude(
-            &r.system,
-            &r.rows,
-            &r.rates,
-            &r.powers,
-            &self.wanted,
-            ends,
-            duration,
-        );
-        if found.iter().all(|v| v.is_finite()) {
-            Ok(found)
+        let (start, end) = &mut self.scaled;
+        for (scaled, w) in [(&mut *start, ends.0), (&mut *end, ends.1)] {
+            if scaled.len() != w.len() {
+                *scaled = DVector::zeros(w.len());
+            }
+            let (scaled, w, scale) = (scaled.as_mut_slice(), w.as_slice(), r.scale.as_slice());
+            for ((s, v), d) in scaled.iter_mut().zip(w).zip(scale) {
+                *s = v / d;
+            }
+        }
+        r.maxima
+            .raise(&r.system, (start, end), duration, &mut self.found);
+        if self.found.iter().all(|v| v.is_finite()) {
+            Ok(())
         } else {
             Err(ModelError::new(
                 "the running maxima over the step are not finite",
@@ -229,8 +216,9 @@ impl Running {
         }
     }
 
-    fn take_peaks(&mut self, peaks: &[f64], duration: f64) {
-        for (peak, found) in self.peak.iter_mut().zip(peaks) {
+    /// Take the peaks [`Running::peaks`] found, and the stretch's time.
+    fn take_peaks(&mut self, duration: f64) {
+        for (peak, found) in self.peak.iter_mut().zip(&self.found) {
             *peak = peak.max(*found);
         }
         self.elapsed += duration;
@@ -257,14 +245,14 @@ impl Running {
             self.remember(key, duration, systems)?;
             return self.add_piece(key, ends, duration, systems);
         };
-        let peaks = self.peaks(key, ends, duration, systems)?;
+        self.peaks(key, ends, duration, systems)?;
         let w0 = ends.0;
         let outer = &mut self.pending[slot].outer;
         if outer.nrows() != w0.len() {
             *outer = DMatrix::zeros(w0.len(), w0.len());
         }
-        outer.ger(1.0, w0, w0, 1.0);
-        self.take_peaks(&peaks, duration);
+        add_outer(outer, w0.as_slice());
+        self.take_peaks(duration);
         Ok(())
     }
 
@@ -297,12 +285,17 @@ impl Running {
         if !(duration.is_finite() && duration > 0.0) {
             return Ok(());
         }
-        let peaks = self.peaks(key, ends, duration, systems)?;
+        self.peaks(key, ends, duration, systems)?;
         let slot = self.mode_rows(key, systems)?;
         let r = &self.modes[slot];
         let start = ends.0.component_div(&r.scale);
-        let shares = stretch_integrals((&r.system.dense, r.system.norm), &r.rows, &start, duration)
-            .map_err(failed)?;
+        let shares = stretch_integrals(
+            (&r.system.dense, r.system.norm),
+            &r.maxima.rows,
+            &start,
+            duration,
+        )
+        .map_err(failed)?;
         if shares.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::new(
                 "the running statistics over the step are not finite",
@@ -311,7 +304,7 @@ impl Running {
         for (total, share) in self.integral.iter_mut().zip(&shares) {
             *total += share;
         }
-        self.take_peaks(&peaks, duration);
+        self.take_peaks(duration);
         Ok(())
     }
 
@@ -485,6 +478,19 @@ impl Running {
         self.pending = pending;
         self.last_completed = None;
         Ok(total)
+    }
+}
+
+/// outer += w w' (both triangles: the sum is read as a whole), by columns, skipping
+/// the entries of w that are zero (the slopes of held inputs).
+fn add_outer(outer: &mut DMatrix<f64>, w: &[f64]) {
+    let n = w.len();
+    for (column, &wj) in outer.as_mut_slice().chunks_exact_mut(n).zip(w) {
+        if wj != 0.0 {
+            for (o, wi) in column.iter_mut().zip(w) {
+                *o += wi * wj;
+            }
+        }
     }
 }
 
