@@ -266,6 +266,15 @@ fn main() {
     );
     println!();
 
+    if let Ok(id) = std::env::var("BENCH_PROFILE_MODEL") {
+        // For a profiler: nothing but this model's cycle, BENCH_PROFILE_CYCLE times.
+        let count = std::env::var("BENCH_PROFILE_CYCLE")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(100_000);
+        profile_model(&fmu, &id, h, count);
+        return;
+    }
     // Fixed-step cycle.
     let c = fmu.ready();
     let mut out = [0.0; 10];
@@ -694,6 +703,28 @@ fn model_figures(fmu: &Fmu, id: &str, h: f64) -> (String, f64, f64, f64) {
         }),
     );
     (id.to_string(), cycle, floor, change)
+}
+
+fn profile_model(fmu: &Fmu, id: &str, h: f64, count: usize) {
+    let Some(entry) = find(id) else {
+        eprintln!("BENCH_PROFILE_MODEL: no model {id:?}");
+        std::process::exit(2);
+    };
+    let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
+    let (inputs, outputs) = ports(entry);
+    let c = fmu.ready_model(&guid);
+    let mut u = vec![0.0; inputs.len()];
+    let mut y = vec![0.0; outputs.len()];
+    for k in 0..count {
+        u[0] = 0.01 * (k % 7) as f64;
+        // SAFETY: c is live and initialized; the arrays match their lengths.
+        unsafe {
+            (fmu.set_real)(c, inputs.as_ptr(), u.len(), u.as_mut_ptr());
+            (fmu.do_step)(c, k as f64 * h, h, 1);
+            (fmu.get_real)(c, outputs.as_ptr(), y.len(), y.as_mut_ptr());
+        }
+    }
+    black_box(&y);
 }
 
 fn cpu_model() -> String {

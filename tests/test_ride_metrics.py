@@ -417,3 +417,40 @@ def test_statistics_of_a_plant_held_at_rest():
     assert abs(got["tire_force"][-1]) <= 1e-9 * kt * zr
     assert got["rms_tire_force"][-1] <= 1e-7 * kt * zr
     assert got["rms_acc_s_wk"][-1] <= 1e-7 and got["max_acc_s_wk"][-1] <= 1e-12
+
+
+@pytest.mark.parametrize("model", ["QuarterCar", "FullCar"])
+def test_statistics_read_every_step_equal_those_read_once(model):
+    """Issue 16: a step whose length has its integrals at hand adds its share at once,
+    through the forms' low-rank factors; steps nobody reads between wait in a pending sum
+    of outer products. Reading every step and reading only at the end must agree to
+    rounding over 2,000 steps."""
+    import drive
+
+    def final(read_every_step):
+        slave = drive.Slave(str(FMU_DIR / f"{model}.fmu"))
+        try:
+            drive.initialize(slave)
+            fmu = slave.fmu
+            names = [v.name for v in slave.description.modelVariables
+                     if v.causality == "output" and v.name.startswith(("rms_", "max_"))]
+            refs = slave.refs(names)
+            road = slave.refs([next(v.name for v in slave.description.modelVariables
+                                    if v.causality == "input")])
+            t = 0.0
+            for k in range(2000):
+                fmu.setReal(road, [0.02 * np.sin(9 * t) + 0.005 * np.sin(61 * t)])
+                fmu.doStep(t, 1e-3)
+                t += 1e-3
+                if read_every_step:
+                    fmu.getReal(refs)
+            assert not slave.messages, slave.messages
+            return dict(zip(names, fmu.getReal(refs)))
+        finally:
+            slave.close()
+
+    every, once = final(True), final(False)
+    assert len(every) >= 5
+    for name, value in every.items():
+        assert value > 0, name
+        assert abs(value - once[name]) <= 5e-14 * value, (name, value, once[name])

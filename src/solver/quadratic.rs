@@ -25,6 +25,43 @@ use nalgebra::{DMatrix, DVector};
 pub struct StepIntegrals {
     /// Q_k, one per row asked for.
     pub forms: Vec<DMatrix<f64>>,
+    /// F_k' with Q_k = F_k' F_k to rounding, by columns: sqrt(lambda) v for the
+    /// eigenpairs of Q_k above 1e-18 of its largest. Q_k is positive semidefinite of low
+    /// numerical rank over a short step, so w0' Q_k w0 = |F_k w0|^2 costs a few dot
+    /// products, not n^2.
+    factors: Vec<DMatrix<f64>>,
+}
+
+/// Eigenvalues of a form below this share of its largest are dropped from its factor:
+/// what they hold is below the rounding of w0' Q w0 itself.
+const FACTOR_CUTOFF: f64 = 1e-18;
+
+/// F' for the factor F of a positive semidefinite Q, Q = F' F to rounding. The
+/// eigenpairs are those of the equilibrated S Q S (S = diag(Q)^-1/2, unit diagonal), so
+/// that each entry of w keeps its own precision whatever the units; F = F~ S^-1.
+fn factor(q: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = q.nrows();
+    let scale: Vec<f64> = (0..n)
+        .map(|j| {
+            let d = q[(j, j)];
+            if d > 0.0 {
+                1.0 / d.sqrt()
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let equilibrated = DMatrix::from_fn(n, n, |i, j| scale[i] * q[(i, j)] * scale[j]);
+    let eigen = nalgebra::SymmetricEigen::new(equilibrated);
+    let largest = eigen.eigenvalues.iter().fold(0.0f64, |m, v| m.max(*v));
+    let kept: Vec<usize> = (0..n)
+        .filter(|&i| eigen.eigenvalues[i] > FACTOR_CUTOFF * largest)
+        .collect();
+    DMatrix::from_fn(n, kept.len(), |j, r| {
+        let i = kept[r];
+        let unscale = if scale[j] > 0.0 { 1.0 / scale[j] } else { 0.0 };
+        eigen.eigenvalues[i].sqrt() * eigen.eigenvectors[(j, i)] * unscale
+    })
 }
 
 /// The infinity norm of M: a bound on its eigenvalues' size (the callers that step
@@ -100,7 +137,8 @@ impl StepIntegrals {
         if !forms.iter().all(|q| q.iter().all(|v| v.is_finite())) {
             return Err(SolverError::NonFinite);
         }
-        Ok(StepIntegrals { forms })
+        let factors = forms.iter().map(factor).collect();
+        Ok(StepIntegrals { forms, factors })
     }
 
     /// The integral of y_k^2 over the step from w0.
@@ -108,6 +146,20 @@ impl StepIntegrals {
         self.forms
             .get(k)
             .map_or(0.0, |q| w0.dot(&(q * w0)).max(0.0))
+    }
+
+    /// The integral of y_k^2 over the step from w0 through the factor: |F_k w0|^2.
+    pub fn integral_factored(&self, k: usize, w0: &[f64]) -> f64 {
+        let Some(f) = self.factors.get(k) else {
+            return 0.0;
+        };
+        f.as_slice()
+            .chunks_exact(f.nrows().max(1))
+            .map(|column| {
+                let y: f64 = column.iter().zip(w0).map(|(a, b)| a * b).sum();
+                y * y
+            })
+            .sum()
     }
 
     /// The sum of the integrals of y_k^2 over steps from the w0 whose outer products
@@ -499,6 +551,11 @@ mod tests {
             assert!(
                 (exact - simpson).abs() <= 1e-10 * simpson,
                 "{h}: {exact} vs {simpson}"
+            );
+            let factored = integrals.integral_factored(0, w0.as_slice());
+            assert!(
+                (factored - exact).abs() <= 1e-14 * exact,
+                "{h}: factored {factored} vs {exact}"
             );
             let w1 = expm(&(&m * h)).expect("expm") * &w0;
             let system = Propagator::new(m.clone());

@@ -111,6 +111,7 @@ pub struct Running {
     /// balanced, and the peaks found.
     scaled: (DVector<f64>, DVector<f64>),
     found: Vec<f64>,
+    found_integrals: Vec<f64>,
     /// Model Exchange: the time and the w = (x, u, u') of the last completed step.
     pub last_completed: Option<(f64, Vec<f64>)>,
 }
@@ -139,6 +140,7 @@ impl Running {
                 Kind::Max => sources[index].max = Some(vr),
             }
         }
+        let source_count = sources.len();
         (!sources.is_empty()).then(|| Running {
             wanted: sources.iter().map(|s| s.max.is_some()).collect(),
             integral: vec![0.0; sources.len()],
@@ -150,6 +152,7 @@ impl Running {
             modes: Vec::new(),
             scaled: (DVector::zeros(0), DVector::zeros(0)),
             found: Vec::new(),
+            found_integrals: vec![0.0; source_count],
             last_completed: None,
         })
     }
@@ -240,7 +243,31 @@ impl Running {
         if !(duration.is_finite() && duration > 0.0) {
             return Ok(());
         }
-        let matches = |p: &Pending| p.key == key && p.duration.to_bits() == duration.to_bits();
+        let bits = duration.to_bits();
+        if let Some(slot) = self
+            .forms
+            .iter()
+            .position(|(k, b, _)| *k == key && *b == bits)
+        {
+            // Its integrals are at hand: add the step's share now, through the forms'
+            // factors, so that reading the statistics every step folds nothing.
+            self.peaks(key, ends, duration, systems)?;
+            let (integrals, w0) = (&self.forms[slot].2, ends.0.as_slice());
+            for (k, found) in self.found_integrals.iter_mut().enumerate() {
+                *found = integrals.integral_factored(k, w0);
+            }
+            if self.found_integrals.iter().any(|v| !v.is_finite()) {
+                return Err(ModelError::new(
+                    "the running statistics over the step are not finite",
+                ));
+            }
+            for (total, share) in self.integral.iter_mut().zip(&self.found_integrals) {
+                *total += share;
+            }
+            self.take_peaks(duration);
+            return Ok(());
+        }
+        let matches = |p: &Pending| p.key == key && p.duration.to_bits() == bits;
         let Some(slot) = self.pending.iter().position(matches) else {
             self.remember(key, duration, systems)?;
             return self.add_piece(key, ends, duration, systems);
@@ -310,6 +337,9 @@ impl Running {
 
     /// Integrate everything pending (Van Loan's integrals per (mode, duration), cached).
     pub fn fold(&mut self, systems: Systems) -> Result<(), ModelError> {
+        if self.pending.iter().all(|p| p.outer.nrows() == 0) {
+            return Ok(());
+        }
         let mut totals = self.integral.clone();
         for p in self.pending.iter().filter(|p| p.outer.nrows() > 0) {
             let bits = p.duration.to_bits();
