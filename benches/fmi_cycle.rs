@@ -57,11 +57,17 @@ fn library_path() -> std::path::PathBuf {
 }
 
 fn load() -> Fmu {
-    let path = CString::new(library_path().to_string_lossy().into_owned()).expect("path");
-    // SAFETY: loading our own library and resolving functions with their header types.
+    let guid = CString::new(cached_guid(&ENTRY).expect("guid")).expect("guid");
+    load_from(&library_path(), guid)
+}
+
+/// The FMI 2.0 functions the benchmark calls, from the library at `path`.
+fn load_from(path: &std::path::Path, guid: CString) -> Fmu {
+    let c_path = CString::new(path.to_string_lossy().into_owned()).expect("path");
+    // SAFETY: loading a library and resolving functions with their header types.
     unsafe {
-        let handle = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-        assert!(!handle.is_null(), "cannot dlopen {:?}", library_path());
+        let handle = libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
+        assert!(!handle.is_null(), "cannot dlopen {path:?}");
         let sym = |name: &str| {
             let name = CString::new(name).expect("name");
             let p = libc::dlsym(handle, name.as_ptr());
@@ -83,7 +89,35 @@ fn load() -> Fmu {
                 "fmi2SetRealInputDerivatives",
             )),
             set_boolean: std::mem::transmute::<*mut c_void, SetInteger>(sym("fmi2SetBoolean")),
-            guid: CString::new(cached_guid(&ENTRY).expect("guid")).expect("guid"),
+            guid,
+        }
+    }
+}
+
+/// The forward-Euler C FMU of `benches/euler_fmu.c`, compiled now with the system's C
+/// compiler (`CC`, else `cc`) next to our library; `None` (with the reason printed)
+/// when there is no compiler.
+fn euler_fmu() -> Option<Fmu> {
+    let source = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/euler_fmu.c");
+    let out = library_path().with_file_name(format!(
+        "libbench_euler_fmu{}",
+        std::env::consts::DLL_SUFFIX
+    ));
+    let compiler = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
+    let built = std::process::Command::new(&compiler)
+        .args(["-O2", "-shared", "-fPIC", "-o"])
+        .arg(&out)
+        .arg(&source)
+        .status();
+    match built {
+        Ok(status) if status.success() => Some(load_from(&out, CString::default())),
+        Ok(status) => {
+            println!("C forward-Euler FMU: not built ({compiler} exited with {status})");
+            None
+        }
+        Err(e) => {
+            println!("C forward-Euler FMU: not built ({compiler}: {e})");
+            None
         }
     }
 }
@@ -149,49 +183,78 @@ fn report(name: &str, (median, q1, q3): (f64, f64, f64)) -> f64 {
     median
 }
 
-/// The plainest code one exact step needs: an empty extern "C" call, then
-/// x = Phi x + G0 u (4x4 and 4x2) and y = C x + D u (10x4 and 10x2).
-#[repr(C)]
-struct FloorState {
-    phi: [[f64; 4]; 4],
-    g0: [[f64; 2]; 4],
-    c: [[f64; 4]; 10],
-    d: [[f64; 2]; 10],
-    x: [f64; 4],
-    u: [f64; 2],
-    y: [f64; 10],
-}
-
 #[inline(never)]
-extern "C" fn empty_call(state: *mut FloorState) -> c_int {
+extern "C" fn empty_call(state: *mut c_void) -> c_int {
     black_box(state);
     0
 }
 
-#[allow(clippy::needless_range_loop)] // the plainest loops are the point
-fn floor_step(s: &mut FloorState, call: extern "C" fn(*mut FloorState) -> c_int) {
-    call(s);
-    let mut x = [0.0; 4];
-    for i in 0..4 {
-        let mut acc = 0.0;
-        for j in 0..4 {
-            acc += s.phi[i][j] * s.x[j];
+/// The plainest code a cycle of a linear plant needs: one empty extern "C" call per FMI
+/// call of the cycle (SetReal, DoStep, GetReal), x = [Phi G0] (x, u) and y = [C D] (x, u)
+/// as dense products of the plant's sizes, and with `outer` > 0 the rank-one update of
+/// an outer x outer sum: the least a step of the running statistics adds.
+struct Floor {
+    states: usize,
+    width: usize,
+    step_rows: Vec<f64>,
+    output_rows: Vec<f64>,
+    z: Vec<f64>,
+    next: Vec<f64>,
+    y: Vec<f64>,
+    sum: Vec<f64>,
+    outer: usize,
+}
+
+impl Floor {
+    fn new(states: usize, inputs: usize, outputs: usize, outer: usize) -> Self {
+        let width = states + inputs;
+        Floor {
+            states,
+            width,
+            step_rows: vec![0.001; states * width],
+            output_rows: vec![0.001; outputs * width],
+            z: vec![0.0; width.max(outer)],
+            next: vec![0.0; states],
+            y: vec![0.0; outputs],
+            sum: vec![0.0; outer * outer],
+            outer,
         }
-        for j in 0..2 {
-            acc += s.g0[i][j] * s.u[j];
-        }
-        x[i] = acc;
     }
-    s.x = x;
-    for i in 0..10 {
-        let mut acc = 0.0;
-        for j in 0..4 {
-            acc += s.c[i][j] * s.x[j];
+
+    fn cycle(&mut self, input: f64) {
+        let call = black_box(empty_call as extern "C" fn(*mut c_void) -> c_int);
+        let width = self.width.max(1);
+        call(self.z.as_mut_ptr().cast());
+        if let Some(first) = self.z.get_mut(self.states) {
+            *first = input;
         }
-        for j in 0..2 {
-            acc += s.d[i][j] * s.u[j];
+        call(self.next.as_mut_ptr().cast());
+        if self.outer > 0 {
+            let w = &self.z[..self.outer];
+            for (column, wj) in self.sum.chunks_exact_mut(self.outer).zip(w) {
+                for (o, wi) in column.iter_mut().zip(w) {
+                    *o += wi * wj;
+                }
+            }
         }
-        s.y[i] = acc;
+        for (out, row) in self.next.iter_mut().zip(self.step_rows.chunks_exact(width)) {
+            *out = row.iter().zip(&self.z).map(|(a, b)| a * b).sum();
+        }
+        self.z[..self.states].copy_from_slice(&self.next);
+        for (out, row) in self.y.iter_mut().zip(self.output_rows.chunks_exact(width)) {
+            *out = row.iter().zip(&self.z).map(|(a, b)| a * b).sum();
+        }
+        call(self.y.as_mut_ptr().cast());
+    }
+
+    fn measure(&mut self) -> (f64, f64, f64) {
+        let result = measure(200_000, |count| {
+            for k in 0..count {
+                self.cycle(0.01 * (k % 7) as f64);
+            }
+        });
+        black_box(&self.y);
+        result
     }
 }
 
@@ -407,27 +470,40 @@ fn main() {
         dynamic(&|i, j| ss.a[(i, j)], 4, 4),
         dynamic(&|i, j| ss.b[(i, j)], 4, 2),
     );
-    let steps = suspension_fmu::solver::StepMatrices::new(&a, &b, h, false).expect("step");
-    let (phi, g0) = (steps.phi(), steps.g0());
-    let mut floor_state = FloorState {
-        phi: std::array::from_fn(|i| std::array::from_fn(|j| phi[(i, j)])),
-        g0: std::array::from_fn(|i| std::array::from_fn(|j| g0[(i, j)])),
-        c: std::array::from_fn(|i| std::array::from_fn(|j| ss.c[(i, j)])),
-        d: std::array::from_fn(|i| std::array::from_fn(|j| ss.d[(i, j)])),
-        x: [0.0; 4],
-        u: [0.01, 0.0],
-        y: [0.0; 10],
-    };
-    let call = black_box(empty_call as extern "C" fn(*mut FloorState) -> c_int);
-    let floor = report(
-        "floor: empty extern \"C\" call + Phi x + G0 u + C x + D u",
-        measure(1_000_000, |n| {
-            for _ in 0..n {
-                floor_step(&mut floor_state, call);
-            }
-            black_box(&floor_state.y);
-        }),
+    let (plant_states, plant_inputs) = sizes(&ENTRY);
+    let floor4 = report(
+        "floor, 4 states: 3 empty calls + [Phi G0] z (4x6) + [C D] z (10x6)",
+        Floor::new(4, 2, 10, 0).measure(),
     );
+    let width = plant_states + plant_inputs;
+    let floor = report(
+        &format!(
+            "floor, the plant's {plant_states} states: the same with {plant_states}x{width} and 10x{width}"
+        ),
+        Floor::new(plant_states, plant_inputs, 10, 0).measure(),
+    );
+    let outer = plant_states + 2 * plant_inputs;
+    let floor_statistics = report(
+        &format!("  and the statistics' least: a {outer}x{outer} rank-one update"),
+        Floor::new(plant_states, plant_inputs, 10, outer).measure(),
+    );
+    let euler = euler_fmu().map(|euler| {
+        let c = euler.ready();
+        let mut t = 0.0;
+        let cost = report(
+            "C forward-Euler FMU on 2 states (benches/euler_fmu.c): the same cycle",
+            measure(200_000, |n| {
+                for k in 0..n {
+                    euler.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
+                    t += h;
+                }
+                black_box(&out);
+            }),
+        );
+        // SAFETY: c is live and not used afterwards.
+        unsafe { (euler.free)(c) };
+        cost
+    });
 
     // RK4 at the accuracy of the exact step on the road-step scenario.
     let n_steps = (5.0 / h) as usize;
@@ -472,48 +548,92 @@ fn main() {
 
     let (smooth, events, switches) = effects_figures(&fmu, h);
 
-    let others: Vec<(String, f64, f64, f64)> = ["HalfCar", "FullCar"]
+    println!();
+    let rows: Vec<ModelRow> = suspension_fmu::model::MODELS
         .iter()
-        .map(|id| model_figures(&fmu, id, h))
+        .map(|entry| model_row(&fmu, entry, h))
         .collect();
 
     println!();
-    println!("ratios:");
+    println!("ratios (the issue's targets in brackets):");
     println!(
-        "  cycle / floor                        {:>8.2}   (target <= 2)",
+        "  QuarterCar cycle / floor of 4 states          {:>8.2}",
+        cycle / floor4
+    );
+    println!(
+        "  QuarterCar cycle / floor of its {plant_states} states         {:>8.2}   [<= 1.5]",
         cycle / floor
     );
     println!(
-        "  first-order-hold cycle / floor       {:>8.2}",
+        "  QuarterCar cycle / that floor with statistics {:>8.2}",
+        cycle / floor_statistics
+    );
+    match euler {
+        Some(euler) => println!(
+            "  QuarterCar cycle / C forward-Euler FMU        {:>8.2}   [<= 1.0, stretch 0.7]",
+            cycle / euler
+        ),
+        None => println!("  QuarterCar cycle / C forward-Euler FMU        (no C compiler)"),
+    }
+    println!(
+        "  first-order-hold cycle / floor of its states  {:>8.2}",
         foh / floor
     );
     println!(
-        "  RK4 / cycle                          {:>8.1}   (target >= 10)",
+        "  RK4 / cycle                                   {:>8.2}",
         rk4 / cycle
     );
     println!(
-        "  step-size change                     {:>8.2} us (target <= 2 us)",
+        "  QuarterCar step-size change                   {:>8.2} us [<= 1 us]",
         variable / 1000.0
     );
     println!(
-        "  instantiate + init + free            {:>8.2} us (target <= 20 us)",
+        "  instantiate + init + free                     {:>8.2} us",
         lifecycle / 1000.0
     );
     println!(
-        "  N = 100,000 / N = 1 per instance-step {:>7.2}   (target <= 3)",
+        "  N = 100,000 / N = 1 per instance-step         {:>8.2}",
         per_instance[3] / per_instance[0]
     );
     println!(
-        "  effects on, no switch / linear cycle {:>8.1};  a step with switches / one without {:.1} ({switches:.1} switches per such step)",
+        "  effects on, no switch / linear cycle          {:>8.2};  a step with switches / one without {:.2} ({switches:.1} switches per such step)",
         smooth / cycle,
         events / smooth
     );
-    for (id, cycle, floor, change) in others {
+    println!();
+    println!(
+        "every model (cycle: SetReal of every input + DoStep + GetReal of every output, 1 ms):"
+    );
+    println!();
+    println!("| model | states | inputs | outputs | cycle | floor | cycle / floor | new step size every step | instantiate + init + free | memory per instance |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for row in &rows {
         println!(
-            "  {id:<10} cycle / floor             {:>8.2};  step-size change {:.2} us",
-            cycle / floor,
-            change / 1000.0
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {:.1} µs | {:.0} bytes |",
+            row.id,
+            row.states,
+            row.inputs,
+            row.outputs,
+            nanoseconds(row.cycle),
+            nanoseconds(row.floor),
+            if row.states > 0 {
+                format!("{:.2}", row.cycle / row.floor)
+            } else {
+                "".to_string()
+            },
+            nanoseconds(row.change),
+            row.lifecycle / 1000.0,
+            row.bytes
         );
+    }
+}
+
+/// A time in ns, written in ns or µs.
+fn nanoseconds(value: f64) -> String {
+    if value >= 10_000.0 {
+        format!("{:.1} µs", value / 1000.0)
+    } else {
+        format!("{value:.0} ns")
     }
 }
 
@@ -612,28 +732,51 @@ fn ports(entry: &ModelEntry) -> (Vec<c_uint>, Vec<c_uint>) {
     (with(Causality::Input), with(Causality::Output))
 }
 
+/// A model's continuous states (its "der(...)" variables) and inputs.
+fn sizes(entry: &ModelEntry) -> (usize, usize) {
+    let states = entry
+        .spec
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("der("))
+        .count();
+    (states, ports(entry).0.len())
+}
+
+/// One row of the table of every model.
+struct ModelRow {
+    id: String,
+    states: usize,
+    inputs: usize,
+    outputs: usize,
+    cycle: f64,
+    floor: f64,
+    change: f64,
+    lifecycle: f64,
+    bytes: f64,
+}
+
 /// A model's fixed-step cycle (SetReal of every input, DoStep, GetReal of every
-/// output), its arithmetic floor (the same empty call and dense [Phi G0] z and [C D] z
-/// products of its sizes) and a step-size change. Returns (id, cycle, floor, change).
-fn model_figures(fmu: &Fmu, id: &str, h: f64) -> (String, f64, f64, f64) {
-    let entry = find(id).expect("registered model");
+/// output), its arithmetic floor ([`Floor`] of its sizes, reading every output), a
+/// step-size change, its lifecycle and its memory per instance (RSS growth over 2,000).
+fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
+    let id = entry.spec.model_identifier;
     let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
     let (inputs, outputs) = ports(entry);
     let (m, p) = (inputs.len(), outputs.len());
-    // The number of states: what the model saves after initialization, less its flag.
-    let n = {
-        let mut model = (entry.create)();
-        let mut values = entry.spec.start_values();
-        model.initialize(&mut values, 0.0).expect("defaults");
-        model.save_state().len() - 1
-    };
-    println!();
+    let (n, _) = sizes(entry);
     let c = fmu.ready_model(&guid);
     let mut u = vec![0.0; m];
+    // Start from the inputs' start values, so that commands and switches hold theirs.
+    // SAFETY: c is live; the arrays match their lengths.
+    unsafe { (fmu.get_real)(c, inputs.as_ptr(), m, u.as_mut_ptr()) };
+    let start = u.first().copied().unwrap_or(0.0);
     let mut y = vec![0.0; p];
     let mut t = 0.0;
     let step = |c: Component, t: f64, h: f64, u: &mut [f64], y: &mut [f64], k: usize| {
-        u[0] = 0.01 * (k % 7) as f64;
+        if let Some(first) = u.first_mut() {
+            *first = start + 0.01 * (k % 7) as f64;
+        }
         // SAFETY: c is live and initialized; the arrays match their lengths.
         unsafe {
             (fmu.set_real)(c, inputs.as_ptr(), m, u.as_mut_ptr());
@@ -642,8 +785,8 @@ fn model_figures(fmu: &Fmu, id: &str, h: f64) -> (String, f64, f64, f64) {
         }
     };
     let cycle = report(
-        &format!("{id}: cycle, SetReal({m} inputs) + DoStep + GetReal({p} outputs)"),
-        measure(100_000, |count| {
+        &format!("{id}: cycle, SetReal({m}) + DoStep + GetReal({p})"),
+        measure(20_000, |count| {
             for k in 0..count {
                 step(c, t, h, &mut u, &mut y, k);
                 t += h;
@@ -654,7 +797,7 @@ fn model_figures(fmu: &Fmu, id: &str, h: f64) -> (String, f64, f64, f64) {
     let mut k_total = 0u64;
     let change = report(
         &format!("{id}: cycle with a new step size every step"),
-        measure(500, |count| {
+        measure(200, |count| {
             for k in 0..count {
                 k_total += 1;
                 let size = 1e-3 * (1.0 + ((k_total as f64) * 0.618_033_988_749_895).fract());
@@ -666,43 +809,48 @@ fn model_figures(fmu: &Fmu, id: &str, h: f64) -> (String, f64, f64, f64) {
     );
     // SAFETY: c is live and not used afterwards.
     unsafe { (fmu.free)(c) };
-    // The floor: an empty call and the dense products of this model's sizes.
-    let step_rows = vec![0.001; n * (n + m)];
-    let output_rows = vec![0.001; p * (n + m)];
-    let mut z = vec![0.0; n + m];
-    let mut next = vec![0.0; n];
-    let call = black_box(empty_call as extern "C" fn(*mut FloorState) -> c_int);
-    let mut dummy = FloorState {
-        phi: [[0.0; 4]; 4],
-        g0: [[0.0; 2]; 4],
-        c: [[0.0; 4]; 10],
-        d: [[0.0; 2]; 10],
-        x: [0.0; 4],
-        u: [0.0; 2],
-        y: [0.0; 10],
-    };
     let floor = report(
         &format!(
-            "{id}: floor, empty call + [Phi G0] z ({n}x{}) + [C D] z ({p}x{})",
+            "{id}: floor, 3 empty calls + [Phi G0] z ({n}x{}) + [C D] z ({p}x{})",
             n + m,
             n + m
         ),
-        measure(200_000, |count| {
-            for k in 0..count {
-                call(&mut dummy);
-                z[n] = 0.01 * (k % 7) as f64;
-                for (out, row) in next.iter_mut().zip(step_rows.chunks_exact(n + m)) {
-                    *out = row.iter().zip(&z).map(|(a, b)| a * b).sum();
-                }
-                z[..n].copy_from_slice(&next);
-                for (out, row) in y.iter_mut().zip(output_rows.chunks_exact(n + m)) {
-                    *out = row.iter().zip(&z).map(|(a, b)| a * b).sum();
-                }
+        Floor::new(n, m, p, 0).measure(),
+    );
+    let lifecycle = report(
+        &format!("{id}: instantiate + setup + initialization + free"),
+        measure(500, |count| {
+            for _ in 0..count {
+                let c = fmu.ready_model(&guid);
+                // SAFETY: fresh instance, freed once.
+                unsafe { (fmu.free)(c) };
             }
-            black_box(&y);
         }),
     );
-    (id.to_string(), cycle, floor, change)
+    let count = 2_000;
+    let before = rss_kib();
+    let instances: Vec<Component> = (0..count).map(|_| fmu.ready_model(&guid)).collect();
+    // One step each, so that what a stepping instance keeps is counted.
+    for &c in &instances {
+        step(c, 0.0, h, &mut u, &mut y, 0);
+    }
+    let bytes = (rss_kib() - before) * 1024.0 / count as f64;
+    for c in instances {
+        // SAFETY: each instance is freed once.
+        unsafe { (fmu.free)(c) };
+    }
+    println!();
+    ModelRow {
+        id: id.to_string(),
+        states: n,
+        inputs: m,
+        outputs: p,
+        cycle,
+        floor,
+        change,
+        lifecycle,
+        bytes,
+    }
 }
 
 fn profile_model(fmu: &Fmu, id: &str, h: f64, count: usize) {

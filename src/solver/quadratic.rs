@@ -194,18 +194,13 @@ pub fn stretch_integrals(
     }
     let mut totals = vec![0.0; rows.len()];
     let mut w = w0.clone();
-    let mut scaled = vec![0.0; TAYLOR_TERMS];
+    let mut scaled = [0.0; TAYLOR_TERMS];
+    let inverse: [f64; 2 * TAYLOR_TERMS] = std::array::from_fn(|k| 1.0 / (k + 1) as f64);
     for _ in 0..count {
         // v_j = M^j w width^j / j!: then w(width) = sum v_j and y_k(s width) =
         // sum (c_k v_j) s^j.
-        let mut terms = Vec::with_capacity(TAYLOR_TERMS);
-        terms.push(w.clone());
-        for j in 1..TAYLOR_TERMS {
-            let next = terms
-                .last()
-                .map_or_else(|| w.clone(), |v| m * v * (width / j as f64));
-            terms.push(next);
-        }
+        let terms = series_terms((m, norm), &w, width);
+        let scaled = &mut scaled[..terms.len()];
         for (total, c) in totals.iter_mut().zip(rows) {
             for (b, v) in scaled.iter_mut().zip(&terms) {
                 *b = c.dot(v);
@@ -213,9 +208,12 @@ pub fn stretch_integrals(
             // int_0^width y^2 = width sum_ij b_i b_j / (i + j + 1).
             let mut sum = 0.0;
             for (i, bi) in scaled.iter().enumerate() {
-                for (j, bj) in scaled.iter().enumerate() {
-                    sum += bi * bj / (i + j + 1) as f64;
-                }
+                let inner: f64 = scaled
+                    .iter()
+                    .zip(&inverse[i..])
+                    .map(|(bj, inv)| bj * inv)
+                    .sum();
+                sum += bi * inner;
             }
             *total += width * sum.max(0.0);
         }
@@ -226,6 +224,27 @@ pub fn stretch_integrals(
     } else {
         Err(SolverError::NonFinite)
     }
+}
+
+/// The terms v_j = M^j w t^j / j! of w(t) = e^{M t} w for |M| t <= 2, up to the first
+/// below 1e-17 of |w| once past 2 |M| t (the rest, a tail of a series whose ratios are
+/// below 1/2 there, is smaller still), at most TAYLOR_TERMS.
+fn series_terms((m, norm): (&DMatrix<f64>, f64), w: &DVector<f64>, t: f64) -> Vec<DVector<f64>> {
+    let size = w.amax();
+    let past = (2.0 * norm * t).ceil() as usize;
+    let mut terms = Vec::with_capacity(TAYLOR_TERMS);
+    terms.push(w.clone());
+    for j in 1..TAYLOR_TERMS {
+        let next = terms
+            .last()
+            .map_or_else(|| w.clone(), |v| m * v * (t / j as f64));
+        let negligible = j > past && next.amax() <= 1e-17 * size;
+        terms.push(next);
+        if negligible {
+            break;
+        }
+    }
+    terms
 }
 
 /// W = int_0^h e^{M t} w0 w0' e^{M' t} dt for one start w0, so that the integral of
@@ -385,13 +404,20 @@ impl MaximaRows {
             self.raise_inside(system, (w0, w1), width, largest);
             return;
         }
-        let sub = expm(&(m * width));
+        // Sub-intervals short against the dynamics end where the series says; only a
+        // step of more than 4096 time scales takes the exponential.
+        let taylor = norm * width <= 2.0 * (1.0 + 1e-12);
+        let sub = if taylor { None } else { expm(&(m * width)) };
         let mut w = w0.clone();
         for j in 0..count {
             // The last sub-interval ends at the known w1.
             let next = match &sub {
-                Some(sub) if j + 1 < count => sub * &w,
-                _ => w1.clone(),
+                _ if j + 1 == count => w1.clone(),
+                None if taylor => series_terms((m, norm), &w, width)
+                    .iter()
+                    .fold(DVector::zeros(w.len()), |sum, v| sum + v),
+                Some(sub) => sub * &w,
+                None => w1.clone(),
             };
             self.raise_inside(system, (&w, &next), width, largest);
             w = next;
