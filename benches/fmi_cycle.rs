@@ -309,6 +309,20 @@ fn rk4_error(p: &Parameters, exact: &[[f64; 4]], h: f64, substeps: usize) -> f64
     (0..4).map(|i| worst[i] / peak[i]).fold(0.0, f64::max)
 }
 
+/// The bytes malloc has handed out and not taken back (glibc's mallinfo2): what
+/// instances hold, whatever the heap kept from earlier frees.
+fn heap_bytes() -> f64 {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        // SAFETY: mallinfo2 only reads the allocator's counters.
+        unsafe { libc::mallinfo2().uordblks as f64 }
+    }
+    #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+    {
+        rss_kib() * 1024.0
+    }
+}
+
 fn rss_kib() -> f64 {
     let status = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
     let pages: f64 = status
@@ -758,7 +772,7 @@ struct ModelRow {
 
 /// A model's fixed-step cycle (SetReal of every input, DoStep, GetReal of every
 /// output), its arithmetic floor ([`Floor`] of its sizes, reading every output), a
-/// step-size change, its lifecycle and its memory per instance (RSS growth over 2,000).
+/// step-size change, its lifecycle and its memory per instance (heap bytes held, over 2,000 instances that took a step).
 fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
     let id = entry.spec.model_identifier;
     let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
@@ -828,13 +842,14 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
         }),
     );
     let count = 2_000;
-    let before = rss_kib();
-    let instances: Vec<Component> = (0..count).map(|_| fmu.ready_model(&guid)).collect();
+    let mut instances: Vec<Component> = Vec::with_capacity(count);
+    let before = heap_bytes();
+    instances.extend((0..count).map(|_| fmu.ready_model(&guid)));
     // One step each, so that what a stepping instance keeps is counted.
     for &c in &instances {
         step(c, 0.0, h, &mut u, &mut y, 0);
     }
-    let bytes = (rss_kib() - before) * 1024.0 / count as f64;
+    let bytes = (heap_bytes() - before) / count as f64;
     for c in instances {
         // SAFETY: each instance is freed once.
         unsafe { (fmu.free)(c) };
@@ -860,6 +875,15 @@ fn profile_model(fmu: &Fmu, id: &str, h: f64, count: usize) {
     };
     let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
     let (inputs, outputs) = ports(entry);
+    let lifecycles: usize = std::env::var("BENCH_PROFILE_LIFECYCLE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    for _ in 0..lifecycles {
+        let c = fmu.ready_model(&guid);
+        // SAFETY: a fresh instance, freed once.
+        unsafe { (fmu.free)(c) };
+    }
     let c = fmu.ready_model(&guid);
     let mut u = vec![0.0; inputs.len()];
     let mut y = vec![0.0; outputs.len()];

@@ -917,16 +917,28 @@ impl<P: LinearPlant> Model for Linear<P> {
                 let sources = s.running.source_outputs();
                 let ports = &prepared.ports;
                 let systems = &mut |mode| running.statistics_system(mode, ports, &sources);
-                // Each stretch integrated at once by its Taylor series: the modes and
-                // lengths of a switching run recur too seldom for cached integrals.
+                // A whole step in one mode recurs (a run spends most steps without a
+                // switch): it takes the cached integrals. The stretches of a step that
+                // switches are integrated at once by their Taylor series: their modes
+                // and lengths recur too seldom.
                 let before = s.running.accumulators();
                 for piece in &pieces {
                     let ends = (&piece.w, &piece.end);
-                    if let Err(e) = s
-                        .running
-                        .add_piece(piece.mode, ends, piece.duration, systems)
-                    {
-                        s.running.set_accumulators(before);
+                    let added = if pieces.len() == 1 && piece.duration == h {
+                        // One stretch: add leaves nothing changed on error by itself
+                        // (what it folded stays folded).
+                        s.running
+                            .add(piece.mode, ends, h, systems)
+                            .map_err(|e| (e, false))
+                    } else {
+                        s.running
+                            .add_piece(piece.mode, ends, piece.duration, systems)
+                            .map_err(|e| (e, true))
+                    };
+                    if let Err((e, restore)) = added {
+                        if restore {
+                            s.running.set_accumulators(before);
+                        }
                         return Err(e);
                     }
                 }
