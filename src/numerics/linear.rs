@@ -66,11 +66,29 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Option<Vec<C64>> {
     Some(values)
 }
 
-/// A unit eigenvector of `a` for eigenvalue `lambda`: the right singular vector of
-/// A - lambda I for its smallest singular value.
+/// A unit eigenvector of `a` for eigenvalue `lambda`: by inverse iteration (two solves
+/// with one LU of A - lambda I, whose near-zero pivot is what makes it converge at
+/// once), checked by its residual; else the right singular vector of A - lambda I for
+/// its smallest singular value.
 pub fn eigenvector(a: &DMatrix<f64>, lambda: C64) -> DVector<C64> {
     let n = a.nrows();
     let shifted = a.map(|v| C64::new(v, 0.0)) - DMatrix::<C64>::identity(n, n) * lambda;
+    let lu = shifted.clone().lu();
+    let mut x = DVector::from_fn(n, |i, _| C64::new(1.0 / (i + 1) as f64, 0.0));
+    let mut solved = true;
+    for _ in 0..2 {
+        match lu.solve(&x) {
+            Some(y) if y.norm().is_finite() && y.norm() > 0.0 => x = y.unscale(y.norm()),
+            _ => {
+                solved = false;
+                break;
+            }
+        }
+    }
+    let scale = a.norm().max(lambda.norm()).max(f64::MIN_POSITIVE);
+    if solved && (&shifted * &x).norm() <= 1e-12 * scale {
+        return x;
+    }
     let svd = shifted.svd(false, true);
     let smallest = svd
         .singular_values
