@@ -457,14 +457,19 @@ impl SparseRows {
             return self.apply(&padded, write);
         }
         let z = &z[..self.width];
+        let mut rest: &[(usize, f64)] = &self.entries;
         let mut start = 0;
         for (i, &end) in self.ends.iter().enumerate() {
-            let row = self.entries.get(start..end).unwrap_or(&[]);
-            let sum = row.iter().fold(0.0, |sum, &(column, coefficient)| {
-                sum + coefficient * z.get(column).copied().unwrap_or(0.0)
-            });
-            write(i, sum);
+            let (row, tail) = rest.split_at((end - start).min(rest.len()));
+            rest = tail;
             start = end;
+            let mut sum = 0.0;
+            for &(column, coefficient) in row {
+                if let Some(v) = z.get(column) {
+                    sum += coefficient * v;
+                }
+            }
+            write(i, sum);
         }
     }
 }
