@@ -407,6 +407,43 @@ fn main() {
             black_box(&out);
         }),
     );
+    // The same cycle with the running statistics switched off.
+    let quiet = {
+        use suspension_fmu::model::quarter_car::vr;
+        let off: [c_uint; 1] = [vr::statistics as c_uint];
+        // SAFETY: a fresh instance, the switch set in initialization mode.
+        let c = unsafe {
+            let c = (fmu.instantiate)(
+                c"bench".as_ptr(),
+                1,
+                fmu.guid.as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            (fmu.setup)(c, 0, 0.0, 0.0, 0, 0.0);
+            (fmu.enter_init)(c);
+            (fmu.set_boolean)(c, off.as_ptr(), 1, [0].as_ptr());
+            (fmu.exit_init)(c);
+            c
+        };
+        let mut t = 0.0;
+        let cost = report(
+            "the same cycle with statistics = false",
+            measure(200_000, |n| {
+                for k in 0..n {
+                    fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
+                    t += h;
+                }
+                black_box(&out);
+            }),
+        );
+        // SAFETY: c is live and not used afterwards.
+        unsafe { (fmu.free)(c) };
+        cost
+    };
     // A new step size every step: the matrix-exponential path, inputs held again.
     let zero = [0.0];
     // SAFETY: live instance, arrays of length 1.
@@ -581,6 +618,10 @@ fn main() {
     println!(
         "  QuarterCar cycle / that floor with statistics {:>8.2}",
         cycle / floor_statistics
+    );
+    println!(
+        "  the cycle with statistics off / its floor     {:>8.2}",
+        quiet / floor
     );
     match euler {
         Some(euler) => println!(

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{75946cf8-47c3-58c7-a80e-abd0a625901b}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{97ad0a06-1d4a-5c78-ade8-adba537cddfd}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -606,6 +606,9 @@
     </ScalarVariable>
     <ScalarVariable name="acc_s_rr" valueReference="183" description="body vertical acceleration at the rear right suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="statistics" valueReference="184" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{78bf7858-206f-55f5-8400-97d69466726a}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{3d481371-094b-5fcc-bd98-7fd32ebc75cc}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -414,6 +414,9 @@
     </ScalarVariable>
     <ScalarVariable name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="statistics" valueReference="121" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

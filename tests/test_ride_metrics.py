@@ -454,3 +454,27 @@ def test_statistics_read_every_step_equal_those_read_once(model):
     for name, value in every.items():
         assert value > 0, name
         assert abs(value - once[name]) <= 5e-14 * value, (name, value, once[name])
+
+
+@pytest.mark.parametrize("model", ["QuarterCar", "Corner", "Body", "HalfCar", "FullCar"])
+def test_statistics_switched_off_leave_every_other_output_unchanged(model):
+    """Issue 16: with the Boolean parameter statistics off the rms_* and max_* outputs
+    stay 0 and every other output is bit-identical to a run with them on."""
+    from fmpy import read_model_description
+    path = FMU_DIR / f"{model}.fmu"
+    variables = read_model_description(str(path)).modelVariables
+    outputs = [v.name for v in variables if v.causality == "output"]
+    inputs = [v.name for v in variables if v.causality == "input" and not v.name.startswith("Bs_cmd")]
+    statistics = [n for n in outputs if n.startswith(("rms_", "max_"))]
+    assert statistics
+    grid = np.arange(0, 0.5 + 1e-9, 1e-3)
+    rng = np.random.default_rng(16)
+    drive_inputs = {name: np.cumsum(rng.normal(0, 1e-3, len(grid))) for name in inputs}
+    on = run_held(path, {}, grid, drive_inputs, outputs)
+    off = run_held(path, {"statistics": False}, grid, drive_inputs, outputs)
+    for name in outputs:
+        if name in statistics:
+            assert on[name][-1] > 0, name
+            assert np.all(off[name] == 0.0), name
+        else:
+            assert np.array_equal(on[name], off[name]), name

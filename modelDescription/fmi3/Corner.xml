@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{dd70d8aa-7cd2-590f-bf85-20da48c1c502}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Corner" instantiationToken="{7e96933d-29eb-5a4b-80c7-38d87710d9a9}" description="One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa to a mount moved from outside), to cut a vehicle at its suspension mount" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="Corner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -34,7 +34,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="42" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="43" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Mu" valueReference="0" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="1" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
     <Float64 name="Bs" valueReference="2" description="suspension damping coefficient B_s" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="1500.0"/>
@@ -77,6 +77,7 @@
     <Float64 name="Bs_max" valueReference="39" description="largest coefficient of the semi-active damper" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="4000.0"/>
     <Float64 name="Bs_cmd" valueReference="40" description="damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
     <Float64 name="Bs_applied" valueReference="41" description="damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Boolean name="statistics" valueReference="42" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="9" dependencies="5 6 7 8 18 19 40"/>

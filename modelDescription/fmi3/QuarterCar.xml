@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{4bd3fabf-5c83-580e-9e45-a7fd34f6f012}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{5af72c50-ae85-5db8-ada3-c91469b200ec}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -40,7 +40,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="76" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="77" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="Ms" valueReference="0" description="sprung mass M_s (body corner)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="250.0"/>
     <Float64 name="Mu" valueReference="1" description="unsprung mass M_u (wheel, tire, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35.0"/>
     <Float64 name="Ks" valueReference="2" description="suspension spring stiffness K_s" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="16000.0"/>
@@ -117,6 +117,7 @@
     <Float64 name="Bs_max" valueReference="73" description="largest coefficient of the semi-active damper" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="4000.0"/>
     <Float64 name="Bs_cmd" valueReference="74" description="damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
     <Float64 name="Bs_applied" valueReference="75" description="damping coefficient in force: Bs, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
+    <Boolean name="statistics" valueReference="76" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="27"/>

@@ -394,7 +394,13 @@ mod tests {
                     Some(Initial::Approx)
                 }
             }),
-            ("start", |v| v.start = Some(v.start.unwrap_or(0.0) + 1.0)),
+            // A Boolean true goes to false: 2 would still be written "true".
+            ("start", |v| {
+                v.start = Some(match v.start {
+                    Some(1.0) => 0.0,
+                    start => start.unwrap_or(0.0) + 1.0,
+                })
+            }),
             ("description", |v| v.description = "changed"),
         ];
         let first = guid(&SPEC).expect("guid");

@@ -75,6 +75,7 @@ crate::variable_table! {
     der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
     rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
     max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step"),
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
 }
 
 static UNITS: [UnitDef; 10] = [

@@ -58,6 +58,7 @@ crate::variable_table! {
     Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
     Bs_cmd: input(1500.0, "N.s/m", "damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
     Bs_applied: output("N.s/m", "damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd") <- [Bs_cmd],
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
 }
 
 static UNITS: [UnitDef; 7] = [

@@ -203,6 +203,7 @@ crate::variable_table! {
     acc_s_rl: output("m/s2", "body vertical acceleration at the rear left suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     vs_rr: output("m/s", "body vertical velocity at the rear right suspension mount (a corner controller's vs)"),
     acc_s_rr: output("m/s2", "body vertical acceleration at the rear right suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
 }
 
 static UNITS: [UnitDef; 14] = [

@@ -140,6 +140,7 @@ crate::variable_table! {
     acc_s_f: output("m/s2", "body vertical acceleration at the front axle suspension mount (a corner controller's acc_s)") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
     vs_r: output("m/s", "body vertical velocity at the rear axle suspension mount (a corner controller's vs)"),
     acc_s_r: output("m/s2", "body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
 }
 
 static UNITS: [UnitDef; 13] = [

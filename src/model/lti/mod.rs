@@ -596,31 +596,34 @@ impl Prepared {
             .switched
             .clone()
             .map(|plant| Box::new(switched::Running::new(plant, n, m)));
-        let statistics = statistics::Running::of(spec).map(|running| {
-            let rows = running
-                .source_outputs()
-                .iter()
-                .map(|&vr| {
-                    let i = ports.outputs.iter().position(|&o| o == vr).unwrap_or(0);
-                    nalgebra::DVector::from_iterator(
-                        n + 2 * m,
-                        realisation
-                            .c
-                            .row(i)
-                            .iter()
-                            .chain(realisation.d.row(i).iter())
-                            .chain(realisation.e.row(i).iter())
-                            .copied(),
-                    )
+        let kept = statistics::kept(spec, values);
+        let statistics = statistics::Running::of(spec)
+            .filter(|_| kept)
+            .map(|running| {
+                let rows = running
+                    .source_outputs()
+                    .iter()
+                    .map(|&vr| {
+                        let i = ports.outputs.iter().position(|&o| o == vr).unwrap_or(0);
+                        nalgebra::DVector::from_iterator(
+                            n + 2 * m,
+                            realisation
+                                .c
+                                .row(i)
+                                .iter()
+                                .chain(realisation.d.row(i).iter())
+                                .chain(realisation.e.row(i).iter())
+                                .copied(),
+                        )
+                    })
+                    .collect();
+                Box::new(Statistics {
+                    running,
+                    system: statistics::ramp_system(&realisation.a, &realisation.b),
+                    rows,
+                    ends: Default::default(),
                 })
-                .collect();
-            Box::new(Statistics {
-                running,
-                system: statistics::ramp_system(&realisation.a, &realisation.b),
-                rows,
-                ends: Default::default(),
-            })
-        });
+            });
         Prepared {
             statistics,
             schedule_key: schedule_key(&realisation.scheduling, values),

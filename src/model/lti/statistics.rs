@@ -39,6 +39,20 @@ pub fn declared(spec: &ModelSpec, vr: usize) -> Option<(Kind, usize)> {
     Some((kind, source))
 }
 
+/// Whether the table's Boolean parameter `statistics`, where it has one, keeps the
+/// statistics on: off, they are not kept and their outputs stay 0, and a step skips
+/// their work.
+pub fn kept(spec: &ModelSpec, values: &[f64]) -> bool {
+    spec.variables
+        .iter()
+        .position(|v| v.name == SWITCH)
+        .and_then(|vr| values.get(vr))
+        .map_or(true, |&on| on != 0.0)
+}
+
+/// The name of the Boolean parameter that switches the statistics.
+pub const SWITCH: &str = "statistics";
+
 /// One output the statistics are about.
 #[derive(Debug, Clone)]
 struct Source {
