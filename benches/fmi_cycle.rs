@@ -151,6 +151,48 @@ impl Fmu {
         }
     }
 
+    /// A fresh initialized QuarterCar with the Boolean parameters `flags` set to
+    /// `values` in initialization mode.
+    fn ready_with(&self, flags: &[c_uint], values: &[c_int]) -> Component {
+        // SAFETY: a fresh instance; the arrays match their lengths.
+        unsafe {
+            let c = (self.instantiate)(
+                c"bench".as_ptr(),
+                1,
+                self.guid.as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            (self.setup)(c, 0, 0.0, 0.0, 0, 0.0);
+            (self.enter_init)(c);
+            (self.set_boolean)(c, flags.as_ptr(), flags.len(), values.as_ptr());
+            (self.exit_init)(c);
+            c
+        }
+    }
+
+    /// The median cost of `cycle` on the live instance `c`, which is freed after.
+    fn cycle_cost(&self, c: Component, h: f64, label: &str) -> f64 {
+        let mut out = [0.0; 10];
+        let mut t = 0.0;
+        let cost = report(
+            label,
+            measure(200_000, |n| {
+                for k in 0..n {
+                    self.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
+                    t += h;
+                }
+                black_box(&out);
+            }),
+        );
+        // SAFETY: c is live and not used afterwards.
+        unsafe { (self.free)(c) };
+        cost
+    }
+
     /// One communication cycle: set zr and Fa, step, read all ten outputs.
     #[inline(always)]
     fn cycle(&self, c: Component, t: f64, h: f64, zr: f64, out: &mut [f64; 10]) {
@@ -410,39 +452,8 @@ fn main() {
     // The same cycle with the running statistics switched off.
     let quiet = {
         use suspension_fmu::model::quarter_car::vr;
-        let off: [c_uint; 1] = [vr::statistics as c_uint];
-        // SAFETY: a fresh instance, the switch set in initialization mode.
-        let c = unsafe {
-            let c = (fmu.instantiate)(
-                c"bench".as_ptr(),
-                1,
-                fmu.guid.as_ptr(),
-                std::ptr::null(),
-                std::ptr::null(),
-                0,
-                0,
-            );
-            assert!(!c.is_null());
-            (fmu.setup)(c, 0, 0.0, 0.0, 0, 0.0);
-            (fmu.enter_init)(c);
-            (fmu.set_boolean)(c, off.as_ptr(), 1, [0].as_ptr());
-            (fmu.exit_init)(c);
-            c
-        };
-        let mut t = 0.0;
-        let cost = report(
-            "the same cycle with statistics = false",
-            measure(200_000, |n| {
-                for k in 0..n {
-                    fmu.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
-                    t += h;
-                }
-                black_box(&out);
-            }),
-        );
-        // SAFETY: c is live and not used afterwards.
-        unsafe { (fmu.free)(c) };
-        cost
+        let c = fmu.ready_with(&[vr::statistics as c_uint], &[0]);
+        fmu.cycle_cost(c, h, "the same cycle with statistics = false")
     };
     // A new step size every step: the matrix-exponential path, inputs held again.
     let zero = [0.0];
@@ -540,20 +551,11 @@ fn main() {
     );
     let euler = euler_fmu().map(|euler| {
         let c = euler.ready();
-        let mut t = 0.0;
-        let cost = report(
+        euler.cycle_cost(
+            c,
+            h,
             "C forward-Euler FMU on 2 states (benches/euler_fmu.c): the same cycle",
-            measure(200_000, |n| {
-                for k in 0..n {
-                    euler.cycle(c, t, h, 0.01 * (k % 7) as f64, &mut out);
-                    t += h;
-                }
-                black_box(&out);
-            }),
-        );
-        // SAFETY: c is live and not used afterwards.
-        unsafe { (euler.free)(c) };
-        cost
+        )
     });
 
     // RK4 at the accuracy of the exact step on the road-step scenario.
@@ -704,26 +706,7 @@ fn effects_figures(fmu: &Fmu, h: f64) -> (f64, f64, f64) {
         vr::two_rate_damper as c_uint,
         vr::end_stops as c_uint,
     ];
-    let ready = || {
-        // SAFETY: a fresh instance, the flags set in initialization mode.
-        unsafe {
-            let c = (fmu.instantiate)(
-                c"bench".as_ptr(),
-                1,
-                fmu.guid.as_ptr(),
-                std::ptr::null(),
-                std::ptr::null(),
-                0,
-                0,
-            );
-            assert!(!c.is_null());
-            (fmu.setup)(c, 0, 0.0, 0.0, 0, 0.0);
-            (fmu.enter_init)(c);
-            (fmu.set_boolean)(c, flags.as_ptr(), 3, [1, 1, 1].as_ptr());
-            (fmu.exit_init)(c);
-            c
-        }
-    };
+    let ready = || fmu.ready_with(&flags, &[1, 1, 1]);
     println!();
     let c = ready();
     let mut out = [0.0; 10];
