@@ -227,20 +227,26 @@ pub fn stretch_integrals(
 }
 
 /// The terms v_j = M^j w t^j / j! of w(t) = e^{M t} w for |M| t <= 2, up to the first
-/// below 1e-17 of |w| once past 2 |M| t (the rest, a tail of a series whose ratios are
-/// below 1/2 there, is smaller still), at most TAYLOR_TERMS.
+/// below 1e-17 of the motion's term v_1 once past 2 |M| t (the rest, a tail of a series
+/// whose ratios are below 1/2 there, is smaller still), at most TAYLOR_TERMS. Measured
+/// against v_1, not w: entries of w that do not move (a held command of thousands
+/// beside states of millimetres) neither shorten the series nor make its length depend
+/// on the moving entries' scale.
 fn series_terms((m, norm): (&DMatrix<f64>, f64), w: &DVector<f64>, t: f64) -> Vec<DVector<f64>> {
-    let size = w.amax();
     let past = (2.0 * norm * t).ceil() as usize;
     let mut terms = Vec::with_capacity(TAYLOR_TERMS);
     terms.push(w.clone());
+    let mut motion = 0.0;
     for j in 1..TAYLOR_TERMS {
         let next = terms
             .last()
             .map_or_else(|| w.clone(), |v| m * v * (t / j as f64));
-        let negligible = j > past && next.amax() <= 1e-17 * size;
+        if j == 1 {
+            motion = next.amax();
+        }
+        let negligible = j > past && next.amax() <= 1e-17 * motion;
         terms.push(next);
-        if negligible {
+        if negligible || motion == 0.0 {
             break;
         }
     }
