@@ -188,7 +188,7 @@ pub fn stretch_integrals(
     halving(m, h, w0.len() == n && rows.iter().all(|c| c.len() == n))?;
     let count = sub_intervals(norm, h);
     let width = h / count as f64;
-    if norm * width > 2.0 * (1.0 + 1e-12) {
+    if !series_converges(norm, width) {
         let w = gramian(m, w0, h)?;
         return Ok(rows.iter().map(|c| c.dot(&(&w * c)).max(0.0)).collect());
     }
@@ -217,13 +217,25 @@ pub fn stretch_integrals(
             }
             *total += width * sum.max(0.0);
         }
-        w = terms.iter().fold(DVector::zeros(n), |acc, v| acc + v);
+        w = series_sum(&terms, n);
     }
     if totals.iter().all(|v| v.is_finite()) {
         Ok(totals)
     } else {
         Err(SolverError::NonFinite)
     }
+}
+
+/// Whether a sub-interval of `width` is short enough for the Taylor series of
+/// [`series_terms`] (|M| t <= 2, with a rounding margin): [`sub_intervals`] makes it so
+/// unless a step is longer than 4096 time scales.
+fn series_converges(norm: f64, width: f64) -> bool {
+    norm * width <= 2.0 * (1.0 + 1e-12)
+}
+
+/// w(t) from the terms of [`series_terms`].
+fn series_sum(terms: &[DVector<f64>], n: usize) -> DVector<f64> {
+    terms.iter().fold(DVector::zeros(n), |sum, v| sum + v)
 }
 
 /// The terms v_j = M^j w t^j / j! of w(t) = e^{M t} w for |M| t <= 2, up to the first
@@ -387,10 +399,10 @@ impl MaximaRows {
     /// over [0, h] from w0 to w1 = e^{M h} w0, for each row with a maximum wanted: at
     /// both ends, at the ends of [`sub_intervals`] (a step long against the dynamics),
     /// and where y' changes sign inside one. There y(t) = sum_j (c M^j w) t^j / j!; when
-    /// its cubic's largest |value| plus the bound of the rest,
-    /// ||c M^4||_1 ||w||_inf t^4 / 4! e^{|M| t}, stays below the peak already held, the
-    /// extremum cannot raise it and is not located; else Brent's method locates it on
-    /// the series summed to below rounding. Allocates only for a long step.
+    /// its cubic's largest |value| plus the bound of the rest, g |w| t^4 / 4! (g the
+    /// kept |c M^4| e^{|M| t_max}), stays below the peak already held, the extremum
+    /// cannot raise it and is not located; else Brent's method locates it on the series
+    /// summed to below rounding. Allocates only for a step of several sub-intervals.
     pub fn raise(
         &self,
         system: &Propagator,
@@ -412,16 +424,14 @@ impl MaximaRows {
         }
         // Sub-intervals short against the dynamics end where the series says; only a
         // step of more than 4096 time scales takes the exponential.
-        let taylor = norm * width <= 2.0 * (1.0 + 1e-12);
+        let taylor = series_converges(norm, width);
         let sub = if taylor { None } else { expm(&(m * width)) };
         let mut w = w0.clone();
         for j in 0..count {
             // The last sub-interval ends at the known w1.
             let next = match &sub {
                 _ if j + 1 == count => w1.clone(),
-                None if taylor => series_terms((m, norm), &w, width)
-                    .iter()
-                    .fold(DVector::zeros(w.len()), |sum, v| sum + v),
+                None if taylor => series_sum(&series_terms((m, norm), &w, width), w.len()),
                 Some(sub) => sub * &w,
                 None => w1.clone(),
             };
@@ -439,7 +449,7 @@ impl MaximaRows {
         largest: &mut [f64],
     ) {
         let (m, norm) = (&system.dense, system.norm);
-        let taylor = norm * width <= 2.0 * (1.0 + 1e-12);
+        let taylor = series_converges(norm, width);
         let n = w.len();
         let (ws, nexts) = (w.as_slice(), next.as_slice());
         for (k, c) in self.rows.iter().enumerate() {

@@ -929,25 +929,25 @@ impl<P: LinearPlant> Model for Linear<P> {
                 // switch): it takes the cached integrals. The stretches of a step that
                 // switches are integrated at once by their Taylor series: their modes
                 // and lengths recur too seldom.
-                let before = s.running.accumulators();
-                for piece in &pieces {
-                    let ends = (&piece.w, &piece.end);
-                    let added = if pieces.len() == 1 && piece.duration == h {
-                        // One stretch: add leaves nothing changed on error by itself
-                        // (what it folded stays folded).
+                match pieces.as_slice() {
+                    // A whole step in one mode: `add` leaves nothing changed on error by
+                    // itself (what it folded stays folded).
+                    [piece] if piece.duration == h => {
                         s.running
-                            .add(piece.mode, ends, h, systems)
-                            .map_err(|e| (e, false))
-                    } else {
-                        s.running
-                            .add_piece(piece.mode, ends, piece.duration, systems)
-                            .map_err(|e| (e, true))
-                    };
-                    if let Err((e, restore)) = added {
-                        if restore {
-                            s.running.set_accumulators(before);
+                            .add(piece.mode, (&piece.w, &piece.end), h, systems)?;
+                    }
+                    _ => {
+                        let before = s.running.accumulators();
+                        for piece in &pieces {
+                            let ends = (&piece.w, &piece.end);
+                            if let Err(e) =
+                                s.running
+                                    .add_piece(piece.mode, ends, piece.duration, systems)
+                            {
+                                s.running.set_accumulators(before);
+                                return Err(e);
+                            }
                         }
-                        return Err(e);
                     }
                 }
             }

@@ -154,10 +154,10 @@ impl Running {
                 Kind::Max => sources[index].max = Some(vr),
             }
         }
-        let source_count = sources.len();
         (!sources.is_empty()).then(|| Running {
             wanted: sources.iter().map(|s| s.max.is_some()).collect(),
             integral: vec![0.0; sources.len()],
+            found_integrals: vec![0.0; sources.len()],
             peak: vec![0.0; sources.len()],
             sources,
             elapsed: 0.0,
@@ -166,7 +166,6 @@ impl Running {
             modes: Vec::new(),
             scaled: (DVector::zeros(0), DVector::zeros(0)),
             found: Vec::new(),
-            found_integrals: vec![0.0; source_count],
             last_completed: None,
         })
     }
@@ -242,11 +241,12 @@ impl Running {
     }
 
     /// A step of `duration` from w0 to w1 on the system of `key` in a run whose step
-    /// lengths may recur (Co-Simulation): a length seen before (a slot has it) waits in
-    /// its pending sum until the statistics are read, one Van Loan per length; a new
-    /// length is integrated at once by its Taylor series and remembered, so a run that
-    /// changes its step every step never forms Van Loan's integrals. Nothing changes
-    /// on error.
+    /// lengths may recur (Co-Simulation): a length whose Van Loan integrals are formed
+    /// adds its share at once through their factors; a length seen before (a slot has
+    /// it) waits in its pending sum until the statistics are read, one Van Loan per
+    /// length; a new length is integrated at once by its Taylor series and remembered,
+    /// so a run that changes its step every step never forms Van Loan's integrals.
+    /// Nothing changes on error.
     pub fn add(
         &mut self,
         key: usize,
@@ -258,11 +258,7 @@ impl Running {
             return Ok(());
         }
         let bits = duration.to_bits();
-        if let Some(slot) = self
-            .forms
-            .iter()
-            .position(|(k, b, _)| *k == key && *b == bits)
-        {
+        if let Some(slot) = self.form_slot(key, bits) {
             // Its integrals are at hand: add the step's share now, through the forms'
             // factors, so that reading the statistics every step folds nothing.
             self.peaks(key, ends, duration, systems)?;
@@ -349,6 +345,13 @@ impl Running {
         Ok(())
     }
 
+    /// The slot of the cached integrals of mode `key` over a step of length `bits`.
+    fn form_slot(&self, key: usize, bits: u64) -> Option<usize> {
+        self.forms
+            .iter()
+            .position(|(k, b, _)| *k == key && *b == bits)
+    }
+
     /// Integrate everything pending (Van Loan's integrals per (mode, duration), cached).
     pub fn fold(&mut self, systems: Systems) -> Result<(), ModelError> {
         if self.pending.iter().all(|p| p.outer.nrows() == 0) {
@@ -357,11 +360,7 @@ impl Running {
         let mut totals = self.integral.clone();
         for p in self.pending.iter().filter(|p| p.outer.nrows() > 0) {
             let bits = p.duration.to_bits();
-            let slot = match self
-                .forms
-                .iter()
-                .position(|(k, b, _)| *k == p.key && *b == bits)
-            {
+            let slot = match self.form_slot(p.key, bits) {
                 Some(slot) => slot,
                 None => {
                     let (system, rows) = systems(p.key)?;
