@@ -6,7 +6,7 @@ One run writes a CSV (one row per output interval from t = 0) and prints the pla
 own running statistics at the end: the Wk-weighted RMS body (seat) acceleration, the
 RMS dynamic tire load and the RMS suspension travel:
   scripts/control-cosim --law skyhook --road-class C --speed 20 --stop 60
-  scripts/control-cosim --law lqr --model FullCar --importer libcosim --out lqr.csv
+  scripts/control-cosim --law lqr --model FullCar --importer libcosim --out target/cosim/lqr.csv
 
 --table runs every law on classes B, C and D for both plants and prints the table of
 figures against the passive car as Markdown; --plots DIR also draws a time plot and a
@@ -35,6 +35,7 @@ import numpy as np
 
 from cosim import (ERRORS, FMU_DIR, Progress, Slave, UsageError, check_run, libcosim_initial_value, libcosim_rows,
                    parameters_of)
+import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SUSPENSION = ROOT / "target" / "release" / "suspension"
@@ -51,8 +52,7 @@ BOUNDS = {"Bs_min": 300.0, "Bs_max": 4000.0}
 
 
 def fail(message):
-    print(f"control-cosim: {message}", file=sys.stderr)
-    sys.exit(2)
+    script_cli.fail("control-cosim", message)
 
 
 def figures_of(model):
@@ -333,7 +333,7 @@ def plots(args, results, folder):
 
 
 def parser():
-    p = argparse.ArgumentParser(prog="control-cosim", description=__doc__,
+    p = script_cli.Parser(prog="control-cosim", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--law", choices=list(LAWS), help="the control law of one run")
     p.add_argument("--table", action="store_true", help="every law on classes B, C, D for both plants")
@@ -369,7 +369,7 @@ def check_arguments(args):
         if not (FMU_DIR / f"{name}.fmu").is_file():
             raise UsageError(f"{FMU_DIR / name}.fmu is missing: run scripts/build-fmu")
     args.derivatives = False
-    return check_run(args, DEFAULT_OUT)
+    return check_run(args)
 
 
 def main():

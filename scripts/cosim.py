@@ -18,6 +18,8 @@ import sys
 import tempfile
 
 import numpy as np
+import script_cli
+from script_cli import UsageError
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # Where the FMUs are: target/fmu, or SUSPENSION_FMU_DIR (for trying other builds).
@@ -26,13 +28,8 @@ CAR_OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl", "tire_defl", "tire_
 DEFAULT_OUT = ROOT / "target" / "cosim" / "cosim.csv"
 
 
-class UsageError(Exception):
-    """A bad argument: one line on stderr, exit status 2."""
-
-
 def fail(message):
-    print(f"cosim: {message}", file=sys.stderr)
-    sys.exit(2)
+    script_cli.fail("cosim", message)
 
 
 def parameters_of(model):
@@ -146,9 +143,16 @@ class Slave:
             raise UsageError(self.refusal()) from None
 
     def refusal(self):
+        """The FMU's last logged error, for a user who set parameters and called no FMI
+        function: the instance (and its model, when named otherwise), then the reason
+        without the name of the FMI call that reported it."""
         mine = [m for name, m in ERRORS if name == self.fmu.instanceName]
         reason = mine[-1] if mine else "refused without a message"
-        return f"{self.description.modelName}: {reason}"
+        function, _, rest = reason.partition(": ")
+        if function.startswith("fmi") and rest:
+            reason = rest
+        name, model = self.fmu.instanceName, self.description.modelName
+        return f"{name}: {reason}" if name == model else f"{name} ({model}): {reason}"
 
     def close(self):
         try:
@@ -162,9 +166,9 @@ class Slave:
 
 def start_pair(road_params, car_params, stop):
     """Road and car initialized, the car's zr at the road's start value."""
-    road = Slave(FMU_DIR / "Road.fmu", "road")
+    road = Slave(FMU_DIR / "Road.fmu", "Road")
     try:
-        car = Slave(FMU_DIR / "QuarterCar.fmu", "car")
+        car = Slave(FMU_DIR / "QuarterCar.fmu", "QuarterCar")
     except BaseException:
         road.close()
         raise
@@ -317,7 +321,7 @@ def parser():
         car_names = ", ".join(parameters_of("QuarterCar"))
     except Exception:  # noqa: BLE001 - help must work even without the descriptions
         road_names = car_names = "(see modelDescription/)"
-    p = argparse.ArgumentParser(
+    p = script_cli.Parser(
         prog="cosim", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog=f"Road parameters: {road_names}\n\nQuarterCar parameters: {car_names}\n\n"
                "With the ISO 8608 road (profile=5) the car starts at rest on the road "
@@ -347,10 +351,10 @@ def add_run_arguments(p, stop, derivatives, default_out):
                    help=f"the CSV to write (default: {default_out.relative_to(ROOT)})")
 
 
-def check_run(args, default_out):
+def check_run(args):
     """The checks every run script shares: the step against the stop time and the
-    output interval, --derivatives only with fmpy, the output file's folder (created
-    when it is the default). Returns the steps per row."""
+    output interval, --derivatives only with fmpy, the output file's folder (made
+    inside target/). Returns the steps per row."""
     if not (math.isfinite(args.stop) and math.isfinite(args.step) and args.stop > 0 and args.step > 0):
         raise UsageError("--stop and --step must be positive finite numbers")
     if multiple(args.stop, args.step) is None:
@@ -366,12 +370,20 @@ def check_run(args, default_out):
     out = pathlib.Path(args.out)
     if out.is_dir():
         raise UsageError(f"--out {out} is a folder, not a file")
-    folder = out.parent
-    if out == default_out:
+    writable_folder(out, "--out")
+    return every
+
+
+def writable_folder(out, option):
+    """The folder `out` goes into: created when it lies inside the repository's target/
+    (a build folder), else it must exist and be writable."""
+    folder = pathlib.Path(out).resolve().parent
+    if folder.is_relative_to(ROOT / "target"):
         folder.mkdir(parents=True, exist_ok=True)
     if not folder.is_dir() or not os.access(folder, os.W_OK):
-        raise UsageError(f"--out {out}: the folder {folder} does not exist or is not writable")
-    return every
+        raise UsageError(f"{option} {out}: the folder {folder} does not exist or is not writable "
+                         "(outputs inside target/ get their folders made)")
+    return folder
 
 
 def check_arguments(args):
@@ -379,7 +391,7 @@ def check_arguments(args):
     for name in ("Road.fmu", "QuarterCar.fmu"):
         if not (FMU_DIR / name).is_file():
             raise UsageError(f"{FMU_DIR / name} is missing: run scripts/build-fmu")
-    return check_run(args, DEFAULT_OUT)
+    return check_run(args)
 
 
 def main():

@@ -6,7 +6,6 @@ tests, unit and integration), and report caught / missed with the first failing 
 The working tree is never touched: the copy lives in target/mutants/tree and keeps
 its own build directory, so later runs rebuild incrementally."""
 
-import argparse
 import os
 import pathlib
 import re
@@ -15,6 +14,7 @@ import subprocess
 import sys
 import time
 import tomllib
+import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 WORK = ROOT / "target" / "mutants"
@@ -22,8 +22,7 @@ TREE = WORK / "tree"
 
 
 def fail(message):
-    print(f"mutants: {message}", file=sys.stderr)
-    sys.exit(2)
+    script_cli.fail("mutants", message)
 
 
 def load(catalogue, only):
@@ -111,7 +110,7 @@ def suite(python, with_valgrind):
 
 
 def main():
-    parser = argparse.ArgumentParser(
+    parser = script_cli.Parser(prog="mutants",
         description="Run the mutation catalogue against the fast test suite "
                     "(pytest through the built FMUs, then cargo's unit tests).")
     parser.add_argument("--catalogue", type=pathlib.Path, default=ROOT / "tests" / "mutants.toml",

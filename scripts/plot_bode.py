@@ -3,7 +3,6 @@ frequencies) into a PNG Bode plot: for the quarter car zs/zr, acc_s/zr, susp_def
 and tire_defl/zr; for another model (--model HalfCar, FullCar) every reported
 response to its first road input."""
 
-import argparse
 import csv
 import json
 import sys
@@ -12,6 +11,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import script_cli  # noqa: E402
+
+
+def fail(message):
+    script_cli.fail("plot-bode", message)
 
 PLOTTED = [
     ("zs/zr", "body displacement zs/zr"),
@@ -26,16 +30,16 @@ def read_csv(path):
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
-        sys.exit(f"plot-bode: cannot read {path}: {e.strerror}")
+        fail(f"cannot read {path}: {e.strerror}")
     if not rows:
-        sys.exit(f"plot-bode: {path} has no data rows")
+        fail(f"{path} has no data rows")
     if "frequency_hz" not in rows[0] or not any(k.endswith("_magnitude_db") for k in rows[0]):
-        sys.exit(f"plot-bode: {path} is not `suspension analyze --bode` output (no frequency_hz "
+        fail(f"{path} is not `suspension analyze --bode` output (no frequency_hz "
                  "or magnitude columns)")
     try:
         return {key: [float(r[key]) for r in rows] for key in rows[0]}
     except (TypeError, ValueError):
-        sys.exit(f"plot-bode: {path} has a value that is not a number")
+        fail(f"{path} has a value that is not a number")
 
 
 def curves(data):
@@ -46,12 +50,12 @@ def curves(data):
         return PLOTTED
     road = next((n.split("/")[1] for n in names if n.split("/")[1].startswith("zr")), None)
     if road is None:
-        sys.exit("plot-bode: the CSV has no response to a road input (zr...)")
+        fail("the CSV has no response to a road input (zr...)")
     return [(n, n) for n in names if n.endswith("/" + road)]
 
 
 def main():
-    parser = argparse.ArgumentParser(prog="plot-bode", description=__doc__)
+    parser = script_cli.Parser(prog="plot-bode", description=__doc__)
     parser.add_argument("csv", help="Bode CSV from `suspension analyze --bode FILE.csv`")
     parser.add_argument("analysis", help="JSON from `suspension analyze --json` with the same parameters")
     parser.add_argument("png", help="the PNG to write")
@@ -62,7 +66,7 @@ def main():
             report = json.load(f)
         modes = report["modes"]
     except (OSError, ValueError, KeyError, TypeError) as e:
-        sys.exit(f"plot-bode: cannot read the modes from {args.analysis}: {e}")
+        fail(f"cannot read the modes from {args.analysis}: {e}")
     title = report.get("model", "Quarter car") if isinstance(report, dict) else "Quarter car"
 
     f = data["frequency_hz"]
@@ -87,7 +91,7 @@ def main():
     try:
         fig.savefig(args.png, dpi=110)
     except OSError as e:
-        sys.exit(f"plot-bode: cannot write {args.png}: {e.strerror}")
+        fail(f"cannot write {args.png}: {e.strerror}")
     print(f"wrote {args.png}")
 
 

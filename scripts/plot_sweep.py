@@ -5,7 +5,6 @@ per parameter), the suspension travel (RMS deflection) as the colour of each des
 With two or more wheels the first wheel's columns are used unless --x and --colour
 name others."""
 
-import argparse
 import csv
 import math
 import sys
@@ -14,10 +13,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import script_cli  # noqa: E402
 
 
 def fail(message):
-    sys.exit(f"plot-sweep: {message}")
+    script_cli.fail("plot-sweep", message)
 
 
 def read(path):
@@ -51,7 +51,7 @@ def pick(header, prefix, chosen):
 
 
 def main():
-    parser = argparse.ArgumentParser(prog="plot-sweep", description=__doc__)
+    parser = script_cli.Parser(prog="plot-sweep", description=__doc__)
     parser.add_argument("csv", help="CSV from `suspension sweep --out FILE.csv`")
     parser.add_argument("png", help="the PNG to write")
     parser.add_argument("--x", help="road-holding column (default: the first rms_tire_force*)")

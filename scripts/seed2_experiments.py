@@ -13,7 +13,6 @@ linear against friction (experiment_A_friction.png).
 The paper gives no spring or damper constants, only that kt is stiffer than ks; the
 laboratory-scale set and the road below are assumptions (see the README)."""
 
-import argparse
 import csv
 import os
 import pathlib
@@ -23,6 +22,11 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cosim  # noqa: E402
+import script_cli  # noqa: E402
+
+
+def fail(message):
+    script_cli.fail("seed2-experiments", message)
 
 EXPERIMENTS = {"A": (50.0, 1.0), "B": (75.0, 1.0), "C": (50.0, 2.0), "D": (25.0, 2.0)}
 BODY_MASSES = [4.29, 4.59, 4.79]
@@ -41,12 +45,12 @@ def run(experiment, ms, friction=None):
         rows = cosim.run_fmpy(road, dict(RIG, Ms=ms, **(friction or {})), STOP, STEP, derivatives=True)
     except FMICallException:
         reason = cosim.ERRORS[-1][1] if cosim.ERRORS else "refused without a message"
-        sys.exit(f"seed2-experiments: experiment {experiment}, Ms = {ms} kg: {reason}")
+        fail(f"experiment {experiment}, Ms = {ms} kg: {reason}")
     return {name: rows[:, i] for i, name in enumerate(["time", "zr"] + cosim.CAR_OUTPUTS)}
 
 
 def main():
-    parser = argparse.ArgumentParser(prog="seed2-experiments", description=__doc__)
+    parser = script_cli.Parser(prog="seed2-experiments", description=__doc__)
     parser.add_argument("--out", default=str(cosim.ROOT / "target" / "seed2"),
                         help="folder for CSVs and PNGs (default: target/seed2)")
     parser.add_argument("--friction", type=str, default="0", metavar="F",
@@ -61,21 +65,21 @@ def main():
         except ValueError:
             value = float("nan")
         if not (np.isfinite(value) and value >= 0.0):
-            sys.exit(f"seed2-experiments: {option} {text}: a friction force must be a finite number >= 0 N")
+            fail(f"{option} {text}: a friction force must be a finite number >= 0 N")
         forces[option] = value
     friction = {"F_strut": forces["--friction"], "F_body": forces["--frame-friction"],
                 "F_wheel": forces["--frame-friction"]}
     with_friction = any(v > 0 for v in friction.values())
     for name in ("Road.fmu", "QuarterCar.fmu"):
         if not (cosim.FMU_DIR / name).is_file():
-            sys.exit(f"seed2-experiments: {cosim.FMU_DIR / name} is missing: run scripts/build-fmu")
+            fail(f"{cosim.FMU_DIR / name} is missing: run scripts/build-fmu")
     out = pathlib.Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        sys.exit(f"seed2-experiments: cannot create {out}: {e.strerror}")
+        fail(f"cannot create {out}: {e.strerror}")
     if not os.access(out, os.W_OK):
-        sys.exit(f"seed2-experiments: {out} is not writable")
+        fail(f"{out} is not writable")
     import matplotlib
 
     matplotlib.use("Agg")

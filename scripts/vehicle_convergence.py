@@ -19,6 +19,7 @@ import numpy as np
 
 from cosim import UsageError, multiple
 from vehicle_cosim import run_fmpy
+import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SSP_DIR = ROOT / "target" / "ssp"
@@ -33,8 +34,7 @@ ROADS = {
 
 
 def fail(message):
-    print(f"vehicle-convergence: {message}", file=sys.stderr)
-    sys.exit(2)
+    script_cli.fail("vehicle-convergence", message)
 
 
 def body_motion(header, rows, component):
@@ -124,7 +124,7 @@ def parse_steps(text):
 
 
 def main():
-    p = argparse.ArgumentParser(prog="vehicle-convergence", description=__doc__,
+    p = script_cli.Parser(prog="vehicle-convergence", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--steps", default="1e-2,1e-3,1e-4,1e-5",
                    help="communication steps, largest first (default: 1e-2,1e-3,1e-4,1e-5)")

@@ -25,6 +25,7 @@ import numpy as np
 
 from cosim import (Progress, Slave, UsageError, add_run_arguments, check_run, libcosim_initial_value,
                    libcosim_rows, parameters_of, parse_value)
+import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DEFAULT_SSP = ROOT / "target" / "ssp" / "Vehicle.ssp"
@@ -33,8 +34,7 @@ MAX_PASSES = 10
 
 
 def fail(message):
-    print(f"vehicle-cosim: {message}", file=sys.stderr)
-    sys.exit(2)
+    script_cli.fail("vehicle-cosim", message)
 
 
 def guard(slave, function, *args):
@@ -45,7 +45,7 @@ def guard(slave, function, *args):
     try:
         return function(*args)
     except FMICallException:
-        raise UsageError(f"{slave.fmu.instanceName}: {slave.refusal()}") from None
+        raise UsageError(slave.refusal()) from None
 
 
 def read_system(ssp):
@@ -221,7 +221,7 @@ def parse_overrides(pairs, components):
 
 
 def parser():
-    p = argparse.ArgumentParser(prog="vehicle-cosim", description=__doc__,
+    p = script_cli.Parser(prog="vehicle-cosim", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--ssp", default=str(DEFAULT_SSP),
                    help=f"the SSP archive to run (default: {DEFAULT_SSP.relative_to(ROOT)})")
@@ -237,7 +237,7 @@ def check_arguments(args):
     if not pathlib.Path(args.ssp).is_file():
         hint = ": run scripts/build-fmu" if pathlib.Path(args.ssp) == DEFAULT_SSP else ""
         raise UsageError(f"{args.ssp} is missing{hint}")
-    return check_run(args, DEFAULT_OUT)
+    return check_run(args)
 
 
 def first_row(ssp, overrides, stop):

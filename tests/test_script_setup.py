@@ -77,3 +77,17 @@ def test_every_script_explains_itself_without_working(script, tmp_path):
     assert run.returncode == 0, run.stderr
     assert "usage" in run.stdout.lower() or run.stdout.startswith("Mutation testing")
     assert list(tmp_path.iterdir()) == []
+
+
+# Those that take pytest's arguments (test) or run with any Python (copy-fmi-headers).
+PASSES_ARGUMENTS_ON = {"test", "copy-fmi-headers"}
+
+
+@pytest.mark.parametrize("script", sorted(set(SCRIPTS) - PASSES_ARGUMENTS_ON))
+def test_every_script_refuses_an_unknown_option_in_one_line_before_working(script, tmp_path):
+    run = subprocess.run([str(ROOT / "scripts" / script), "--no-such-option"], capture_output=True, text=True,
+                         timeout=60, cwd=tmp_path)
+    assert run.returncode == 2, run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1 and run.stderr.startswith(f"{script}: "), run.stderr
+    assert "Compiling" not in run.stderr and run.stdout == ""
+    assert list(tmp_path.iterdir()) == []
