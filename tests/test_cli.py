@@ -42,6 +42,17 @@ def test_bad_options_say_what_is_wrong(args, message, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize("command", ["analyze", "sweep"])
+def test_an_unknown_option_is_answered_with_every_option_the_help_names(command):
+    import re
+
+    documented = set(re.findall(r"--[a-z][a-z-]*", run(command, "--help").stdout)) - {"--help"}
+    hint = run(command, "--parm").stderr
+    assert documented and "--road" in documented, documented
+    missing = sorted(option for option in documented if option not in hint)
+    assert not missing, (missing, hint)
+
+
 def test_bode_to_standard_output():
     result = run("analyze", "--model", "HalfCar", "--bode", "-", "--points", "5")
     assert result.returncode == 0

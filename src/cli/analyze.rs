@@ -42,6 +42,15 @@ pub(super) fn parse_options(
         points: 400,
     };
     const TAKES_VALUE: [&str; 5] = ["--param", "--bode", "--fmin", "--fmax", "--points"];
+    // Every option of `analyze`, for the hint: the ones taken out before these too.
+    let known = [
+        &["--model", "--json"][..],
+        &TAKES_VALUE,
+        &super::analyze_road::OPTIONS,
+        &super::analyze_lqr::OPTIONS,
+    ]
+    .concat()
+    .join(", ");
     let mut given: Vec<&str> = Vec::new();
     let mut iter = args.iter();
     while let Some(arg) = iter.next() {
@@ -51,7 +60,7 @@ pub(super) fn parse_options(
         }
         if !TAKES_VALUE.contains(&arg.as_str()) {
             return Err(CliError::usage(format!(
-                "analyze: unknown argument \"{arg}\" (expected --model, --param, --json, --bode, --fmin, --fmax, --points; see --help)"
+                "analyze: unknown argument \"{arg}\" (expected {known}; see --help)"
             )));
         }
         let Some(value) = iter.next().filter(|v| !v.starts_with("--")) else {

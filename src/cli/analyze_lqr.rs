@@ -13,6 +13,9 @@ use std::fmt::Write as _;
 /// The weight options and their slots in [`Weights`].
 const WEIGHTS: [&str; 3] = ["--q-travel", "--q-tire", "--r-force"];
 
+/// The options [`take_lqr`] takes.
+pub(super) const OPTIONS: [&str; 4] = ["--lqr", "--q-travel", "--q-tire", "--r-force"];
+
 /// Take `--lqr` and the weights out of the arguments: `None` when `--lqr` is absent
 /// (a weight without it is refused).
 pub(super) fn take_lqr(args: &[String]) -> Result<(Option<Weights>, Vec<String>), CliError> {

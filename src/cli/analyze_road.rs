@@ -25,6 +25,9 @@ pub(super) struct Road {
 /// The `--road` and `--speed` texts, when given.
 type RoadArgs = Option<(String, String)>;
 
+/// The options [`take_road`] takes.
+pub(super) const OPTIONS: [&str; 2] = ["--road", "--speed"];
+
 /// Take `--road iso:X` and `--speed V` out of the arguments (both or neither).
 pub(super) fn take_road(args: &[String]) -> Result<(RoadArgs, Vec<String>), CliError> {
     let mut rest = Vec::new();
