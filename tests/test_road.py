@@ -185,7 +185,7 @@ def cosim_dirs():
 
 @pytest.mark.parametrize("args,message", [
     (["--road-param", "bogus=1"], 'Road has no parameter "bogus"'),
-    (["--car-param", "Ms=-1"], "QuarterCar: fmi2ExitInitializationMode: Ms: Ms = -1 is not physical"),
+    (["--car-param", "Ms=-1"], "cosim: QuarterCar: Ms: Ms = -1 is not physical"),
     (["--car-param", "Ms=-1", "--importer", "libcosim"], "Ms = -1 is not physical"),
     (["--road-param", "profile=9", "--importer", "libcosim"], "profile"),
     (["--road-param", "profile=2.5"], '"2.5" is not an integer'),
@@ -216,6 +216,22 @@ def test_cosim_output_interval_and_clean_temporary_folder(tmp_path):
     assert len(data) == 101 and np.allclose(data["time"], np.arange(101) * 0.01, atol=1e-12)
     assert np.max(np.abs(data["zr"] - 0.02 * np.sin(2 * np.pi * data["time"]))) < 1e-12
     assert cosim_dirs() <= before
+
+
+def test_cosim_makes_the_folder_of_an_output_inside_target():
+    """The README's first co-simulation writes into target/cosim/, which a fresh clone
+    lacks: a folder inside target/ is made, one elsewhere must exist."""
+    import shutil
+    import uuid
+
+    folder = ROOT / "target" / f"new-{uuid.uuid4().hex}"
+    try:
+        run = subprocess.run([str(COSIM), "--stop", "0.1", "--out", str(folder / "cosim" / "bump.csv")],
+                             capture_output=True, text=True, timeout=60)
+        assert run.returncode == 0, run.stderr
+        assert len(np.genfromtxt(folder / "cosim" / "bump.csv", delimiter=",", names=True)) == 101
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def test_cosim_long_run_shows_no_progress_line_when_not_a_terminal(tmp_path):

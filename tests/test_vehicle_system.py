@@ -128,8 +128,8 @@ def tmp_dirs():
 
 
 @pytest.mark.parametrize("args,message", [
-    (["--param", "Road.profile=9"], "Road: VehicleRoad: fmi2GetReal: profile: profile = 9 is not one of"),
-    (["--param", "Corner_rl.Ks=-5", "--importer", "libcosim"], "Corner_rl: Corner: fmi2GetReal: Ks: Ks = -5"),
+    (["--param", "Road.profile=9"], "vehicle-cosim: Road (VehicleRoad): profile: profile = 9 is not one of"),
+    (["--param", "Corner_rl.Ks=-5", "--importer", "libcosim"], "vehicle-cosim: Corner_rl (Corner): Ks: Ks = -5"),
     (["--param", "Corner_fl.Ms=300"], 'Corner_fl (Corner) has no parameter "Ms"'),
     (["--param", "Wheel.Ks=1"], 'the system has no component "Wheel"'),
     (["--param", "Road.speed"], "expected COMPONENT.NAME=VALUE"),
