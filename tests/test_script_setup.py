@@ -79,14 +79,12 @@ def test_every_script_explains_itself_without_working(script, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-# Those that take pytest's arguments (test) or run with any Python (copy-fmi-headers).
-PASSES_ARGUMENTS_ON = {"test", "copy-fmi-headers"}
-
-
-@pytest.mark.parametrize("script", sorted(set(SCRIPTS) - PASSES_ARGUMENTS_ON))
+@pytest.mark.parametrize("script", SCRIPTS)
 def test_every_script_refuses_an_unknown_option_in_one_line_before_working(script, tmp_path):
-    run = subprocess.run([str(ROOT / "scripts" / script), "--no-such-option"], capture_output=True, text=True,
-                         timeout=60, cwd=tmp_path)
+    command = [str(ROOT / "scripts" / script), "--no-such-option"]
+    if script == "copy-fmi-headers":
+        command = [sys.executable] + command
+    run = subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=tmp_path)
     assert run.returncode == 2, run.stderr
     assert len(run.stderr.strip().splitlines()) == 1 and run.stderr.startswith(f"{script}: "), run.stderr
     assert "Compiling" not in run.stderr and run.stdout == ""
