@@ -11,7 +11,7 @@ friction F against the rig's frame (its bearings); experiment A is then also plo
 linear against friction (experiment_A_friction.png).
 
 The paper gives no spring or damper constants, only that kt is stiffer than ks; the
-laboratory-scale set and the road below are assumptions (see the README)."""
+laboratory-scale set and the road below are assumptions (see docs/cosimulation.md)."""
 
 import csv
 import os

@@ -1,5 +1,5 @@
 //! Files derived from the variable table stay in step with the code: the committed
-//! modelDescription XML and the README's variable table.
+//! modelDescription XML and each model page's variable table (docs/models/).
 
 use suspension_fmu::description::{fmi3, html::markdown_table, model_description};
 use suspension_fmu::model::MODELS;
@@ -32,21 +32,22 @@ fn committed_model_descriptions_match_the_code() {
 }
 
 #[test]
-fn readme_variable_table_matches_the_code() {
-    let readme = std::fs::read_to_string(format!("{ROOT}/README.md")).expect("README.md");
+fn model_pages_variable_tables_match_the_code() {
     for entry in MODELS {
         let id = entry.spec.model_identifier;
+        let path = format!("{ROOT}/docs/models/{id}.md");
+        let page = std::fs::read_to_string(&path).unwrap_or_default();
         let begin = format!("<!-- variables:{id} -->\n");
         let end = format!("<!-- /variables:{id} -->");
-        let start = readme
+        let start = page
             .find(&begin)
-            .expect("README has the variable table markers")
+            .unwrap_or_else(|| panic!("{path} has no {begin:?} marker"))
             + begin.len();
-        let stop = readme[start..].find(&end).expect("closing marker") + start;
+        let stop = page[start..].find(&end).expect("closing marker") + start;
         assert_eq!(
-            &readme[start..stop],
+            &page[start..stop],
             markdown_table(entry.spec),
-            "README's {id} variable table is out of date: paste `cargo run --release -- variables {id}`"
+            "{path}: the variable table is out of date: paste `cargo run --release -- variables {id}`"
         );
     }
 }

@@ -1,4 +1,4 @@
-//! The layers of DESIGN.md: dependencies point one way. The runtime (fmi2, fmi3,
+//! The layers of docs/architecture.md: dependencies point one way. The runtime (fmi2, fmi3,
 //! runtime, model, solver, numerics) never reaches the command-line tools or the
 //! analyses; description and the ABI layers share only `interface`; `unsafe` lives in
 //! the ABI layers (fmi2, fmi3 and the ffi helpers they share) alone.

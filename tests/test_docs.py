@@ -1,32 +1,43 @@
-"""The README's fmpy example runs as written and shows a real response."""
+"""The Python examples of the README and docs/ run as written: the README's prints what
+its comment says, and prints no warning; the others show a real response."""
 
 import re
 import runpy
 
+import documents
 from conftest import ROOT
 
 
-def test_readme_fmpy_example_runs(tmp_path, monkeypatch, capsys):
-    readme = (ROOT / "README.md").read_text()
-    blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
-    assert blocks, "README has no Python example"
+def example(needle):
+    found = [code for _, code in documents.blocks("python") if needle in code]
+    assert found, f"no Python example with {needle!r} in the README or docs/"
+    return found[0]
+
+
+def run(code, tmp_path, monkeypatch, capsys):
+    """Run an example from the repository's root, as its page says; what it printed."""
     script = tmp_path / "example.py"
-    script.write_text(blocks[0])
+    script.write_text(code)
     monkeypatch.chdir(ROOT)
     runpy.run_path(str(script))
-    low, high = map(float, capsys.readouterr().out.split()[-2:])
+    return capsys.readouterr()
+
+
+def test_readme_fmpy_example_prints_what_it_says_and_nothing_else(tmp_path, monkeypatch, capsys):
+    readme = (ROOT / "README.md").read_text()
+    code = re.findall(r"```python\n(.*?)```", readme, re.S)[0]
+    promised = re.findall(r"^# prints: (.*)$", code, re.M)
+    assert promised, "the README's example does not say what it prints"
+    printed = run(code, tmp_path, monkeypatch, capsys)
+    assert printed.out.strip().splitlines() == promised, printed.out
+    assert "Warning" not in printed.out + printed.err
+    low, high = map(float, re.findall(r"-?\d+\.\d+", promised[0]))
     assert low < -1.0 and high > 1.0  # a 4 cm bump shakes the body by more than 1 m/s2
 
 
 def test_readme_full_car_example_runs(tmp_path, monkeypatch, capsys):
-    readme = (ROOT / "README.md").read_text()
-    block = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "FullCar.fmu" in b]
-    assert block, "README has no FullCar example"
-    script = tmp_path / "full_car.py"
-    script.write_text(block[0])
-    monkeypatch.chdir(ROOT)
-    runpy.run_path(str(script))
-    pitch_min, roll_max = map(float, capsys.readouterr().out.split()[-2:])
+    printed = run(example("FullCar.fmu"), tmp_path, monkeypatch, capsys)
+    pitch_min, roll_max = map(float, printed.out.split()[-2:])
     assert pitch_min < -1e-3  # nose up while the front is on the step and the rear is not
     assert roll_max < 1e-12   # equal left and right roads: no roll
 
@@ -46,12 +57,6 @@ def test_fmpy_plot_result_works_in_the_pinned_environment(monkeypatch):
 
 
 def test_readme_ssp_example_runs(tmp_path, monkeypatch, capsys):
-    readme = (ROOT / "README.md").read_text()
-    block = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "simulate_ssp" in b]
-    assert block, "README has no SSP example"
-    script = tmp_path / "ssp.py"
-    script.write_text(block[0])
-    monkeypatch.chdir(ROOT)
-    runpy.run_path(str(script))
-    roll_max = float(capsys.readouterr().out.split()[-1])
+    printed = run(example("simulate_ssp"), tmp_path, monkeypatch, capsys)
+    roll_max = float(printed.out.split()[-1])
     assert 1e-3 < roll_max < 1e-2  # a one-sided 5 cm bump rolls the body by a few mrad

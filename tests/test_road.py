@@ -263,7 +263,7 @@ def test_seed2_experiments_write_every_run_and_figure(tmp_path):
     rising = np.diff(d["zr"]) > 0
     assert abs(np.mean(rising) - 0.25) < 0.01
     assert 0.009 < d["zr"].max() < 0.0101
-    # Heavier bodies undershoot more in experiment A (the trend the README reports).
+    # Heavier bodies undershoot more in experiment A (the trend docs/cosimulation.md reports).
     lows = [np.genfromtxt(tmp_path / f"experiment_A_Ms_{m:.2f}.csv", delimiter=",", names=True)["zs"].min()
             for m in (4.29, 4.59, 4.79)]
     assert lows[0] > lows[1] > lows[2]
@@ -294,12 +294,17 @@ def test_seed2_experiments_without_fmus_says_so_in_one_line(tmp_path):
     assert not (tmp_path / "out").exists()
 
 
-def test_readme_commands_write_under_target_only():
-    """The README's shell commands name no output file outside target/."""
+def test_documented_commands_write_under_target_only():
+    """The shell commands of the README and docs/ name no output file outside target/,
+    and no two write the same file."""
+    import collections
     import re
 
-    readme = (ROOT / "README.md").read_text()
-    commands = "\n".join(re.findall(r"```sh\n(.*?)```", readme, re.S))
+    import documents
+
+    commands = "\n".join(code for _, code in documents.blocks("sh"))
+    written = collections.Counter(re.findall(r"--out\s+(\S+)", commands))
+    assert not [path for path, count in written.items() if count > 1], written
     for match in re.finditer(r"(?:--out|--bode|>)\s+(\S+)", commands):
         target = match.group(1)
         assert target.startswith(("target/", "-")), f"README writes {target} outside target/"

@@ -79,7 +79,7 @@ modelDescription.xml of every model.
 const HELP_VARIABLES: &str = "usage: suspension variables [MODEL]
 
 Print the variable table of MODEL (a model identifier, e.g. QuarterCar or VehicleRoad;
-default: every model) as the Markdown table the README shows.";
+default: every model) as the Markdown table docs/models/ show.";
 
 const HELP_ANALYZE: &str =
     "usage: suspension analyze [--model MODEL] [--param NAME=VALUE]... [--json]

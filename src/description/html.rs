@@ -1,4 +1,4 @@
-//! documentation/index.html of an FMU and the README's variable table, both derived
+//! documentation/index.html of an FMU and the variable tables of docs/models/, both derived
 //! from the variable table.
 
 use super::format_real;
@@ -46,7 +46,7 @@ pub fn documentation_page(spec: &ModelSpec) -> String {
     )
 }
 
-/// The variable table as Markdown, as the README shows it.
+/// The variable table as Markdown, as docs/models/ show it.
 pub fn markdown_table(spec: &ModelSpec) -> String {
     let mut out =
         String::from("| name | causality | start | unit | description |\n|---|---|---|---|---|\n");

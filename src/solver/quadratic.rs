@@ -1,6 +1,6 @@
 //! Exact integrals of quadratic forms along the solution of w' = M w over a step:
 //! for outputs y_k = c_k w, the integral of y_k^2 over [0, h] is w0' Q_k w0 with
-//! Q_k = int_0^h e^{M' t} c_k' c_k e^{M t} dt, Van Loan's integral (DESIGN.md):
+//! Q_k = int_0^h e^{M' t} c_k' c_k e^{M t} dt, Van Loan's integral (docs/architecture.md):
 //! ```text
 //!   exp([ -M'  c'c ] tau)  =  [ F11  F12 ]      Q(tau) = F22' F12
 //!       [  0    M  ]           [  0   F22 ]

@@ -1,4 +1,4 @@
-//! Piecewise-linear elements of a mechanical plant (DESIGN.md, "Piecewise-linear
+//! Piecewise-linear elements of a mechanical plant (docs/architecture.md, "Piecewise-linear
 //! physics"): a tire that can lift off, a damper with one rate in compression and
 //! another in rebound, end stops. Each element has a few states; one state per element
 //! makes a mode, and each mode is a linear mechanism stepped exactly by

@@ -54,7 +54,7 @@ pub struct Parameters {
 }
 
 impl Default for Parameters {
-    /// A typical passenger-car corner (see the README for the source).
+    /// A typical passenger-car corner (see docs/models/QuarterCar.md for the source).
     fn default() -> Self {
         Parameters {
             ms: 250.0,

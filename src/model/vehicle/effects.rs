@@ -1,4 +1,4 @@
-//! A suspension corner's switched effects (DESIGN.md, "Piecewise-linear physics"):
+//! A suspension corner's switched effects (docs/architecture.md, "Piecewise-linear physics"):
 //! tire lift-off, a two-rate damper, elastic end stops, dry friction in the strut and,
 //! on a rig, of the wheel against the frame. Owns reading them from a model's table
 //! (checked, the refusal naming the parameter) and adding them to a switched plant's
