@@ -14,6 +14,13 @@ HEADERS = ROOT / "fmi-headers"
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 
+def pytest_configure(config):
+    """Temporary files under target/pytest (emptied at each run), not in the system's
+    temporary folder, where pytest would keep the last three runs."""
+    if not config.option.basetemp:
+        config.option.basetemp = str(ROOT / "target" / "pytest")
+
+
 @pytest.fixture(scope="session")
 def quarter_car_fmu():
     if not QUARTER_CAR_FMU.is_file():

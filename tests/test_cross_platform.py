@@ -80,7 +80,20 @@ def platform(request, tmp_path_factory):
         # Wine 8.0 lacks bcryptprimitives.dll; ours sits beside the programs.
         subprocess.run([p.compiler, "-shared", "-O2", "-o", str(p.dir / "bcryptprimitives.dll"),
                         str(C_DIR / "windows" / "bcryptprimitives.c"), "-ladvapi32"], check=True)
+        prepare_wine_prefix(p)
     return p
+
+
+def prepare_wine_prefix(p):
+    """Make the shared Wine prefix once, under a lock: pytest's workers run beside each
+    other, and Wine serves many processes in one prefix but must not make it twice."""
+    import fcntl
+
+    WINE_PREFIX.parent.mkdir(parents=True, exist_ok=True)
+    with open(WINE_PREFIX.parent / "wine-prefix.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        subprocess.run(["wineboot", "--init"], capture_output=True, timeout=600,
+                       env={**os.environ, **p.env})
 
 
 @pytest.mark.parametrize("h", [1e-3, 5e-3])
