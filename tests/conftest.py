@@ -21,6 +21,20 @@ def pytest_configure(config):
         config.option.basetemp = str(ROOT / "target" / "pytest")
 
 
+@pytest.fixture
+def script_tmpdir(tmp_path_factory):
+    """A temporary folder of a script's own, given to it as TMPDIR: whatever it leaves
+    behind shows there alone, whatever the other tests beside it do."""
+    return tmp_path_factory.mktemp("tmpdir")
+
+
+def with_tmpdir(folder):
+    """The environment that makes a subprocess keep its temporary files in `folder`."""
+    import os
+
+    return {**os.environ, "TMPDIR": str(folder)}
+
+
 @pytest.fixture(scope="session")
 def quarter_car_fmu():
     if not QUARTER_CAR_FMU.is_file():

@@ -3,9 +3,7 @@ numpy), the ISO 8608 variance against the PSD integral, bad parameters, and the
 Road + QuarterCar pair under fmpy and libcosim against QuarterCar alone."""
 
 import os
-import pathlib
 import subprocess
-import tempfile
 
 import numpy as np
 import pytest
@@ -13,7 +11,7 @@ import fmpy
 import fmpy.validation
 
 import drive
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, with_tmpdir
 
 ROAD_FMU = str(FMU_DIR / "Road.fmu")
 COSIM = ROOT / "scripts" / "cosim"
@@ -179,10 +177,6 @@ def test_pair_with_input_derivatives(tmp_path):
     assert 1e-6 < difference < 0.5 * np.max(np.abs(held["zs"]))
 
 
-def cosim_dirs():
-    return set(pathlib.Path(tempfile.gettempdir()).glob("cosim-*"))
-
-
 @pytest.mark.parametrize("args,message", [
     (["--road-param", "bogus=1"], 'Road has no parameter "bogus"'),
     (["--car-param", "Ms=-1"], "cosim: QuarterCar: Ms: Ms = -1 is not physical"),
@@ -195,27 +189,26 @@ def cosim_dirs():
     (["--importer", "libcosim", "--derivatives"], "--derivatives needs --importer fmpy"),
     (["--car-param", "Ms=300", "--car-param", "Ms=310"], "--car-param Ms is given twice"),
 ])
-def test_cosim_refuses_bad_arguments_in_one_line(tmp_path, args, message):
-    before = cosim_dirs()
+def test_cosim_refuses_bad_arguments_in_one_line(tmp_path, script_tmpdir, args, message):
     args = args if "--out" in args else args + ["--out", str(tmp_path / "x.csv")]
-    run = subprocess.run([str(COSIM), *args], capture_output=True, text=True, timeout=60)
+    run = subprocess.run([str(COSIM), *args], capture_output=True, text=True, timeout=60,
+                         env=with_tmpdir(script_tmpdir))
     assert run.returncode == 2, run.stderr
     assert message in run.stderr and len(run.stderr.strip().splitlines()) == 1, run.stderr
     assert run.stderr.startswith("cosim: ")
     assert list(tmp_path.iterdir()) == []  # nothing written
-    assert cosim_dirs() <= before  # nothing left in the temporary folder
+    assert list(script_tmpdir.iterdir()) == []  # nothing left in the temporary folder
 
 
-def test_cosim_output_interval_and_clean_temporary_folder(tmp_path):
-    before = cosim_dirs()
+def test_cosim_output_interval_and_clean_temporary_folder(tmp_path, script_tmpdir):
     out = tmp_path / "every10ms.csv"
     run = subprocess.run([str(COSIM), "--road-param", "profile=3", "--stop", "1", "--output-interval", "0.01",
-                          "--out", str(out)], capture_output=True, text=True)
+                          "--out", str(out)], capture_output=True, text=True, env=with_tmpdir(script_tmpdir))
     assert run.returncode == 0, run.stderr
     data = np.genfromtxt(out, delimiter=",", names=True)
     assert len(data) == 101 and np.allclose(data["time"], np.arange(101) * 0.01, atol=1e-12)
     assert np.max(np.abs(data["zr"] - 0.02 * np.sin(2 * np.pi * data["time"]))) < 1e-12
-    assert cosim_dirs() <= before
+    assert list(script_tmpdir.iterdir()) == []
 
 
 def test_cosim_makes_the_folder_of_an_output_inside_target():

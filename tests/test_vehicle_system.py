@@ -8,7 +8,6 @@ import csv
 import pathlib
 import subprocess
 import sys
-import tempfile
 import zipfile
 
 import numpy as np
@@ -17,7 +16,7 @@ import fmpy
 from fmpy.ssp.ssd import read_ssd
 from fmpy.ssp.simulation import simulate_ssp
 
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, with_tmpdir
 
 sys.path.insert(0, str(ROOT / "scripts"))
 from vehicle_cosim import fmpy_bindings, first_row, read_system, run_fmpy, run_libcosim  # noqa: E402
@@ -123,10 +122,6 @@ def test_split_vehicle_converges_to_full_car(road):
     assert error(split(road, 1e-3, True), reference(road, karb={})) > 10 * der[1]
 
 
-def tmp_dirs():
-    return set(pathlib.Path(tempfile.gettempdir()).glob("vehicle-cosim-*"))
-
-
 @pytest.mark.parametrize("args,message", [
     (["--param", "Road.profile=9"], "vehicle-cosim: Road (VehicleRoad): profile: profile = 9 is not one of"),
     (["--param", "Corner_rl.Ks=-5", "--importer", "libcosim"], "vehicle-cosim: Corner_rl (Corner): Ks: Ks = -5"),
@@ -141,25 +136,24 @@ def tmp_dirs():
     (["--ssp", "README.md"], "README.md is not a valid SSP archive"),
     (["--out", "/nonexistent/x.csv"], "the folder /nonexistent does not exist"),
 ])
-def test_vehicle_cosim_refuses_bad_arguments_in_one_line(tmp_path, args, message):
-    before = tmp_dirs()
+def test_vehicle_cosim_refuses_bad_arguments_in_one_line(tmp_path, script_tmpdir, args, message):
     args = args if "--out" in args else args + ["--out", str(tmp_path / "x.csv")]
-    run = subprocess.run([str(VEHICLE_COSIM), *args], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    run = subprocess.run([str(VEHICLE_COSIM), *args], capture_output=True, text=True, timeout=120, cwd=ROOT,
+                         env=with_tmpdir(script_tmpdir))
     assert run.returncode == 2, run.stderr
     assert run.stderr.startswith("vehicle-cosim: ") and message in run.stderr, run.stderr
     assert len(run.stderr.strip().splitlines()) == 1, run.stderr
     assert list(tmp_path.iterdir()) == []
-    assert tmp_dirs() <= before
+    assert list(script_tmpdir.iterdir()) == []
 
 
-def test_vehicle_cosim_writes_the_same_columns_with_both_importers(tmp_path):
-    before = tmp_dirs()
+def test_vehicle_cosim_writes_the_same_columns_with_both_importers(tmp_path, script_tmpdir):
     tables = {}
     for importer in ("fmpy", "libcosim"):
         out = tmp_path / f"{importer}.csv"
         run = subprocess.run([str(VEHICLE_COSIM), "--importer", importer, "--stop", "1", "--output-interval", "0.01",
                               "--param", "Road.profile=5", "--param", "Road.right_track=2", "--out", str(out)],
-                             capture_output=True, text=True, timeout=300)
+                             capture_output=True, text=True, timeout=300, env=with_tmpdir(script_tmpdir))
         assert run.returncode == 0, run.stderr
         tables[importer] = np.genfromtxt(out, delimiter=",", names=True)
     fmpy_rows, libcosim_rows = tables["fmpy"], tables["libcosim"]
@@ -173,7 +167,7 @@ def test_vehicle_cosim_writes_the_same_columns_with_both_importers(tmp_path):
     # Different masters (libcosim feeds F_mount one step late), the same car.
     peak = np.max(np.abs(fmpy_rows["Bodyroll"]))
     assert np.max(np.abs(fmpy_rows["Bodyroll"] - libcosim_rows["Bodyroll"])) < 0.1 * peak
-    assert tmp_dirs() <= before
+    assert list(script_tmpdir.iterdir()) == []
 
 
 VEHICLE_CONVERGENCE = ROOT / "scripts" / "vehicle-convergence"
@@ -195,10 +189,10 @@ def test_vehicle_convergence_refuses_bad_arguments_in_one_line(tmp_path, args, m
     assert list(tmp_path.iterdir()) == []
 
 
-def test_vehicle_convergence_writes_its_table_csv_and_plot(tmp_path):
-    before = tmp_dirs()
+def test_vehicle_convergence_writes_its_table_csv_and_plot(tmp_path, script_tmpdir):
     run = subprocess.run([str(VEHICLE_CONVERGENCE), "--steps", "1e-2,5e-3", "--reference-step", "1e-3",
-                          "--stop", "1", "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+                          "--stop", "1", "--out", str(tmp_path)], capture_output=True, text=True, timeout=300,
+                         env=with_tmpdir(script_tmpdir))
     assert run.returncode == 0, run.stderr
     assert "| step [s] | error, zero-order hold | order | error, with derivatives | order |" in run.stdout
     with open(tmp_path / "convergence.csv") as f:
@@ -207,4 +201,4 @@ def test_vehicle_convergence_writes_its_table_csv_and_plot(tmp_path):
     for road, coupling, coarse, fine in rows[1:]:
         assert 0 < float(fine) < float(coarse), (road, coupling)
     assert (tmp_path / "convergence.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert tmp_dirs() <= before
+    assert list(script_tmpdir.iterdir()) == []
