@@ -135,6 +135,57 @@ def test_continuous_skyhook_follows_the_clipped_ratio():
     assert np.sum((expected > 300.0) & (expected < 4000.0)) > 10
 
 
+@pytest.mark.parametrize("alpha", [0.0, 0.2, 1.0])
+def test_the_hybrid_law_weighs_sky_and_ground_by_alpha(alpha):
+    """Its published form, G (alpha s_sky + (1 - alpha) s_gnd) / v_rel clipped, with
+    s_sky = vs while vs v_rel >= 0 and s_gnd = -vu while -vu v_rel >= 0 (else 0), on a
+    recorded run; alpha away from 0.5 tells the two terms apart."""
+    bounds = {"semi_active": True, "Bs_min": 300.0, "Bs_max": 4000.0}
+    gain = 2500.0
+    times, run = closed_loop(1e-3, 1.0, {"law": LAW["hybrid"], "alpha": alpha, "G_hybrid": gain}, bounds,
+                             record=MEASURED)
+    vs, vu = run["vs"][:-1], run["vu"][:-1]
+    v_rel = vs - vu
+    sky = np.where(vs * v_rel >= 0, vs, 0.0)
+    ground = np.where(-vu * v_rel >= 0, -vu, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        expected = np.where(v_rel != 0, np.clip(gain * (alpha * sky + (1 - alpha) * ground) / v_rel, 300.0, 4000.0),
+                            300.0)
+    assert np.allclose(run["cmd_Bs_cmd"][1:], expected, rtol=1e-14, atol=0)
+    assert np.sum((expected > 300.0) & (expected < 4000.0)) > 10
+
+
+@pytest.mark.parametrize("sample_time, step", [(1e-3, 7e-4), (1e-3, 1.3e-3), (2e-3, 5e-4)])
+def test_a_sample_is_taken_at_the_first_step_at_or_after_it_is_due(sample_time, step):
+    """The controller alone, its measured vs a new value at every communication point
+    (vs = the point's index): after each step its command is -c_sky vs of the last point
+    at or after a due sample time j T. Steps that do not divide T (T = 1 ms, h = 0.7 ms)
+    must still take every sample at the first point that reaches it (a long step may
+    reach two at once)."""
+    c_sky = 1000.0
+    slave = drive.Slave(CONTROLLER, "controller")
+    try:
+        drive.initialize(slave, {"law": LAW["skyhook_force"], "c_sky": c_sky, "sample_time": sample_time})
+        points = np.arange(60) * step
+        commands = []
+        for k, t in enumerate(points):
+            slave.fmu.setReal(slave.refs(["vs", "vu"]), [float(k), 0.0])
+            slave.fmu.doStep(t, step)
+            commands.append(slave.fmu.getReal(slave.refs(["Fa"]))[0])
+    finally:
+        slave.close()
+    sampled, due = [], 0.0
+    for k, t in enumerate(points):
+        if t >= due - 1e-9 * sample_time:
+            while due <= t + 1e-9 * sample_time:
+                due += sample_time
+            sampled.append(k)
+        else:
+            sampled.append(sampled[-1])
+    assert commands == [-c_sky * k for k in sampled]
+    assert len(set(sampled)) >= 15
+
+
 def test_skyhook_beats_the_passive_car_on_the_bump():
     """The semi-active skyhook settles the body faster than the passive damper: the
     body's RMS velocity after the bump, from the plant's own running statistic of ride

@@ -194,6 +194,20 @@ def test_the_coupled_half_car_with_its_rear_delay_against_the_frequency_domain()
     assert out["method"] == {"name": "frequency domain", "tracks": 1, "rear_delay": pytest.approx(delay)}
 
 
+def test_the_full_car_on_two_independent_tracks_heaves_and_pitches_as_the_half_car_over_root_two():
+    """The default full car is symmetric left to right, so its heave and pitch follow the
+    mean of the two tracks and its roll their difference. Two independent tracks of
+    density G have a mean of density G / 2; the half car (both sides lumped, one track
+    under both) sees G. So every heave and pitch figure of the full car is the half
+    car's over sqrt(2); one track under both sides would give the half car's."""
+    full = analyze("--model", "FullCar", "--road", "iso:C", "--speed", "20")
+    half = analyze("--model", "HalfCar", "--road", "iso:C", "--speed", "20")
+    assert full["method"]["tracks"] == 2 and half["method"]["tracks"] == 1
+    for name in ["acc_s", "pitch", "pitch_rate", "pitch_acc"]:
+        assert full["rms"][name] == pytest.approx(half["rms"][name] / np.sqrt(2), rel=1e-9), name
+    assert full["rms"]["roll_rate"] > 0.1 * full["rms"]["pitch_rate"]  # the difference rolls it
+
+
 def test_a_long_run_through_the_fmu_agrees_within_its_statistical_error():
     """The QuarterCar FMU driven by a white road velocity: each 1 ms step the road
     ramps (fmi2SetRealInputDerivatives, stepped exactly) at a slope drawn with variance

@@ -75,6 +75,19 @@ def test_semi_active_at_a_held_command_is_the_passive_damper_of_that_rate():
         assert np.array_equal(ignored[name], passive[name]), name
 
 
+def test_equal_bounds_make_a_fixed_damper_whatever_the_command():
+    """Bs_min = Bs_max is allowed (a damper that cannot be adjusted): every command, below,
+    inside or above, gives that rate, and the car is the passive one with Bs at it."""
+    grid = np.linspace(0.0, 0.3, 301)
+    zr = road(grid)
+    fixed = {"semi_active": True, "Bs_min": 2200.0, "Bs_max": 2200.0}
+    active = run_held(QUARTER_CAR, fixed, grid, {"zr": zr, "Bs_cmd": commands(grid)}, OUTPUTS)
+    passive = run_held(QUARTER_CAR, {"Bs": 2200.0}, grid, {"zr": zr}, OUTPUTS)
+    assert set(active["Bs_applied"]) == {2200.0}
+    for name in OUTPUTS:
+        assert np.array_equal(active[name], passive[name]), name
+
+
 @pytest.mark.parametrize("model,corners", [
     ("HalfCar", {"_f": ("Bs_f", 3000.0), "_r": ("Bs_r", 2800.0)}),
     ("FullCar", {"_fl": ("Bs_f", 1500.0), "_fr": ("Bs_f", 1500.0), "_rl": ("Bs_r", 1400.0), "_rr": ("Bs_r", 1400.0)}),
