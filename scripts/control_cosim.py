@@ -33,12 +33,11 @@ import sys
 
 import numpy as np
 
-from cosim import (ERRORS, FMU_DIR, Progress, Slave, UsageError, check_run, libcosim_initial_value, libcosim_rows,
-                   parameters_of)
+from cosim import (ERRORS, FMU_DIR, SUSPENSION, Progress, Slave, UsageError, check_run, libcosim_initial_value,
+                   libcosim_rows, parameters_of)
 import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 DEFAULT_OUT = ROOT / "target" / "cosim" / "control.csv"
 LAWS = {"passive": 0, "skyhook": 1, "skyhook-continuous": 2, "groundhook": 3, "hybrid": 4, "add": 5,
         "skyhook-force": 6, "lqr": 7}

@@ -22,8 +22,12 @@ import script_cli
 from script_cli import UsageError
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-# Where the FMUs are: target/fmu, or SUSPENSION_FMU_DIR (for trying other builds).
+# What scripts/build-fmu built: the FMUs, the SSP systems and the `suspension` command;
+# SUSPENSION_FMU_DIR, SUSPENSION_SSP_DIR and SUSPENSION_BIN point at another build (the
+# tests' fast loop does).
 FMU_DIR = pathlib.Path(os.environ.get("SUSPENSION_FMU_DIR", ROOT / "target" / "fmu"))
+SSP_DIR = pathlib.Path(os.environ.get("SUSPENSION_SSP_DIR", ROOT / "target" / "ssp"))
+SUSPENSION = pathlib.Path(os.environ.get("SUSPENSION_BIN", ROOT / "target" / "release" / "suspension"))
 CAR_OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl", "tire_defl", "tire_force"]
 DEFAULT_OUT = ROOT / "target" / "cosim" / "cosim.csv"
 

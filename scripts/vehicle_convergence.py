@@ -17,12 +17,11 @@ import sys
 
 import numpy as np
 
-from cosim import UsageError, multiple
+from cosim import SSP_DIR, UsageError, multiple
 from vehicle_cosim import run_fmpy
 import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SSP_DIR = ROOT / "target" / "ssp"
 DEFAULT_OUT = ROOT / "target" / "convergence"
 OUTPUT_INTERVAL = 1e-2
 BODY_MOTION = ("zs", "pitch", "roll")

@@ -23,12 +23,12 @@ import zipfile
 
 import numpy as np
 
-from cosim import (Progress, Slave, UsageError, add_run_arguments, check_run, libcosim_initial_value,
+from cosim import (SSP_DIR, Progress, Slave, UsageError, add_run_arguments, check_run, libcosim_initial_value,
                    libcosim_rows, parameters_of, parse_value)
 import script_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DEFAULT_SSP = ROOT / "target" / "ssp" / "Vehicle.ssp"
+DEFAULT_SSP = SSP_DIR / "Vehicle.ssp"
 DEFAULT_OUT = ROOT / "target" / "cosim" / "vehicle.csv"
 MAX_PASSES = 10
 

@@ -1,24 +1,40 @@
-"""Shared fixtures: where the built FMU, library and headers are."""
+"""Shared fixtures: where the built FMU, library and headers are.
 
+The tests load the release build that scripts/build-fmu makes (target/release,
+target/fmu, target/ssp), or with SUSPENSION_BUILD=quick the fast loop's build that
+scripts/test --quick makes and packs under target/quick/. The scripts the tests run are
+pointed at the same build through SUSPENSION_FMU_DIR, SUSPENSION_SSP_DIR and
+SUSPENSION_BIN."""
+
+import os
 import pathlib
 import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-FMU_DIR = ROOT / "target" / "fmu"
+BUILD = os.environ.get("SUSPENSION_BUILD", "release")
+if BUILD not in ("release", "quick"):
+    raise pytest.UsageError(f"SUSPENSION_BUILD={BUILD}: expected release or quick")
+BINARIES = ROOT / "target" / BUILD
+FMU_DIR = ROOT / "target" / "fmu" if BUILD == "release" else BINARIES / "fmu"
+SSP_DIR = ROOT / "target" / "ssp" if BUILD == "release" else BINARIES / "ssp"
 QUARTER_CAR_FMU = FMU_DIR / "QuarterCar.fmu"
-LIBRARY = ROOT / "target" / "release" / "libsuspension_fmu.so"
+LIBRARY = BINARIES / "libsuspension_fmu.so"
+SUSPENSION = BINARIES / "suspension"
 HEADERS = ROOT / "fmi-headers"
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+os.environ.update(SUSPENSION_FMU_DIR=str(FMU_DIR), SUSPENSION_SSP_DIR=str(SSP_DIR), SUSPENSION_BIN=str(SUSPENSION))
 
 
 def pytest_configure(config):
     """Temporary files under target/pytest (emptied at each run), not in the system's
-    temporary folder, where pytest would keep the last three runs."""
+    temporary folder, where pytest would keep the last three runs. The marker `slow`
+    (left out by scripts/test --quick)."""
     if not config.option.basetemp:
         config.option.basetemp = str(ROOT / "target" / "pytest")
+    config.addinivalue_line("markers", "slow: longer than about a second; scripts/test --quick leaves it out")
 
 
 @pytest.fixture

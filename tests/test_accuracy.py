@@ -43,6 +43,7 @@ def run_fmpy(fmu, h, table_times, table_values, params, set_input_derivatives=Fa
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("h", STEP_SIZES)
 @pytest.mark.parametrize("params", [{}, CUSTOM], ids=["defaults", "custom"])
 @pytest.mark.parametrize("road", ["step", "sine"])
@@ -69,6 +70,7 @@ def test_zero_order_hold_matches_expm(quarter_car_fmu, road, params, h):
     assert np.max(np.abs(expected["zs"])) > 1e-3
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("h", STEP_SIZES)
 def test_first_order_hold_reproduces_ramp(quarter_car_fmu, h):
     # fmpy 0.3.32's simulate_fmu(set_input_derivatives=True) sizes its derivative

@@ -12,9 +12,8 @@ import scipy.signal
 
 import drive
 import reference
-from conftest import ROOT
+from conftest import ROOT, SUSPENSION
 
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 
 PARAMETER_SETS = {
     "defaults": {},
@@ -262,6 +261,7 @@ def test_text_report_is_readable():
         assert text in run.stdout, text
 
 
+@pytest.mark.slow
 def test_plot_bode_writes_a_png(tmp_path):
     csv_path, json_path, png = tmp_path / "b.csv", tmp_path / "a.json", tmp_path / "b.png"
     run = analyze("--json", "--bode", str(csv_path))

@@ -6,9 +6,8 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, SUSPENSION
 
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 
 
 def run(*args):

@@ -24,6 +24,7 @@ def run(tmp_path, name, *args):
     return rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model,law", [("QuarterCar", "add"), ("FullCar", "skyhook"), ("QuarterCar", "lqr")])
 def test_fmpy_and_libcosim_give_the_same_closed_loop(tmp_path, model, law):
     common = ["--law", law, "--model", model, "--stop", "2", "--road-class", "D"]
@@ -38,6 +39,7 @@ def test_fmpy_and_libcosim_give_the_same_closed_loop(tmp_path, model, law):
     assert np.count_nonzero(np.diff(ours[1:, column])) > 10
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("law", ["skyhook", "skyhook-continuous", "hybrid", "lqr"])
 def test_every_law_scales_with_the_road(tmp_path, law):
     header, b = run(tmp_path, "b", "--law", law, "--stop", "3", "--road-class", "B")

@@ -17,6 +17,7 @@ from test_robustness import LAYOUT, layout_of
 C_DIR = ROOT / "tests" / "c"
 CROSS_BUILD = ROOT / "scripts" / "cross-build"
 WINE_PREFIX = ROOT / "target" / "wine-prefix"
+pytestmark = pytest.mark.slow  # Wine and qemu
 
 
 def cross_tools():

@@ -14,12 +14,11 @@ import fmpy
 from fmpy.fmi2 import FMU2Model
 
 import drive
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, SUSPENSION
 
 LINEAR = ["QuarterCar", "HalfCar", "FullCar", "Corner", "Body"]
 PARAMS = {"QuarterCar": {"Bt": 90.0}, "HalfCar": {"Bt_f": 70.0, "Bt_r": 40.0}, "FullCar": {"Bt_fl": 0.0},
           "Corner": {"Bt": 60.0}, "Body": {}}
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 
 
 def names(description, causality):

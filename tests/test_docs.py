@@ -5,7 +5,7 @@ import re
 import runpy
 
 import documents
-from conftest import ROOT
+from conftest import QUARTER_CAR_FMU, ROOT
 
 
 def example(needle):
@@ -51,7 +51,7 @@ def test_fmpy_plot_result_works_in_the_pinned_environment(monkeypatch):
 
     shown = []
     monkeypatch.setattr(plotly.graph_objects.Figure, "show", lambda figure, *a, **k: shown.append(figure))
-    result = fmpy.simulate_fmu(str(ROOT / "target" / "fmu" / "QuarterCar.fmu"), stop_time=0.5)
+    result = fmpy.simulate_fmu(str(QUARTER_CAR_FMU), stop_time=0.5)
     fmpy.util.plot_result(result, names=["zs"])
     assert len(shown) == 1 and "zs" in str(shown[0].to_dict())
 

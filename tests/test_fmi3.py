@@ -77,6 +77,7 @@ def excitation(model):
     return signal
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("interface", ["CoSimulation", "ModelExchange"])
 @pytest.mark.parametrize("model", MODELS)
 def test_fmi3_run_is_bit_identical_to_fmi2(model, interface):

@@ -67,6 +67,7 @@ FULL_CAR_CASES = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", sorted(FULL_CAR_CASES))
 def test_libcosim_runs_the_full_car_like_fmpy(case):
     """The FullCar under libcosim: a road on each wheel through the override

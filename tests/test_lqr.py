@@ -12,9 +12,8 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, SUSPENSION
 
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 CASES = [({}, {}),
          ({"Ms": 400.0, "Mu": 45.0, "Ks": 22000.0, "Bs": 900.0, "Kt": 190000.0, "Bt": 120.0},
           {"--q-travel": 3e3, "--q-tire": 4e5, "--r-force": 1e-7})]

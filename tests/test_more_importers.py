@@ -14,7 +14,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, SSP_DIR
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import cosim  # noqa: E402
@@ -33,6 +33,7 @@ def ecos():
     return ecospy
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("model", MODELS)
 def test_fmutool_finds_no_error(model, version):
@@ -52,6 +53,7 @@ ROAD = {"profile": 2, "bump_start": 0.1, "bump_height": 0.04}
 STATE_OUTPUTS = ["zs", "zu", "vs", "vu", "acc_s", "susp_defl"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("process", ["in-process", "out-of-process"])
 def test_ecos_runs_road_and_quarter_car_like_our_master(process, version, tmp_path, monkeypatch):
@@ -86,7 +88,7 @@ def test_ecos_runs_vehicle_ssp_with_its_bindings_like_fmpy(tmp_path, monkeypatch
     monkeypatch.chdir(tmp_path)
     from fmpy.ssp.simulation import simulate_ssp
 
-    ssp = ROOT / "target" / "ssp" / "Vehicle.ssp"
+    ssp = SSP_DIR / "Vehicle.ssp"
     ecospy = ecos()
     simulation = ecospy.EcosSimulation(ssp_path=str(ssp), step_size=1e-3)
     simulation.init(parameter_set="initialValues")

@@ -9,21 +9,28 @@ import zipfile
 
 import pytest
 
-from conftest import LIBRARY, ROOT
+from conftest import FMU_DIR, LIBRARY, ROOT, SUSPENSION
 
-PACKER = ROOT / "target" / "release" / "suspension"
+PACKER = SUSPENSION
 # The libraries scripts/cross-build makes, by the FMU folder they are packed into.
 CROSS = {"win64": ("x86_64-pc-windows-gnu", "suspension_fmu.dll", ".dll"),
          "aarch64-linux": ("aarch64-unknown-linux-gnu", "libsuspension_fmu.so", ".so")}
 
 
+def newest_source():
+    """The last change to what the library is built from."""
+    files = [ROOT / "Cargo.toml", ROOT / "Cargo.lock", *(ROOT / "src").rglob("*")]
+    return max(f.stat().st_mtime for f in files if f.is_file())
+
+
 def binaries(model):
     """The library members an FMU must hold: linux64 always, and each cross build that
-    exists, with the bytes each must have."""
+    exists and is as new as the sources (an older one is left out, and said so), with
+    the bytes each must have."""
     members = {f"binaries/linux64/{model}.so": LIBRARY}
     for folder, (triple, name, suffix) in CROSS.items():
         built = ROOT / "target" / "cross" / triple / "release" / name
-        if built.is_file():
+        if built.is_file() and built.stat().st_mtime >= newest_source():
             members[f"binaries/{folder}/{model}{suffix}"] = built
     return members
 ALLOWED_LIBRARIES = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "linux-vdso.so.1"}
@@ -66,6 +73,7 @@ def pack(*args, cwd):
     return subprocess.run([str(PACKER), "pack", *args], capture_output=True, text=True, cwd=cwd)
 
 
+@pytest.mark.slow
 def test_pack_works_from_any_directory_and_reports(tmp_path):
     run = pack("--out", str(tmp_path / "out"), cwd="/")
     assert run.returncode == 0, run.stderr
@@ -100,7 +108,7 @@ def test_pack_refuses_unknown_arguments(tmp_path):
 
 
 def test_road_archive_layout_and_shared_library():
-    road = ROOT / "target" / "fmu" / "Road.fmu"
+    road = FMU_DIR / "Road.fmu"
     with zipfile.ZipFile(road) as z:
         assert set(z.namelist()) == {"modelDescription.xml", "documentation/index.html"} | set(binaries("Road"))
         # One library serves both FMUs; fmi2Instantiate picks the model by GUID.

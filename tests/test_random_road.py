@@ -16,9 +16,8 @@ import pytest
 from scipy.integrate import quad
 from scipy.linalg import solve_continuous_lyapunov
 
-from conftest import ROOT
+from conftest import ROOT, SUSPENSION
 
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 DEFAULT = {"Ms": 250.0, "Mu": 35.0, "Ks": 16000.0, "Bs": 1500.0, "Kt": 160000.0}
 N0 = 0.1
 
@@ -194,6 +193,7 @@ def test_the_coupled_half_car_with_its_rear_delay_against_the_frequency_domain()
     assert out["method"] == {"name": "frequency domain", "tracks": 1, "rear_delay": pytest.approx(delay)}
 
 
+@pytest.mark.slow
 def test_the_full_car_on_two_independent_tracks_heaves_and_pitches_as_the_half_car_over_root_two():
     """The default full car is symmetric left to right, so its heave and pitch follow the
     mean of the two tracks and its roll their difference. Two independent tracks of
@@ -208,6 +208,7 @@ def test_the_full_car_on_two_independent_tracks_heaves_and_pitches_as_the_half_c
     assert full["rms"]["roll_rate"] > 0.1 * full["rms"]["pitch_rate"]  # the difference rolls it
 
 
+@pytest.mark.slow
 def test_a_long_run_through_the_fmu_agrees_within_its_statistical_error():
     """The QuarterCar FMU driven by a white road velocity: each 1 ms step the road
     ramps (fmi2SetRealInputDerivatives, stepped exactly) at a slope drawn with variance

@@ -101,6 +101,7 @@ def iso_variance(iso_class, seed=3, speed=20.0, stop=300.0, step=0.005):
     return np.var(r["zr"]), r
 
 
+@pytest.mark.slow
 def test_iso_road_variance_matches_the_psd_integral_and_classes_order():
     lo, hi, n0 = 0.011, 2.83, 0.1
     variances = []
@@ -141,6 +142,7 @@ def cosim(tmp_path, *args):
     return np.genfromtxt(out, delimiter=",", names=True)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("road", [
     ["--road-param", "profile=2", "--road-param", "bump_height=0.03"],
     ["--road-param", "profile=3", "--road-param", "sine_frequency=2.5"],
@@ -243,6 +245,7 @@ def test_cosim_help_lists_options_defaults_and_parameters():
         assert text in run.stdout, text
 
 
+@pytest.mark.slow
 def test_seed2_experiments_write_every_run_and_figure(tmp_path):
     run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--out", str(tmp_path)],
                          capture_output=True, text=True, timeout=300)
@@ -306,6 +309,7 @@ def test_documented_commands_write_under_target_only():
             assert line.split()[3].startswith("target/"), line
 
 
+@pytest.mark.slow
 def test_seed2_with_strut_friction_oscillates_less_and_plots_linear_against_it(tmp_path):
     script = str(ROOT / "scripts" / "seed2-experiments")
     linear = subprocess.run([script, "--out", str(tmp_path / "linear")], capture_output=True, text=True,
@@ -334,6 +338,7 @@ def test_seed2_refuses_a_bad_friction_in_one_line(tmp_path, value):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow
 def test_seed2_with_frame_friction_on_both_plates_runs_through(tmp_path):
     # Stick and slip of two plates against the frame once chattered past the switch
     # limit in experiment B at 4.79 kg: a pair that just slid free accelerates from rest.

@@ -96,20 +96,24 @@ def summary(run):
     return run.stdout
 
 
+@pytest.mark.slow
 def test_hostile_input_catalogue(robustness):
     out = summary(robustness("hostile"))
     cases, passed, failed = map(int, re.search(r"hostile: (\d+) cases, (\d+) passed, (\d+) failed", out).groups())
     assert failed == 0 and passed == cases and cases >= 150
 
 
+@pytest.mark.slow
 def test_instantiate_free_cycles(robustness):
     assert "cycles: 1000 instantiate/free cycles, 0 failed" in summary(robustness("cycles", 1000))
 
 
+@pytest.mark.slow
 def test_threads_match_a_serial_run(robustness):
     assert "threads: 8 threads, 8 bit-identical to the serial run, 0 failed" in summary(robustness("threads", 8))
 
 
+@pytest.mark.slow
 def test_thousands_of_live_instances(robustness, request):
     # With the effects on, each instance builds its own switched modes on the
     # catalogue's road (FullCar: 16 ms an instance): a thousand keep the check that
@@ -140,6 +144,7 @@ def leak_report(run):
 
 # A cycle's variants repeat every four cycles (i % 4 steps, i % 2 frees the state), so
 # 16 cycles under memcheck take each variant four times; a leak shows in the first.
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", [("hostile",), ("cycles", 16)], ids=["hostile", "cycles"])
 def test_valgrind_memcheck_is_clean(robustness, mode):
     valgrind_or_skip()
@@ -152,6 +157,7 @@ CONTACT = {"QuarterCar": ("zr", "contact"), "HalfCar": ("zr_f", "contact_f"),
            "FullCar": ("zr_fl", "contact_fl"), "Corner": ("zr", "contact")}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model", sorted(EFFECTS))
 def test_the_effects_setup_makes_the_catalogue_roads_switch(model):
     """The catalogue's road (robustness.c, road()) lifts the wheels off with the effects

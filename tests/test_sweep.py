@@ -9,9 +9,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, SUSPENSION
 
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 
 
 def sweep(*args, out=None):
@@ -32,6 +31,7 @@ def analyze(model, params, road="C", speed=20):
     return json.loads(result.stdout)["rms"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("model,grids,fixed", [
     ("QuarterCar", ["Ks=10000:40000:3", "Bs=500:5000:4"], {"Mu": 40.0}),
     ("HalfCar", ["Bs_r=2000:3600:2", "a=1.1:1.3:2"], {}),
@@ -89,6 +89,7 @@ def test_a_sweep_needs_a_road(tmp_path):
     assert result.returncode != 0 and "--road" in result.stderr
 
 
+@pytest.mark.slow
 def test_the_carpet_plot(tmp_path):
     out, png = tmp_path / "sweep.csv", tmp_path / "carpet.png"
     result = sweep("--grid", "Ks=10000:40000:7", "--grid", "Bs=500:5000:9", "--road", "iso:C", "--speed", "20",

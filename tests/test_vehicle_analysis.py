@@ -11,11 +11,10 @@ import numpy as np
 import pytest
 import scipy.signal
 
-from conftest import ROOT
+from conftest import ROOT, SUSPENSION
 from test_vehicles import PARAMETER_SETS, run_fmu
 from vehicle_reference import Vehicle
 
-SUSPENSION = ROOT / "target" / "release" / "suspension"
 GRAVITY = 9.80665
 CASES = [(model, name) for model, sets in PARAMETER_SETS.items() for name in sets]
 
@@ -69,6 +68,7 @@ def test_eigenvalues_and_modes_match_numpy(case):
     assert j["stable"] and len(j["modes"]) == vehicle.n
 
 
+@pytest.mark.slow
 def test_transfer_functions_match_the_reference_and_ss2tf(case):
     model, params, vehicle, j = case
     A, B, C, D = (np.array(j[k]) for k in "ABCD")
@@ -151,6 +151,7 @@ def test_text_report_names_the_modes():
         assert text in run.stdout, text
 
 
+@pytest.mark.slow
 def test_plot_bode_plots_the_full_car(tmp_path):
     csv_path, json_path, png = tmp_path / "b.csv", tmp_path / "a.json", tmp_path / "b.png"
     run = subprocess.run([str(SUSPENSION), "analyze", "--model", "FullCar", "--json", "--bode", str(csv_path)],

@@ -138,6 +138,7 @@ def test_bad_effect_parameters_of_the_cars_are_refused_naming_them(path, params,
     assert culprit in message, message
 
 
+@pytest.mark.slow
 def test_a_stuck_strut_with_a_two_rate_damper_does_not_chatter():
     """While a strut is stuck its damper's rate is zero in either damper state, and its
     sign is rounding noise: deciding the damper's state by that sign switched it back

@@ -16,13 +16,12 @@ import fmpy
 from fmpy.ssp.ssd import read_ssd
 from fmpy.ssp.simulation import simulate_ssp
 
-from conftest import FMU_DIR, ROOT, with_tmpdir
+from conftest import FMU_DIR, ROOT, SSP_DIR, with_tmpdir
 
 sys.path.insert(0, str(ROOT / "scripts"))
 from vehicle_cosim import fmpy_bindings, first_row, read_system, run_fmpy, run_libcosim  # noqa: E402
 from vehicle_convergence import NO_ROLL_BARS, ROADS, body_motion, error  # noqa: E402
 
-SSP_DIR = ROOT / "target" / "ssp"
 VEHICLE = SSP_DIR / "Vehicle.ssp"
 WHOLE = SSP_DIR / "FullCarOnRoad.ssp"
 VEHICLE_COSIM = ROOT / "scripts" / "vehicle-cosim"
@@ -81,6 +80,7 @@ def split(road, step, derivatives, stop=1.5):
     return body_motion(header, rows, "Body")
 
 
+@pytest.mark.slow
 def test_fmpy_ssp_master_and_libcosim_run_the_file_unchanged_and_agree():
     bindings = fmpy_bindings(VEHICLE)
     fmpy_rows = simulate_ssp(str(VEHICLE), stop_time=1.5, step_size=1e-3, parameter_set=bindings)
@@ -96,6 +96,7 @@ def test_fmpy_ssp_master_and_libcosim_run_the_file_unchanged_and_agree():
     assert error(jacobi, whole) < 0.05
 
 
+@pytest.mark.slow
 def test_libcosim_and_our_master_agree_on_the_whole_car():
     """FullCar has no feedthrough back to the road, so libcosim's Jacobi step and our
     master see the same inputs: the runs must agree."""
@@ -109,6 +110,7 @@ def test_libcosim_and_our_master_agree_on_the_whole_car():
         assert peak > 0 and np.max(np.abs(ours[:, j] - theirs[:, j])) <= 1e-12 * peak, name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("road", sorted(ROADS))
 def test_split_vehicle_converges_to_full_car(road):
     whole = reference(road)
@@ -147,6 +149,7 @@ def test_vehicle_cosim_refuses_bad_arguments_in_one_line(tmp_path, script_tmpdir
     assert list(script_tmpdir.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_vehicle_cosim_writes_the_same_columns_with_both_importers(tmp_path, script_tmpdir):
     tables = {}
     for importer in ("fmpy", "libcosim"):
@@ -189,6 +192,7 @@ def test_vehicle_convergence_refuses_bad_arguments_in_one_line(tmp_path, args, m
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_vehicle_convergence_writes_its_table_csv_and_plot(tmp_path, script_tmpdir):
     run = subprocess.run([str(VEHICLE_CONVERGENCE), "--steps", "1e-2,5e-3", "--reference-step", "1e-3",
                           "--stop", "1", "--out", str(tmp_path)], capture_output=True, text=True, timeout=300,

@@ -78,6 +78,7 @@ def run_fmu(model, params, times, zr, fa, outputs):
         slave.close()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("h", [1e-3, 1e-2])
 @pytest.mark.parametrize("model,parameter_set", CASES)
 def test_time_response_matches_the_numpy_model(model, parameter_set, h):
