@@ -80,9 +80,11 @@ def run(command, env=None, timeout=1800):
 
 
 def build():
-    result = run(["cargo", "build", "--release", "--locked", "--quiet"])
+    """The quick build (release arithmetic, no LTO: an edit rebuilds in seconds), packed
+    into target/quick/ as scripts/test --quick packs it."""
+    result = run(["cargo", "build", "--profile", "quick", "--locked", "--quiet"])
     if result.returncode == 0:
-        result = run(["target/release/suspension", "pack"])
+        result = run(["target/quick/suspension", "pack", "--out", "target/quick/fmu", "--ssp-out", "target/quick/ssp"])
     return result
 
 
@@ -94,16 +96,16 @@ def first_failure(output, pattern):
 def suite(python, with_valgrind):
     """The fast suite; returns (caught, first failing test)."""
     # The copy packs linux64 only (no cross build per mutant): skip the Windows and arm64 tests.
-    env = dict(os.environ, SUSPENSION_SKIP_CROSS="1")
+    env = dict(os.environ, SUSPENSION_SKIP_CROSS="1", SUSPENSION_BUILD="quick")
     selection = [] if with_valgrind else ["-k", "not valgrind"]
     # The catalogue's own check fails under every mutant (its find text is gone), so it
     # would "catch" them all: leave it out, it tests the catalogue, not the code.
-    tests = run([python, "-m", "pytest", "tests", "-x", "-q", "-p", "no:cacheprovider",
+    tests = run([python, "-m", "pytest", "tests", "-x", "-q", "-p", "no:cacheprovider", "-n", "auto",
                  "--ignore", "tests/test_mutant_catalogue.py", *selection], env=env)
     if tests.returncode != 0:
         return True, first_failure(tests.stdout, r"^FAILED (\S+)") if "FAILED" in tests.stdout \
             else first_failure(tests.stdout + tests.stderr, r"^(ERROR \S+)")
-    unit = run(["cargo", "test", "--release", "--locked", "--quiet"])
+    unit = run(["cargo", "test", "--profile", "quick", "--locked", "--quiet"])
     if unit.returncode != 0:
         return True, "cargo test: " + first_failure(unit.stdout + unit.stderr, r"^---- (\S+) stdout ----")
     return False, ""
