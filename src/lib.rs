@@ -6,12 +6,17 @@
 //! from a model's variable table; [`pack`] writes the `.fmu` archive.
 
 #![deny(unsafe_op_in_unsafe_fn)]
+// `unsafe` only in the C ABI layers (docs/architecture.md; tests/layers.rs checks it).
+#![deny(unsafe_code)]
 
 pub mod analysis;
 pub mod cli;
 pub mod description;
+#[allow(unsafe_code)]
 pub mod ffi;
+#[allow(unsafe_code)]
 pub mod fmi2;
+#[allow(unsafe_code)]
 pub mod fmi3;
 pub mod interface;
 pub mod model;

@@ -1,104 +1,170 @@
-//! The layers of docs/architecture.md: dependencies point one way. The runtime (fmi2, fmi3,
-//! runtime, model, solver, numerics) never reaches the command-line tools or the
-//! analyses; description and the ABI layers share only `interface`; `unsafe` lives in
-//! the ABI layers (fmi2, fmi3 and the ffi helpers they share) alone.
+//! The layers of docs/architecture.md: dependencies point one way. Every top-level
+//! module has a row in [`LAYERS`] listing the modules it may use, so a new module, or a
+//! new arrow, fails here until its place is decided. `unsafe` lives in the ABI layers
+//! (fmi2, fmi3 and the ffi helpers they share) alone: the crate root denies it, and only
+//! those three modules are allowed it.
 
+use std::collections::BTreeSet;
 use std::path::Path;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-/// Every `crate::<module>` a source folder names.
-fn imports(folder: &str) -> Vec<(String, String)> {
+/// Each top-level module of src/ and the crate modules (and root macros) it may use,
+/// bottom up.
+const LAYERS: &[(&str, &[&str])] = &[
+    ("numerics", &[]),
+    ("solver", &["numerics"]),
+    ("interface", &[]),
+    (
+        "model",
+        &[
+            "numerics",
+            "solver",
+            "variable_table",
+            "road_variable_table",
+        ],
+    ),
+    ("system", &["model"]),
+    ("description", &["interface", "model", "system"]),
+    // The runtime renders the description for the GUID at the first instantiate: an
+    // arrow the codebase issue (27) moves to build time.
+    ("runtime", &["description", "interface", "model"]),
+    ("ffi", &["description", "model", "runtime"]),
+    (
+        "fmi2",
+        &["description", "ffi", "interface", "model", "runtime"],
+    ),
+    (
+        "fmi3",
+        &["description", "ffi", "interface", "model", "runtime"],
+    ),
+    ("analysis", &["model", "numerics"]),
+    ("pack", &["description", "model", "system"]),
+    (
+        "cli",
+        &["analysis", "description", "model", "pack", "system"],
+    ),
+];
+
+/// The modules that may hold `unsafe`: the C ABI and its helpers.
+const ABI: [&str; 3] = ["ffi", "fmi2", "fmi3"];
+
+fn sources(path: &Path, found: &mut Vec<std::path::PathBuf>) {
+    if path.is_dir() {
+        for entry in std::fs::read_dir(path).expect("readable source folder") {
+            sources(&entry.expect("entry").path(), found);
+        }
+    } else if path.is_file() && path.extension().is_some_and(|e| e == "rs") {
+        found.push(path.to_path_buf());
+    }
+}
+
+/// Every `crate::<name>` the sources of one top-level module name, with the file.
+fn imports(module: &str) -> Vec<(String, String)> {
+    let src = Path::new(ROOT).join("src");
+    let mut files = Vec::new();
+    sources(&src.join(module), &mut files);
+    sources(&src.join(format!("{module}.rs")), &mut files);
     let mut found = Vec::new();
-    let mut stack = vec![Path::new(ROOT).join("src").join(folder)];
-    while let Some(path) = stack.pop() {
-        if path.is_dir() {
-            for entry in std::fs::read_dir(&path).expect("readable source folder") {
-                stack.push(entry.expect("entry").path());
-            }
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            let text = std::fs::read_to_string(&path).expect("readable source");
-            for (at, _) in text.match_indices("crate::") {
-                let module: String = text[at + 7..]
-                    .chars()
-                    .take_while(|c| c.is_alphanumeric() || *c == '_')
-                    .collect();
-                found.push((path.display().to_string(), module));
-            }
+    for path in files {
+        let text = std::fs::read_to_string(&path).expect("readable source");
+        for (at, _) in text.match_indices("crate::") {
+            let name: String = text[at + 7..]
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            found.push((path.display().to_string(), name));
         }
     }
     found
 }
 
+/// The top-level modules: the folders and files of src/ besides the crate roots.
+fn top_level_modules() -> BTreeSet<String> {
+    let src = Path::new(ROOT).join("src");
+    std::fs::read_dir(&src)
+        .expect("src/")
+        .map(|e| e.expect("entry").path())
+        .filter_map(|p| {
+            let name = p.file_stem()?.to_str()?.to_string();
+            let wanted = p.is_dir() || p.extension().is_some_and(|e| e == "rs");
+            (wanted && name != "lib" && name != "bin").then_some(name)
+        })
+        .collect()
+}
+
+#[test]
+fn every_module_has_its_place_in_the_layers() {
+    let listed: BTreeSet<String> = LAYERS.iter().map(|(m, _)| m.to_string()).collect();
+    assert_eq!(
+        top_level_modules(),
+        listed,
+        "src/ and LAYERS in tests/layers.rs differ: give a new module its row (what it may use)"
+    );
+}
+
 #[test]
 fn dependencies_point_one_way() {
-    let forbidden: &[(&str, &[&str])] = &[
-        (
-            "numerics",
-            &[
-                "model",
-                "solver",
-                "fmi2",
-                "fmi3",
-                "runtime",
-                "description",
-                "analysis",
-                "cli",
-                "pack",
-            ],
-        ),
-        (
-            "solver",
-            &["model", "fmi2", "description", "analysis", "cli", "pack"],
-        ),
-        (
-            "model",
-            &["fmi2", "description", "analysis", "cli", "pack", "system"],
-        ),
-        (
-            "system",
-            &["fmi2", "description", "analysis", "cli", "pack"],
-        ),
-        (
-            "interface",
-            &["model", "fmi2", "description", "analysis", "cli", "pack"],
-        ),
-        ("description", &["fmi2", "analysis", "cli", "pack"]),
-        ("fmi2", &["analysis", "cli", "pack", "fmi3"]),
-        ("fmi3", &["analysis", "cli", "pack", "fmi2"]),
-        ("runtime", &["fmi2", "fmi3", "analysis", "cli", "pack"]),
-        ("analysis", &["fmi2", "cli", "pack"]),
-    ];
-    for (folder, banned) in forbidden {
-        for (file, module) in imports(folder) {
+    for (module, allowed) in LAYERS {
+        for (file, name) in imports(module) {
             assert!(
-                !banned.contains(&module.as_str()),
-                "{file} ({folder}) uses crate::{module}"
+                name == *module || allowed.contains(&name.as_str()),
+                "{file} ({module}) uses crate::{name}, which its layer may not \
+                 (tests/layers.rs, docs/architecture.md)"
             );
         }
     }
 }
 
 #[test]
-fn unsafe_code_is_forbidden_outside_the_abi_layers() {
-    for folder in [
-        "analysis",
-        "cli",
-        "description",
-        "interface",
-        "model",
-        "numerics",
-        "pack",
-        "runtime",
-        "solver",
-        "system",
-    ] {
-        let module = Path::new(ROOT).join("src").join(folder).join("mod.rs");
-        let text = std::fs::read_to_string(&module).expect("mod.rs");
-        assert!(
-            text.contains("#![forbid(unsafe_code)]"),
-            "{} lacks #![forbid(unsafe_code)]",
-            module.display()
-        );
+fn the_allowed_dependencies_have_no_cycle() {
+    // Each module's allowed modules come before it in LAYERS.
+    for (at, (module, allowed)) in LAYERS.iter().enumerate() {
+        for name in allowed.iter() {
+            if let Some(position) = LAYERS.iter().position(|(m, _)| m == name) {
+                assert!(
+                    position < at,
+                    "{module} may use {name}, which sits above it"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn unsafe_code_is_denied_outside_the_abi_layers() {
+    let lib = std::fs::read_to_string(Path::new(ROOT).join("src/lib.rs")).expect("lib.rs");
+    assert!(
+        lib.contains("#![deny(unsafe_code)]"),
+        "src/lib.rs lacks #![deny(unsafe_code)]"
+    );
+    let lines: Vec<&str> = lib.lines().collect();
+    for (i, line) in lines.iter().enumerate() {
+        if line.contains("allow(unsafe_code)") {
+            let next = lines.get(i + 1).copied().unwrap_or("");
+            assert!(
+                ABI.iter().any(|m| next.trim() == format!("pub mod {m};")),
+                "src/lib.rs allows unsafe code for `{next}`; only {ABI:?} may have it"
+            );
+        }
+    }
+    let mut files = Vec::new();
+    sources(&Path::new(ROOT).join("src"), &mut files);
+    for path in files {
+        let text = std::fs::read_to_string(&path).expect("readable source");
+        let relative = path
+            .strip_prefix(ROOT)
+            .expect("under the root")
+            .display()
+            .to_string();
+        let in_abi = ABI
+            .iter()
+            .any(|m| relative.starts_with(&format!("src/{m}/")));
+        if relative != "src/lib.rs" && !in_abi {
+            assert!(
+                !text.contains("allow(unsafe_code)"),
+                "{relative} allows unsafe code outside the ABI layers"
+            );
+        }
     }
 }

@@ -1,5 +1,7 @@
 //! The `suspension` command: packs FMUs and writes derived files (see `suspension help`).
 
+#![forbid(unsafe_code)]
+
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
