@@ -11,7 +11,7 @@ import zipfile
 
 import pytest
 
-from conftest import FMU_DIR, HEADERS, LIBRARY, ROOT
+from conftest import BUILD, FMU_DIR, HEADERS, LIBRARY, ROOT
 from test_robustness import LAYOUT, layout_of
 
 C_DIR = ROOT / "tests" / "c"
@@ -23,6 +23,8 @@ pytestmark = pytest.mark.slow  # Wine and qemu
 def cross_tools():
     if os.environ.get("SUSPENSION_SKIP_CROSS") == "1":
         pytest.skip("cross-platform tests skipped: SUSPENSION_SKIP_CROSS=1")
+    if BUILD != "release":
+        pytest.skip("cross-platform tests skipped: the quick build packs linux64 only")
     check = subprocess.run([str(CROSS_BUILD), "--check"], capture_output=True, text=True)
     runners = [tool for tool in ("wine", "qemu-aarch64") if shutil.which(tool) is None]
     if check.returncode != 0 or runners:

@@ -5,7 +5,7 @@ import re
 import runpy
 
 import documents
-from conftest import QUARTER_CAR_FMU, ROOT
+from conftest import FMU_DIR, QUARTER_CAR_FMU, ROOT, SSP_DIR
 
 
 def example(needle):
@@ -15,9 +15,10 @@ def example(needle):
 
 
 def run(code, tmp_path, monkeypatch, capsys):
-    """Run an example from the repository's root, as its page says; what it printed."""
+    """Run an example from the repository's root, as its page says, on the build the
+    tests load (target/fmu, or the quick build's); what it printed."""
     script = tmp_path / "example.py"
-    script.write_text(code)
+    script.write_text(code.replace("target/fmu/", f"{FMU_DIR}/").replace("target/ssp/", f"{SSP_DIR}/"))
     monkeypatch.chdir(ROOT)
     runpy.run_path(str(script))
     return capsys.readouterr()

@@ -75,13 +75,14 @@ def pack(*args, cwd):
 
 @pytest.mark.slow
 def test_pack_works_from_any_directory_and_reports(tmp_path):
-    run = pack("--out", str(tmp_path / "out"), cwd="/")
+    # Its own folders for both outputs: the default target/ssp is what other tests read.
+    run = pack("--out", str(tmp_path / "out"), "--ssp-out", str(tmp_path / "ssp"), cwd="/")
     assert run.returncode == 0, run.stderr
     fmu = tmp_path / "out" / "QuarterCar.fmu"
     size = os.path.getsize(fmu)
     assert f"wrote {fmu} ({size} bytes)" in run.stdout
     # Equal inputs give an equal archive.
-    again = pack("--out", str(tmp_path / "again"), cwd=tmp_path)
+    again = pack("--out", str(tmp_path / "again"), "--ssp-out", str(tmp_path / "ssp-again"), cwd=tmp_path)
     assert again.returncode == 0
     assert (tmp_path / "again" / "QuarterCar.fmu").read_bytes() == fmu.read_bytes()
 
