@@ -68,12 +68,17 @@ def test_the_script_list_is_complete():
     assert {"build-fmu", "test", "cosim", "vehicle-cosim", "vehicle-convergence"} <= set(SCRIPTS)
 
 
-@pytest.mark.parametrize("script", SCRIPTS)
-def test_every_script_explains_itself_without_working(script, tmp_path):
-    command = [str(ROOT / "scripts" / script), "--help"]
+def run_script(script, argument, cwd):
+    """The script with one argument, from `cwd` (copy-fmi-headers with this Python)."""
+    command = [str(ROOT / "scripts" / script), argument]
     if script == "copy-fmi-headers":
         command = [sys.executable] + command
-    run = subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    return subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=cwd)
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_every_script_explains_itself_without_working(script, tmp_path):
+    run = run_script(script, "--help", tmp_path)
     assert run.returncode == 0, run.stderr
     assert "usage" in run.stdout.lower() or run.stdout.startswith("Mutation testing")
     assert list(tmp_path.iterdir()) == []
@@ -81,10 +86,7 @@ def test_every_script_explains_itself_without_working(script, tmp_path):
 
 @pytest.mark.parametrize("script", SCRIPTS)
 def test_every_script_refuses_an_unknown_option_in_one_line_before_working(script, tmp_path):
-    command = [str(ROOT / "scripts" / script), "--no-such-option"]
-    if script == "copy-fmi-headers":
-        command = [sys.executable] + command
-    run = subprocess.run(command, capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    run = run_script(script, "--no-such-option", tmp_path)
     assert run.returncode == 2, run.stderr
     assert len(run.stderr.strip().splitlines()) == 1 and run.stderr.startswith(f"{script}: "), run.stderr
     assert "Compiling" not in run.stderr and run.stdout == ""
