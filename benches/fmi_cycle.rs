@@ -8,7 +8,6 @@
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::hint::black_box;
 use std::time::Instant;
-use suspension_fmu::description::cached_guid;
 use suspension_fmu::model::quarter_car::equations::Parameters;
 use suspension_fmu::model::quarter_car::ENTRY;
 use suspension_fmu::model::{find, Causality, ModelEntry};
@@ -57,7 +56,7 @@ fn library_path() -> std::path::PathBuf {
 }
 
 fn load() -> Fmu {
-    let guid = CString::new(cached_guid(&ENTRY).expect("guid")).expect("guid");
+    let guid = CString::new(ENTRY.guid()).expect("guid");
     load_from(&library_path(), guid)
 }
 
@@ -799,7 +798,7 @@ struct ModelRow {
 /// step-size change, its lifecycle and its memory per instance (heap bytes held, over 2,000 instances that took a step).
 fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
     let id = entry.spec.model_identifier;
-    let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
+    let guid = CString::new(entry.guid()).expect("guid");
     let (inputs, outputs) = ports(entry);
     let (m, p) = (inputs.len(), outputs.len());
     let (n, _) = sizes(entry);
@@ -897,7 +896,7 @@ fn profile_model(fmu: &Fmu, id: &str, h: f64, count: usize) {
         eprintln!("BENCH_PROFILE_MODEL: no model {id:?}");
         std::process::exit(2);
     };
-    let guid = CString::new(cached_guid(entry).expect("guid")).expect("guid");
+    let guid = CString::new(entry.guid()).expect("guid");
     let (inputs, outputs) = ports(entry);
     let lifecycles: usize = std::env::var("BENCH_PROFILE_LIFECYCLE")
         .ok()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{ed21137d-a13c-5f66-8a1e-a7537c23bf4b}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{e6724f63-7cb5-8655-862b-44735b6ad878}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">

@@ -26,18 +26,10 @@ const LAYERS: &[(&str, &[&str])] = &[
     ),
     ("system", &["model"]),
     ("description", &["interface", "model", "system"]),
-    // The runtime renders the description for the GUID at the first instantiate: an
-    // arrow the codebase issue (27) moves to build time.
-    ("runtime", &["description", "interface", "model"]),
-    ("ffi", &["description", "model", "runtime"]),
-    (
-        "fmi2",
-        &["description", "ffi", "interface", "model", "runtime"],
-    ),
-    (
-        "fmi3",
-        &["description", "ffi", "interface", "model", "runtime"],
-    ),
+    ("runtime", &["interface", "model"]),
+    ("ffi", &["model", "runtime"]),
+    ("fmi2", &["ffi", "interface", "model", "runtime"]),
+    ("fmi3", &["ffi", "interface", "model", "runtime"]),
     ("analysis", &["model", "numerics"]),
     ("pack", &["description", "model", "system"]),
     (

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{ed21137d-a13c-5f66-8a1e-a7537c23bf4b}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{e6724f63-7cb5-8655-862b-44735b6ad878}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Road" instantiationToken="{333a7319-870f-5be7-b7b0-a70b28d4587e}" description="road profile source: seed 2's pulse train, bump, sine, sine sweep, ISO 8608 random road" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Road" instantiationToken="{b1253e88-c3f5-873c-ade4-55c3145ad94e}" description="road profile source: seed 2's pulse train, bump, sine, sine sweep, ISO 8608 random road" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="Road" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="Road" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>

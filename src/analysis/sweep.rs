@@ -37,25 +37,21 @@ pub fn linspace(low: f64, high: f64, count: usize) -> Vec<f64> {
 }
 
 /// The figures a sweep reports for a model: (column name, output row in the
-/// realisation), comfort first, then each wheel's tire force, then each travel.
+/// realisation), one per RMS statistic its table declares, in table order (comfort
+/// first, then each corner's tire force and travel).
 pub fn figures(spec: &ModelSpec) -> Vec<(String, usize)> {
     let outputs = Ports::of(spec).outputs;
-    let name = |row: usize| spec.variables[outputs[row]].name;
-    let comfort = |n: &str| n == "acc_s_wk" || n == "acc_seat_wk";
-    let tire = |n: &str| {
-        n == "tire_force" || n.starts_with("tire_force_") && !n.starts_with("tire_force_total")
-    };
-    let travel = |n: &str| n == "susp_defl" || n.starts_with("susp_defl_");
-    let kinds: [&dyn Fn(&str) -> bool; 3] = [&comfort, &tire, &travel];
-    let mut picked = Vec::new();
-    for wanted in kinds {
-        for row in 0..outputs.len() {
-            if wanted(name(row)) {
-                picked.push((format!("rms_{}", name(row)), row));
-            }
-        }
-    }
-    picked
+    (0..spec.variables.len())
+        .filter_map(
+            |vr| match crate::model::lti::statistics::declared(spec, vr) {
+                Some((crate::model::Statistic::Rms, of)) => outputs
+                    .iter()
+                    .position(|&row| row == of)
+                    .map(|row| (spec.variables[vr].name.to_string(), row)),
+                _ => None,
+            },
+        )
+        .collect()
 }
 
 /// The number of designs on the grid.

@@ -148,7 +148,7 @@ fn parse(args: &[String]) -> Result<Request, CliError> {
     let total = axes
         .iter()
         .try_fold(1usize, |n, (_, a)| n.checked_mul(a.values.len()));
-    if !total.is_some_and(|n| n <= MOST_DESIGNS) {
+    if total.is_none_or(|n| n > MOST_DESIGNS) {
         return Err(CliError::usage(format!(
             "the grid has more than {MOST_DESIGNS} designs"
         )));

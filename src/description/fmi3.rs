@@ -5,18 +5,15 @@
 
 use super::xml3::{self, Attributes, Dependencies, StructureElement as Unknown};
 use super::{
-    cached_guid, default_experiment, dependency_list, log_categories, start_text, structure_of,
+    default_experiment, dependency_list, log_categories, start_text, structure_of,
     unit_definitions, xml_document, DescriptionError, GENERATION_TOOL,
 };
 use crate::interface::CAPABILITIES;
-use crate::model::{find, Initial, ModelSpec, VarType};
+use crate::model::{Initial, ModelSpec, VarType};
 
 /// The complete FMI 3.0 modelDescription.xml of a model.
 pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
-    let token = find(spec.model_identifier)
-        .and_then(cached_guid)
-        .map(str::to_string)
-        .map_or_else(|| super::guid(spec), Ok)?;
+    let token = super::guid(spec)?;
     let common = || xml3::Common {
         model_identifier: spec.model_identifier,
         needs_execution_tool: false,

@@ -14,8 +14,9 @@ mod xml3;
 
 use crate::interface::logging::{Category, LOG_ALL};
 use crate::interface::CAPABILITIES;
+use crate::model::guid;
 use crate::model::lti::structure::structure;
-use crate::model::{Causality, Initial, ModelEntry, ModelSpec, VarType, Variable};
+use crate::model::{Causality, Initial, ModelSpec, VarType, Variable};
 use serde::Serialize;
 use std::fmt;
 
@@ -39,43 +40,9 @@ pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
     render(spec, guid(spec)?, GENERATION_TOOL.to_string())
 }
 
-/// The interface hash of a model, as `{xxxxxxxx-xxxx-5xxx-yxxx-xxxxxxxxxxxx}`.
+/// The interface hash of a model (see [`crate::model::guid`]).
 pub fn guid(spec: &ModelSpec) -> Result<String, DescriptionError> {
-    let interface = render(spec, String::new(), String::new())?;
-    let digest = sha1_smol::Sha1::from(interface.as_bytes()).digest().bytes();
-    let mut bytes = [0u8; 16];
-    bytes.copy_from_slice(&digest[..16]);
-    bytes[6] = (bytes[6] & 0x0f) | 0x50; // version 5: name-based, SHA-1
-    bytes[8] = (bytes[8] & 0x3f) | 0x80; // RFC 4122 variant
-    let hex: String = bytes.iter().map(|b| format!("{b:02x}")).collect();
-    Ok(format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    ))
-}
-
-/// Length of a GUID in braces: `{` 36 characters `}`.
-pub const GUID_LENGTH: usize = 38;
-
-/// The GUID of a model, computed once per process and kept in the model's entry
-/// (no heap: a library that is unloaded leaves nothing behind).
-pub fn cached_guid(entry: &'static ModelEntry) -> Option<&'static str> {
-    let bytes = entry.guid_cache.get_or_init(|| {
-        let mut out = [0u8; GUID_LENGTH];
-        if let Ok(g) = guid(entry.spec) {
-            if g.len() == GUID_LENGTH {
-                out.copy_from_slice(g.as_bytes());
-            }
-        }
-        out
-    });
-    std::str::from_utf8(bytes)
-        .ok()
-        .filter(|g| g.starts_with('{'))
+    Ok(guid::as_text(&guid::interface_guid(spec)).to_string())
 }
 
 /// A real number as the XML writes it: shortest round-trip form.
@@ -355,9 +322,9 @@ mod tests {
     /// one of them in any row changes the GUID.
     #[test]
     fn guid_changes_with_every_interface_attribute() {
-        use crate::model::Variability;
+        use crate::model::{Capability, Role, Variability};
         type Edit = fn(&mut Variable);
-        let edits: [(&str, Edit); 8] = [
+        let edits: [(&str, Edit); 9] = [
             ("name", |v| v.name = "renamed"),
             ("unit", |v| {
                 v.unit = if v.unit == Some("m") {
@@ -402,6 +369,13 @@ mod tests {
                 })
             }),
             ("description", |v| v.description = "changed"),
+            ("role", |v| {
+                v.role = if v.role == Role::Plain {
+                    Role::Switch(Capability::Statistics)
+                } else {
+                    Role::Plain
+                }
+            }),
         ];
         let first = guid(&SPEC).expect("guid");
         for row in 0..SPEC.variables.len() {

@@ -10,7 +10,6 @@
 
 pub mod fmu_state;
 
-use crate::description::cached_guid;
 use crate::model::{ModelEntry, MODELS};
 use crate::runtime::instance::Interface;
 use crate::runtime::instance::{Instance, INSTANCE_MAGIC};
@@ -107,11 +106,11 @@ pub fn model_for_token(function: &str, token: &str) -> Result<&'static ModelEntr
     MODELS
         .iter()
         .copied()
-        .find(|entry| cached_guid(entry) == Some(token))
+        .find(|entry| entry.guid() == token)
         .ok_or_else(|| {
             let known: Vec<String> = MODELS
                 .iter()
-                .map(|e| format!("{} {}", e.spec.model_name, cached_guid(e).unwrap_or("?")))
+                .map(|e| format!("{} {}", e.spec.model_name, e.guid()))
                 .collect();
             format!(
                 "{function}: {token} matches no model of this library (it serves {})",

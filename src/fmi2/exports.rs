@@ -822,14 +822,13 @@ const _: [Fmi2StatusKind; 2] = [FMI2_DO_STEP_STATUS, FMI2_PENDING_STATUS];
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::description::cached_guid;
     use crate::ffi::instance;
     use crate::model::quarter_car::ENTRY;
     use crate::runtime::state::InstanceState;
     use std::ffi::CString;
 
     fn instantiate() -> Fmi2Component {
-        let guid = CString::new(cached_guid(&ENTRY).unwrap_or_default()).unwrap_or_default();
+        let guid = CString::new(ENTRY.guid()).unwrap_or_default();
         // SAFETY: valid strings; NULL callbacks and resource location are tolerated.
         unsafe {
             fmi2Instantiate(

@@ -1124,13 +1124,12 @@ pub unsafe extern "C" fn fmi3DoStep(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::description::cached_guid;
     use crate::model::quarter_car::{vr, ENTRY};
     use crate::runtime::state::InstanceState;
     use std::ffi::CString;
 
     fn instantiate() -> Fmi3Instance {
-        let token = CString::new(cached_guid(&ENTRY).unwrap_or_default()).unwrap_or_default();
+        let token = CString::new(ENTRY.guid()).unwrap_or_default();
         // SAFETY: valid strings; no logger, no intermediate variables.
         unsafe {
             fmi3InstantiateCoSimulation(

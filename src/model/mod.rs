@@ -7,6 +7,7 @@ pub mod body;
 pub mod controller;
 pub mod corner;
 pub mod full_car;
+pub mod guid;
 pub mod half_car;
 pub mod lti;
 pub mod mechanical;
@@ -21,8 +22,8 @@ pub mod vehicle_road;
 pub mod weighting;
 
 pub use variable::{
-    access_table, Access, Causality, DefaultExperiment, Initial, ModelSpec, UnitDef, VarType,
-    Variability, Variable,
+    access_table, Access, Capability, Causality, DefaultExperiment, Initial, ModelSpec, Role,
+    Statistic, UnitDef, VarType, Variability, Variable,
 };
 
 use std::fmt;
@@ -205,8 +206,8 @@ pub struct ModelEntry {
     pub create: fn() -> Box<dyn Model>,
     /// For a linear plant: its realisation, which the analyses work on.
     pub realise: Option<Realiser>,
-    /// The GUID, filled on first use (see `description::cached_guid`).
-    pub guid_cache: std::sync::OnceLock<[u8; 38]>,
+    /// The GUID (FMI 3.0: the instantiation token), computed by the compiler.
+    pub guid_bytes: [u8; guid::GUID_LENGTH],
 }
 
 impl ModelEntry {
@@ -215,8 +216,13 @@ impl ModelEntry {
             spec,
             create,
             realise: None,
-            guid_cache: std::sync::OnceLock::new(),
+            guid_bytes: guid::interface_guid(spec),
         }
+    }
+
+    /// The model's GUID, `{...}`: a hash of its whole interface.
+    pub fn guid(&'static self) -> &'static str {
+        guid::as_text(&self.guid_bytes)
     }
 
     /// The entry of a linear plant: the generic glue as its model, and its realisation.
@@ -225,7 +231,7 @@ impl ModelEntry {
             spec,
             create: boxed::<lti::Linear<P>>,
             realise: Some(P::realise),
-            guid_cache: std::sync::OnceLock::new(),
+            guid_bytes: guid::interface_guid(spec),
         }
     }
 }

@@ -111,6 +111,37 @@ pub struct Variable {
     pub depends_on_inputs: &'static [usize],
     /// For a state derivative: the value reference of its continuous state.
     pub derivative_of: Option<usize>,
+    /// What the generic layers do with the row beyond its FMI attributes.
+    pub role: Role,
+}
+
+/// The part a row plays for the generic layers, so that they never go by its name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// An ordinary variable.
+    Plain,
+    /// A running statistic of the output with this value reference.
+    Statistic(Statistic, usize),
+    /// The Boolean parameter that turns a capability on or off.
+    Switch(Capability),
+}
+
+/// What a running-statistic output reports about its source output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Statistic {
+    /// The RMS since the start of the run.
+    Rms,
+    /// The largest magnitude since the start of the run.
+    Max,
+}
+
+/// A capability a Boolean parameter switches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Capability {
+    /// Keep the running statistics (off: they stay 0 and a step skips their work).
+    Statistics,
+    /// Start at rest in the static equilibrium for the inputs at the start time.
+    StartInEquilibrium,
 }
 
 impl Variable {
@@ -132,6 +163,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -162,6 +194,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -182,6 +215,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -212,6 +246,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -229,6 +264,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -267,6 +303,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -303,6 +340,30 @@ impl Variable {
         }
     }
 
+    /// The same output as the RMS of output `of` since the start of the run.
+    pub const fn rms_of(self, of: usize) -> Self {
+        Variable {
+            role: Role::Statistic(Statistic::Rms, of),
+            ..self
+        }
+    }
+
+    /// The same output as the largest |output `of`| since the start of the run.
+    pub const fn max_of(self, of: usize) -> Self {
+        Variable {
+            role: Role::Statistic(Statistic::Max, of),
+            ..self
+        }
+    }
+
+    /// The same Boolean parameter as the switch of `capability`.
+    pub const fn switches(self, capability: Capability) -> Self {
+        Variable {
+            role: Role::Switch(capability),
+            ..self
+        }
+    }
+
     /// The same output with direct feedthrough from these inputs (value references).
     pub const fn depends_on(self, inputs: &'static [usize]) -> Self {
         Variable {
@@ -328,6 +389,7 @@ impl Variable {
             description,
             depends_on_inputs: &[],
             derivative_of: None,
+            role: Role::Plain,
         }
     }
 
@@ -497,6 +559,15 @@ impl ModelSpec {
             .collect();
         pairs.sort_unstable();
         pairs
+    }
+
+    /// The value reference of the Boolean parameter that switches `capability`.
+    pub fn switch(&self, capability: Capability) -> Option<usize> {
+        self.variables.iter().position(|v| {
+            v.role == Role::Switch(capability)
+                && v.var_type == VarType::Boolean
+                && v.causality == Causality::Parameter
+        })
     }
 
     /// Start values of all variables; variables without a start value begin at 0.

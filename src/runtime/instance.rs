@@ -879,7 +879,7 @@ impl Instance {
 
     /// The model's GUID, as fmi2Instantiate checked it.
     pub fn guid(&self) -> &'static str {
-        crate::description::cached_guid(self.entry).unwrap_or("")
+        self.entry.guid()
     }
 
     /// Everything needed to continue from here bit-exactly.

@@ -10,7 +10,7 @@ use super::mechanical::{Coordinate, Mechanism};
 use super::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
-use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -73,9 +73,9 @@ crate::variable_table! {
     der_x_wk6: derivative(vr::x_wk6, "", "time derivative of x_wk6").named("der(x_wk6)").without_unit(),
     der_x_wk7: derivative(vr::x_wk7, "", "time derivative of x_wk7").named("der(x_wk7)").without_unit(),
     der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
-    rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step"),
-    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
+    rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::acc_seat_wk),
+    max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step").max_of(vr::acc_seat_wk),
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work").switches(Capability::Statistics),
 }
 
 static UNITS: [UnitDef; 10] = [

@@ -16,7 +16,7 @@ use super::vehicle::{
     comfort_weighting, require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount,
     Placement, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
-use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -100,7 +100,7 @@ crate::variable_table! {
     wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear wheel hop (both rear wheels together) mode"),
     axle_roll_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the rear axle roll (rear wheels against each other) mode"),
     axle_roll_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear axle roll (rear wheels against each other) mode"),
-    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state"),
+    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state").switches(Capability::StartInEquilibrium),
     x_zs: state("m", "state: the body heave zs"),
     x_vs: state("m/s", "state: the body heave velocity vs"),
     x_pitch: state("rad", "state: the body pitch angle"),
@@ -170,20 +170,20 @@ crate::variable_table! {
     der_x_wk6: derivative(vr::x_wk6, "", "time derivative of x_wk6").named("der(x_wk6)").without_unit(),
     der_x_wk7: derivative(vr::x_wk7, "", "time derivative of x_wk7").named("der(x_wk7)").without_unit(),
     der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
-    rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step"),
-    rms_tire_force_fl: output("N", "RMS of tire_force_fl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    rms_susp_defl_fl: output("m", "RMS of susp_defl_fl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_susp_defl_fl: output("m", "largest |susp_defl_fl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
-    rms_tire_force_fr: output("N", "RMS of tire_force_fr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    rms_susp_defl_fr: output("m", "RMS of susp_defl_fr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_susp_defl_fr: output("m", "largest |susp_defl_fr| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
-    rms_tire_force_rl: output("N", "RMS of tire_force_rl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    rms_susp_defl_rl: output("m", "RMS of susp_defl_rl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_susp_defl_rl: output("m", "largest |susp_defl_rl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
-    rms_tire_force_rr: output("N", "RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    rms_susp_defl_rr: output("m", "RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_susp_defl_rr: output("m", "largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::acc_seat_wk),
+    max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step").max_of(vr::acc_seat_wk),
+    rms_tire_force_fl: output("N", "RMS of tire_force_fl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force_fl),
+    rms_susp_defl_fl: output("m", "RMS of susp_defl_fl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl_fl),
+    max_susp_defl_fl: output("m", "largest |susp_defl_fl| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl_fl),
+    rms_tire_force_fr: output("N", "RMS of tire_force_fr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force_fr),
+    rms_susp_defl_fr: output("m", "RMS of susp_defl_fr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl_fr),
+    max_susp_defl_fr: output("m", "largest |susp_defl_fr| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl_fr),
+    rms_tire_force_rl: output("N", "RMS of tire_force_rl since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force_rl),
+    rms_susp_defl_rl: output("m", "RMS of susp_defl_rl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl_rl),
+    max_susp_defl_rl: output("m", "largest |susp_defl_rl| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl_rl),
+    rms_tire_force_rr: output("N", "RMS of tire_force_rr since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force_rr),
+    rms_susp_defl_rr: output("m", "RMS of susp_defl_rr since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl_rr),
+    max_susp_defl_rr: output("m", "largest |susp_defl_rr| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl_rr),
     semi_active: boolean_parameter(false, "semi-active dampers: each one's coefficient is its command input Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)"),
     Bs_min: parameter(300.0, "N.s/m", "least coefficient of a semi-active damper (>= 0: it can only dissipate)").tunable(),
     Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of a semi-active damper").tunable(),
@@ -203,7 +203,7 @@ crate::variable_table! {
     acc_s_rl: output("m/s2", "body vertical acceleration at the rear left suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     vs_rr: output("m/s", "body vertical velocity at the rear right suspension mount (a corner controller's vs)"),
     acc_s_rr: output("m/s2", "body vertical acceleration at the rear right suspension mount (a corner controller's acc_s)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
-    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work").switches(Capability::Statistics),
 }
 
 static UNITS: [UnitDef; 14] = [

@@ -17,7 +17,7 @@ pub mod switched;
 
 use super::mechanical::modes::{modes, Motion};
 use super::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
-use super::{check_saved_finite, saved_flag, Causality, Model, ModelError, ModelSpec, VarType};
+use super::{check_saved_finite, saved_flag, Capability, Causality, Model, ModelError, ModelSpec};
 use crate::solver::StepCache;
 use nalgebra::DMatrix;
 use std::marker::PhantomData;
@@ -136,10 +136,6 @@ pub trait LinearPlant: Send + 'static {
     }
 }
 
-/// The name of the switch every linear plant may declare (a boolean parameter): start
-/// in the static equilibrium for the inputs at the start time.
-pub const EQUILIBRIUM_SWITCH: &str = "start_in_equilibrium";
-
 /// The value references of a table's inputs and its linear outputs (not the running
 /// statistics, [`statistics`]), in table order, and of the equilibrium switch if the
 /// table has one.
@@ -148,6 +144,8 @@ pub struct Ports {
     pub inputs: Vec<usize>,
     pub outputs: Vec<usize>,
     pub equilibrium: Option<usize>,
+    /// The name of the equilibrium switch, for the errors it leads to.
+    pub equilibrium_name: &'static str,
 }
 
 impl Ports {
@@ -165,11 +163,10 @@ impl Ports {
         Ports {
             inputs: with(Causality::Input),
             outputs: with(Causality::Output),
-            equilibrium: spec.variables.iter().position(|v| {
-                v.name == EQUILIBRIUM_SWITCH
-                    && v.var_type == VarType::Boolean
-                    && v.causality == Causality::Parameter
-            }),
+            equilibrium: spec.switch(Capability::StartInEquilibrium),
+            equilibrium_name: spec
+                .switch(Capability::StartInEquilibrium)
+                .map_or("", |vr| spec.variables[vr].name),
         }
     }
 
@@ -822,7 +819,7 @@ fn equilibrium(
         .filter(|x| x.iter().all(|v| v.is_finite()))
         .ok_or_else(|| {
             ModelError::for_variable(
-                EQUILIBRIUM_SWITCH,
+                ports.equilibrium_name,
                 "the plant has no unique static equilibrium (A is singular)",
             )
         })

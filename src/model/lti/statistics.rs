@@ -1,57 +1,39 @@
 //! Running statistics of a linear plant's outputs since the start of the run, declared
-//! by name in the variable table: an output `rms_<name>` is the RMS of output `<name>`
-//! (the square root of the integral of its square over the elapsed time), `max_<name>`
-//! the largest |<name>|. Each step adds its exact share ([`crate::solver::quadratic`]),
-//! so the figures do not depend on the step size. Owns the naming rule, the
+//! by role in the variable table: an output with [`Role::Statistic`] `Rms` of `<name>`
+//! is its RMS (the square root of the integral of its square over the elapsed time),
+//! one with `Max` the largest |<name>|. Each step adds its exact share ([`crate::solver::quadratic`]),
+//! so the figures do not depend on the step size. Owns the reading of the roles, the
 //! accumulators (they travel in the FMU state), their caches per step size, and the
 //! laziness that makes unread statistics almost free.
 
 #![forbid(unsafe_code)]
 
-use crate::model::{Causality, ModelError, ModelSpec};
+use crate::model::{Capability, Causality, ModelError, ModelSpec, Role, Statistic};
 use crate::solver::quadratic::{stretch_integrals, MaximaRows, Propagator, StepIntegrals};
 use crate::solver::SolverError;
 use nalgebra::{DMatrix, DVector};
 
 /// What a statistic output reports.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kind {
-    Rms,
-    Max,
-}
+pub type Kind = Statistic;
 
-/// The statistic that output `vr` declares by its name, and the value reference of
-/// the output it is about; `None` for an ordinary output.
+/// The statistic that output `vr` is by its role, and the value reference of the
+/// output it is about; `None` for an ordinary output.
 pub fn declared(spec: &ModelSpec, vr: usize) -> Option<(Kind, usize)> {
     let v = spec.variables.get(vr)?;
-    if v.causality != Causality::Output {
-        return None;
+    match v.role {
+        Role::Statistic(kind, of) if v.causality == Causality::Output => Some((kind, of)),
+        _ => None,
     }
-    let (kind, of) = if let Some(of) = v.name.strip_prefix("rms_") {
-        (Kind::Rms, of)
-    } else {
-        (Kind::Max, v.name.strip_prefix("max_")?)
-    };
-    let source = spec
-        .variables
-        .iter()
-        .position(|s| s.name == of && s.causality == Causality::Output)?;
-    Some((kind, source))
 }
 
-/// Whether the table's Boolean parameter `statistics`, where it has one, keeps the
-/// statistics on: off, they are not kept and their outputs stay 0, and a step skips
-/// their work.
+/// Whether the table's switch of [`Capability::Statistics`], where it has one, keeps
+/// the statistics on: off, they are not kept and their outputs stay 0, and a step
+/// skips their work.
 pub fn kept(spec: &ModelSpec, values: &[f64]) -> bool {
-    spec.variables
-        .iter()
-        .position(|v| v.name == SWITCH)
+    spec.switch(Capability::Statistics)
         .and_then(|vr| values.get(vr))
-        .map_or(true, |&on| on != 0.0)
+        .is_none_or(|&on| on != 0.0)
 }
-
-/// The name of the Boolean parameter that switches the statistics.
-pub const SWITCH: &str = "statistics";
 
 /// One output the statistics are about.
 #[derive(Debug, Clone)]

@@ -14,7 +14,7 @@ use super::vehicle::effects::{
 };
 use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{comfort_weighting, require, CornerOutputs, Mount, Placement, COMFORT};
-use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 use equations::Parameters;
 
 crate::variable_table! {
@@ -44,7 +44,7 @@ crate::variable_table! {
     wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)"),
     body_damping_ratio: calculated_parameter(None, "damping ratio of the body-bounce mode (above 1 when overdamped)"),
     wheel_damping_ratio: calculated_parameter(None, "damping ratio of the wheel-hop mode (above 1 when overdamped)"),
-    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state"),
+    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of the initial state").switches(Capability::StartInEquilibrium),
     x_zs: state("m", "state: sprung-mass displacement zs"),
     x_vs: state("m/s", "state: the sprung-mass velocity vs"),
     x_zu: state("m", "state: unsprung-mass displacement zu"),
@@ -84,17 +84,17 @@ crate::variable_table! {
     der_x_wk6: derivative(vr::x_wk6, "", "time derivative of x_wk6").named("der(x_wk6)").without_unit(),
     der_x_wk7: derivative(vr::x_wk7, "", "time derivative of x_wk7").named("der(x_wk7)").without_unit(),
     der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
-    rms_acc_s_wk: output("m/s2", "RMS of acc_s_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_acc_s_wk: output("m/s2", "largest |acc_s_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step"),
-    rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step"),
-    max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step"),
+    rms_acc_s_wk: output("m/s2", "RMS of acc_s_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::acc_s_wk),
+    max_acc_s_wk: output("m/s2", "largest |acc_s_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step").max_of(vr::acc_s_wk),
+    rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force),
+    rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl),
+    max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl),
     semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)"),
     Bs_min: parameter(300.0, "N.s/m", "least coefficient of the semi-active damper (>= 0: it can only dissipate)").tunable(),
     Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
     Bs_cmd: input(1500.0, "N.s/m", "damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
     Bs_applied: output("N.s/m", "damping coefficient in force: Bs, or with semi_active the clamped Bs_cmd") <- [Bs_cmd],
-    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work"),
+    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work").switches(Capability::Statistics),
 }
 
 static UNITS: [UnitDef; 9] = [
