@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{1f82170d-c744-8e48-823d-e504859e3232}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{1ec650e7-3c10-8e85-8200-4058e623f102}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -88,7 +88,7 @@
     <ScalarVariable name="vu" valueReference="15" description="unsprung-mass velocity Z_u'" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_s" valueReference="16" description="sprung-mass acceleration Z_s'' (ride comfort, seed 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_s" valueReference="16" description="sprung-mass acceleration Z_s'' (ride comfort, paper 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="acc_u" valueReference="17" description="unsprung-mass acceleration Z_u''" causality="output" variability="continuous" initial="calculated">
@@ -175,7 +175,7 @@
     <ScalarVariable name="F_strut" valueReference="44" description="dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_body" valueReference="45" description="dry friction of the body against the fixed frame (seed 2's rig bearings); 0 for none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_body" valueReference="45" description="dry friction of the body against the fixed frame (paper 2's rig bearings); 0 for none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_wheel" valueReference="46" description="dry friction of the wheel against the fixed frame; 0 for none" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoad" guid="{45d2cf5d-8f39-8afc-a329-c62d225e196a}" description="road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoad" guid="{e2430910-70a6-865e-ac5a-15312bdef552}" description="road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="VehicleRoad" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="VehicleRoad" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -25,7 +25,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="3.0" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="profile" valueReference="0" description="road profile: 1 pulse train (seed 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="profile" valueReference="0" description="road profile: 1 pulse train (paper 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="pulse_amplitude" valueReference="1" description="pulse train: height of the square command" causality="parameter" variability="fixed" initial="exact">
@@ -40,7 +40,7 @@
     <ScalarVariable name="pulse_start" valueReference="4" description="pulse train: time of the first rising edge" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pulse_time_constant" valueReference="5" description="pulse train: first-order lag of the actuator (seed 2's pneumatic cylinder); 0 = square wave" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pulse_time_constant" valueReference="5" description="pulse train: first-order lag of the actuator (paper 2's pneumatic cylinder); 0 = square wave" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="bump_height" valueReference="6" description="bump: height of the (1 - cos) bump" causality="parameter" variability="fixed" initial="exact">

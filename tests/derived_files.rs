@@ -1,7 +1,8 @@
 //! Files derived from the variable table stay in step with the code: the committed
-//! modelDescription XML and each model page's variable table (docs/models/).
+//! modelDescription XML, the manifest, and each model's page (docs/models/).
 
-use suspension_fmu::description::{fmi3, html::markdown_table, model_description};
+use suspension_fmu::description::html::{model_page, VARIABLES_PLACEHOLDER};
+use suspension_fmu::description::{fmi3, model_description};
 use suspension_fmu::model::MODELS;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
@@ -32,22 +33,42 @@ fn committed_model_descriptions_match_the_code() {
 }
 
 #[test]
-fn model_pages_variable_tables_match_the_code() {
+fn committed_manifest_matches_the_code() {
+    let path = format!("{ROOT}/modelDescription/models.json");
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        committed == suspension_fmu::description::manifest::manifest(),
+        "{path} differs from what the code generates. \
+         Run `cargo run --release -- describe` and commit the diff."
+    );
+}
+
+#[test]
+fn model_pages_match_the_code() {
     for entry in MODELS {
         let id = entry.spec.model_identifier;
         let path = format!("{ROOT}/docs/models/{id}.md");
         let page = std::fs::read_to_string(&path).unwrap_or_default();
-        let begin = format!("<!-- variables:{id} -->\n");
-        let end = format!("<!-- /variables:{id} -->");
-        let start = page
-            .find(&begin)
-            .unwrap_or_else(|| panic!("{path} has no {begin:?} marker"))
-            + begin.len();
-        let stop = page[start..].find(&end).expect("closing marker") + start;
+        assert!(
+            page == model_page(entry.spec),
+            "{path} differs from what the code generates from the model's documentation.md \
+             and variable table. Run `cargo run --release -- describe` and commit the diff."
+        );
+    }
+}
+
+#[test]
+fn every_model_page_has_its_variable_table() {
+    for entry in MODELS {
         assert_eq!(
-            &page[start..stop],
-            markdown_table(entry.spec),
-            "{path}: the variable table is out of date: paste `cargo run --release -- variables {id}`"
+            entry
+                .spec
+                .documentation
+                .matches(VARIABLES_PLACEHOLDER)
+                .count(),
+            1,
+            "{}: documentation.md must say {VARIABLES_PLACEHOLDER} once, where the table goes",
+            entry.spec.model_identifier
         );
     }
 }

@@ -14,11 +14,10 @@ import fmpy
 from fmpy.fmi2 import FMU2Model
 
 import drive
+import manifest
 from conftest import FMU_DIR, ROOT, SUSPENSION
 
-LINEAR = ["QuarterCar", "HalfCar", "FullCar", "Corner", "Body"]
-PARAMS = {"QuarterCar": {"Bt": 90.0}, "HalfCar": {"Bt_f": 70.0, "Bt_r": 40.0}, "FullCar": {"Bt_fl": 0.0},
-          "Corner": {"Bt": 60.0}, "Body": {}}
+LINEAR = manifest.models(linear=True, model_exchange=True)
 
 
 def names(description, causality):
@@ -34,7 +33,7 @@ def derivative_names(description):
 
 
 def params_of(model):
-    return {k: v for k, v in PARAMS[model].items() if k != "Bt_fl"}
+    return {k: v for k, v in manifest.checks(model, "derivatives").items() if k != "Bt_fl"}
 
 
 def jacobian(fmu, slave, unknowns, knowns):

@@ -16,9 +16,10 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
+import manifest
 from conftest import FMU_DIR, HEADERS, LIBRARY, ROOT
 
-MODELS = ["QuarterCar", "HalfCar", "FullCar", "Corner", "Body", "Road", "VehicleRoad"]
+MODELS = manifest.models(model_exchange=True)
 FMI3_DIR = FMU_DIR / "fmi3"
 C_DIR = ROOT / "tests" / "c"
 FMI3_FOLDERS = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "aarch64-linux": "aarch64-linux"}
@@ -170,7 +171,7 @@ def drive_from(fmu, vr, t, steps, h=0.01):
     return seen
 
 
-@pytest.mark.parametrize("model", ["QuarterCar", "HalfCar", "FullCar", "Corner"])
+@pytest.mark.parametrize("model", manifest.models(linear=True, model_exchange=True))
 def test_fmi3_derivatives_match_fmi2_and_the_adjoint_is_the_transpose(model, tmp_path):
     slave = Fmi3Slave(model, tmp_path)
     fmu3, vr = slave.fmu, slave.vr

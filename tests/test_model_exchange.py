@@ -12,14 +12,14 @@ import fmpy
 import fmpy.validation
 
 import drive
+import manifest
 import reference
 from conftest import FMU_DIR
 
-MODELS = ["QuarterCar", "Road", "HalfCar", "FullCar", "Corner", "Body", "VehicleRoad"]
+MODELS = manifest.models(model_exchange=True)
 # The mechanical states, then (for the models with a seat or a body) the 8 states of
-# the comfort weighting Wk.
-STATES = {"QuarterCar": 4 + 8, "Road": 0, "HalfCar": 8 + 8, "FullCar": 14 + 8, "Corner": 2, "Body": 6 + 8,
-          "VehicleRoad": 0}
+# the comfort weighting Wk, as the manifest lists them.
+STATES = {model: len(manifest.states(model)) for model in MODELS}
 
 
 @pytest.mark.parametrize("model", MODELS)

@@ -13,20 +13,15 @@ import numpy as np
 import pytest
 
 import drive
+import manifest
 from conftest import FMU_DIR, ROOT
 
 REFERENCE_DIR = ROOT / "tests" / "reference"
 RELATIVE_TOLERANCE = 1e-14
 
-SCENARIOS = {
-    "QuarterCar": {"Ms": 320.0, "Mu": 42.0, "Bs": 1800.0, "Bt": 150.0, "zs0": 0.01, "vu0": -0.2},
-    "Road": {"profile": 5, "iso_class": 4, "iso_seed": 7, "speed": 20.0},
-    "HalfCar": {"Iyy": 1650.0, "Bt_f": 120.0, "Bs_r": 2500.0, "x_seat": 0.4},
-    "FullCar": {"Ixx": 480.0, "Bt_r": 90.0, "Karb_f": 18000.0, "y_seat": -0.35},
-    "Corner": {"Mu": 40.0, "Bt": 80.0, "Bs": 1700.0},
-    "Body": {"Ms": 1300.0, "Ixx": 500.0, "y_seat": -0.3},
-    "VehicleRoad": {"profile": 5, "iso_class": 5, "iso_seed": 3, "right_track": 2, "speed": 15.0, "wheelbase": 2.7},
-}
+# Every model runs; its folder's checks.toml may set parameters off their defaults
+# ([reference]).
+SCENARIOS = {model: manifest.checks(model, "reference") for model in manifest.MODELS}
 
 
 # Every RECORD_EVERY-th row is kept (one per cycle of the four step sizes), to keep the
@@ -107,4 +102,5 @@ def test_outputs_equal_the_recorded_reference(model):
         peak = max(np.max(np.abs(recorded[:, j])), 1e-300)
         error = np.max(np.abs(values[:, j] - recorded[:, j])) / peak
         assert error <= RELATIVE_TOLERANCE, (name, error)
-        assert peak > 1e-6 or name == "time", f"{name} never moves in the scenario"
+        constant = manifest.checks(model, "reference_outputs").get("constant", [])
+        assert peak > 1e-6 or name == "time" or name in constant, f"{name} never moves in the scenario"

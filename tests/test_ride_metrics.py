@@ -12,6 +12,7 @@ import pytest
 import scipy.linalg
 import scipy.signal
 
+import manifest
 from conftest import FMU_DIR
 from drive import run_held
 from test_random_road import DEFAULT, quarter_car, wk
@@ -456,7 +457,7 @@ def test_statistics_read_every_step_equal_those_read_once(model):
         assert abs(value - once[name]) <= 5e-14 * value, (name, value, once[name])
 
 
-@pytest.mark.parametrize("model", ["QuarterCar", "Corner", "Body", "HalfCar", "FullCar"])
+@pytest.mark.parametrize("model", manifest.models(switch="statistics"))
 def test_statistics_switched_off_leave_every_other_output_unchanged(model):
     """Issue 16: with the Boolean parameter statistics off the rms_* and max_* outputs
     stay 0 and every other output is bit-identical to a run with them on."""
@@ -465,13 +466,13 @@ def test_statistics_switched_off_leave_every_other_output_unchanged(model):
     variables = read_model_description(str(path)).modelVariables
     outputs = [v.name for v in variables if v.causality == "output"]
     inputs = [v.name for v in variables if v.causality == "input" and not v.name.startswith("Bs_cmd")]
-    statistics = [n for n in outputs if n.startswith(("rms_", "max_"))]
-    assert statistics
+    statistics = [s["name"] for s in manifest.MODELS[model]["statistics"]]
+    assert statistics and set(statistics) <= set(outputs)
     grid = np.arange(0, 0.5 + 1e-9, 1e-3)
     rng = np.random.default_rng(16)
     drive_inputs = {name: np.cumsum(rng.normal(0, 1e-3, len(grid))) for name in inputs}
     on = run_held(path, {}, grid, drive_inputs, outputs)
-    off = run_held(path, {"statistics": False}, grid, drive_inputs, outputs)
+    off = run_held(path, {manifest.MODELS[model]["switches"]["statistics"]: False}, grid, drive_inputs, outputs)
     for name in outputs:
         if name in statistics:
             assert on[name][-1] > 0, name

@@ -12,35 +12,22 @@ import pytest
 
 import fmpy
 
+import manifest
 from conftest import FMU_DIR, HEADERS, LIBRARY, ROOT
 
 SOURCE = ROOT / "tests" / "c" / "robustness.c"
 
 
-# Per model: a fixed mass, a stiffness that must be > 0, a damping (refused at -1), the
-# road input (or the first input), a second input, the first and the last of the
-# contiguous outputs, two parameters refused at 0 and one refused at -2.
-LAYOUT = {
-    "QuarterCar": ("Ms", "Kt", "Bs", "zr", "Fa", "zs", "tire_force", "Mu", "Ks", "Bt"),
-    "HalfCar": ("Ms", "Kt_f", "Bs_f", "zr_f", "Fa_r", "zs", "acc_seat", "Iyy", "a", "Bt_r"),
-    "FullCar": ("Ms", "Kt_r", "Bs_r", "zr_fl", "Fa_rr", "zs", "acc_seat", "Ixx", "Iyy", "Karb_f"),
-    "Corner": ("Mu", "Kt", "Bs", "zr", "Fa", "F_mount", "tire_force", "Ks", "Kt", "Bt"),
-    "Body": ("Ms", "Ixx", "a", "F_fl", "F_rr", "z_mount_fl", "acc_seat", "Iyy", "tw_f", "tw_r"),
-}
+# Each model folder's checks.toml says which of its variables the catalogue breaks
+# ([robustness]) and how it switches the effects on ([robustness.effects]).
+LAYOUT = manifest.with_checks("robustness")
+EFFECTS = [m for m in LAYOUT if manifest.checks(m, "robustness").get("effects")]
 
 
-# The effects on, for the catalogue again with switching plants: stops with 2 mm
-# clearances, light gravity (so the tires lift off on the catalogue's roads), a two-rate
-# damper and strut friction (ROBUSTNESS_SETUP).
-STOPS = {"end_stops": True, "two_rate_damper": True, "tire_lift_off": True, "gravity": 0.5}
-EFFECTS = {
-    "QuarterCar": {**STOPS, "bump_clearance": 0.002, "rebound_clearance": 0.002, "F_strut": 20.0},
-    "HalfCar": {**STOPS, "bump_clearance_f": 0.002, "rebound_clearance_f": 0.002,
-                "bump_clearance_r": 0.002, "rebound_clearance_r": 0.002, "F_strut_f": 40.0},
-    "FullCar": {**STOPS, "bump_clearance_f": 0.002, "rebound_clearance_f": 0.002,
-                "bump_clearance_r": 0.002, "rebound_clearance_r": 0.002, "F_strut_r": 20.0},
-    "Corner": {**STOPS, "body_load": 10.0, "bump_clearance": 0.002, "rebound_clearance": 0.002},
-}
+def test_every_linear_plant_is_in_the_catalogue():
+    """A new plant declares what the catalogue breaks in its folder's checks.toml."""
+    missing = sorted(set(manifest.models(linear=True)) - set(LAYOUT))
+    assert not missing, f"no [robustness] in the checks.toml of {missing}"
 
 
 def setup_of(model):
@@ -48,7 +35,7 @@ def setup_of(model):
     description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
     variables = {v.name: v for v in description.modelVariables}
     return ",".join(f"{'b' if variables[n].type == 'Boolean' else 'r'}:{variables[n].valueReference}={float(v)!r}"
-                    for n, v in EFFECTS[model].items())
+                    for n, v in manifest.checks(model, "robustness")["effects"].items())
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +52,11 @@ def layout_of(model):
     """The model's GUID and its ROBUSTNESS_LAYOUT for tests/c/robustness.c."""
     description = fmpy.read_model_description(str(FMU_DIR / f"{model}.fmu"))
     vr = {v.name: v.valueReference for v in description.modelVariables}
-    ms, kt, bs, zr, second, first, last, zero_a, zero_b, negative = (vr[n] for n in LAYOUT[model])
+    wanted = manifest.checks(model, "robustness")
+    ms, kt, bs, zr, second, first, last = (vr[wanted[k]] for k in (
+        "mass", "stiffness", "damping", "road", "second_input", "first_output", "last_output"))
+    zero_a, zero_b = (vr[n] for n in wanted["refused_at_zero"])
+    negative = vr[wanted["refused_at_minus_two"]]
     nx = sum(1 for v in description.modelVariables if v.derivative is not None)
     layout = (f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)},{zero_a},{zero_b},"
               f"{negative},{nx}")
@@ -153,10 +144,6 @@ def test_valgrind_memcheck_is_clean(robustness, mode):
     assert report.get("definitely", 0) == 0 and report.get("indirectly", 0) == 0
 
 
-CONTACT = {"QuarterCar": ("zr", "contact"), "HalfCar": ("zr_f", "contact_f"),
-           "FullCar": ("zr_fl", "contact_fl"), "Corner": ("zr", "contact")}
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("model", sorted(EFFECTS))
 def test_the_effects_setup_makes_the_catalogue_roads_switch(model):
@@ -165,10 +152,10 @@ def test_the_effects_setup_makes_the_catalogue_roads_switch(model):
     import numpy as np
     import drive
 
-    road, contact = CONTACT[model]
+    road, contact = (manifest.checks(model, "lift_off")[k] for k in ("road", "contact"))
     grid = np.arange(0, 3001) * 1e-3
     k = np.arange(len(grid))
-    out = drive.run_held(str(FMU_DIR / f"{model}.fmu"), EFFECTS[model], grid,
+    out = drive.run_held(str(FMU_DIR / f"{model}.fmu"), manifest.checks(model, "robustness")["effects"], grid,
                          {road: 0.02 * np.sin(0.02 * k)}, [contact])
     flips = np.count_nonzero(np.diff(out[contact]))
     assert flips >= 2, flips  # at least one lift-off and one landing

@@ -8,6 +8,7 @@ import fmpy
 import fmpy.validation
 
 import drive
+import manifest
 from conftest import FMU_DIR
 from vehicle_reference import Vehicle
 
@@ -231,7 +232,7 @@ def test_non_physical_parameters_are_refused_by_name(model, name, value):
         slave.close()
 
 
-@pytest.mark.parametrize("model", ["QuarterCar", "HalfCar", "FullCar"])
+@pytest.mark.parametrize("model", manifest.models(switch="start_in_equilibrium"))
 def test_start_in_equilibrium_starts_at_rest_on_the_road(model):
     """start_in_equilibrium: the state solves A x + B u = 0 for the inputs set in
     initialization mode, so nothing moves when they are held; for the quarter car in
@@ -243,12 +244,13 @@ def test_start_in_equilibrium_starts_at_rest_on_the_road(model):
         inputs = [v.name for v in variables if v.causality == "input"]
         # The running statistics (rms_*, max_*) are of the run, not of the state: 0 before
         # the first step, then the magnitude of a held output (tests/test_ride_metrics.py).
+        statistics = {s["name"] for s in manifest.MODELS[model]["statistics"]}
         outputs = [v.name for v in variables if v.causality == "output"
-                   and not v.name.startswith(("rms_", "max_", "Bs_applied"))]
+                   and v.name not in statistics and not v.name.startswith("Bs_applied")]
         values = [0.02 + 0.01 * i if n.startswith("zr") else 150.0 * (i + 1) for i, n in enumerate(inputs)]
         fmu.setupExperiment(startTime=0.0, stopTime=2.0)
         fmu.enterInitializationMode()
-        fmu.setBoolean(slave.refs(["start_in_equilibrium"]), [True])
+        fmu.setBoolean(slave.refs([manifest.MODELS[model]["switches"]["start_in_equilibrium"]]), [True])
         fmu.setReal(slave.refs(inputs), values)
         fmu.exitInitializationMode()
         start = dict(zip(outputs, fmu.getReal(slave.refs(outputs))))

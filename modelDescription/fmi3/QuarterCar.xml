@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{1f82170d-c744-8e48-823d-e504859e3232}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCar" instantiationToken="{1ec650e7-3c10-8e85-8200-4058e623f102}" description="2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="QuarterCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -57,7 +57,7 @@
     <Float64 name="zu" valueReference="13" description="unsprung-mass displacement Z_u" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vs" valueReference="14" description="sprung-mass velocity Z_s'" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="vu" valueReference="15" description="unsprung-mass velocity Z_u'" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="acc_s" valueReference="16" description="sprung-mass acceleration Z_s'' (ride comfort, seed 1)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="acc_s" valueReference="16" description="sprung-mass acceleration Z_s'' (ride comfort, paper 1)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="acc_u" valueReference="17" description="unsprung-mass acceleration Z_u''" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="susp_defl" valueReference="18" description="suspension deflection Z_s - Z_u (rattle space)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl" valueReference="19" description="tire deflection Z_u - Z_r (road holding)" causality="output" variability="continuous" initial="calculated" unit="m"/>
@@ -86,7 +86,7 @@
     <Float64 name="K_stop" valueReference="42" description="stiffness of each stop, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="200000.0"/>
     <Float64 name="B_stop" valueReference="43" description="damping of each stop while it is engaged, with end_stops" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="500.0"/>
     <Float64 name="F_strut" valueReference="44" description="dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
-    <Float64 name="F_body" valueReference="45" description="dry friction of the body against the fixed frame (seed 2's rig bearings); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="F_body" valueReference="45" description="dry friction of the body against the fixed frame (paper 2's rig bearings); 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
     <Float64 name="F_wheel" valueReference="46" description="dry friction of the wheel against the fixed frame; 0 for none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
     <Float64 name="contact" valueReference="47" description="1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="tire_force_total" valueReference="48" description="total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero" causality="output" variability="continuous" initial="calculated" unit="N"/>

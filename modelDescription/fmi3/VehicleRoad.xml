@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="VehicleRoad" instantiationToken="{45d2cf5d-8f39-8afc-a329-c62d225e196a}" description="road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="VehicleRoad" instantiationToken="{e2430910-70a6-865e-ac5a-15312bdef552}" description="road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="VehicleRoad" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="VehicleRoad" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -26,12 +26,12 @@
   <DefaultExperiment startTime="0.0" stopTime="3.0" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="29" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
-    <Int32 name="profile" valueReference="0" description="road profile: 1 pulse train (seed 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road" causality="parameter" variability="fixed" initial="exact" start="1"/>
+    <Int32 name="profile" valueReference="0" description="road profile: 1 pulse train (paper 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road" causality="parameter" variability="fixed" initial="exact" start="1"/>
     <Float64 name="pulse_amplitude" valueReference="1" description="pulse train: height of the square command" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.01"/>
     <Float64 name="pulse_period" valueReference="2" description="pulse train: period of one cycle" causality="parameter" variability="fixed" initial="exact" unit="s" start="1.0"/>
     <Float64 name="pulse_width" valueReference="3" description="pulse train: pulse width in percent of the period (0..100)" causality="parameter" variability="fixed" initial="exact" start="50.0"/>
     <Float64 name="pulse_start" valueReference="4" description="pulse train: time of the first rising edge" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.0"/>
-    <Float64 name="pulse_time_constant" valueReference="5" description="pulse train: first-order lag of the actuator (seed 2's pneumatic cylinder); 0 = square wave" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.05"/>
+    <Float64 name="pulse_time_constant" valueReference="5" description="pulse train: first-order lag of the actuator (paper 2's pneumatic cylinder); 0 = square wave" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.05"/>
     <Float64 name="bump_height" valueReference="6" description="bump: height of the (1 - cos) bump" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
     <Float64 name="bump_length" valueReference="7" description="bump: length along the road" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.5"/>
     <Float64 name="bump_start" valueReference="8" description="bump: time the front tires reach the bump" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.5"/>

@@ -1,4 +1,4 @@
-//! Seed 1's analyses: state space, eigenvalues and modes, stability, controllability,
+//! Paper 1's analyses: state space, eigenvalues and modes, stability, controllability,
 //! observability, transfer functions and frequency response. Plain safe Rust.
 
 #![forbid(unsafe_code)]

@@ -1,4 +1,4 @@
-//! Seed 1's analyses for any registered linear plant, from its realisation and its
+//! Paper 1's analyses for any registered linear plant, from its realisation and its
 //! variable table alone: eigenvalues, modes named by what moves, stability,
 //! controllability from each input and each group of inputs, observability from each
 //! kind of output, transfer functions from every input to the outputs a suspension is
@@ -42,7 +42,7 @@ pub fn split_corner(name: &str) -> (&str, &str) {
     (name, "")
 }
 
-/// Everything seed 1 asks of a linear plant's state space.
+/// Everything paper 1 asks of a linear plant's state space.
 #[derive(Debug, Clone)]
 pub struct PlantAnalysis {
     pub model: &'static str,
@@ -127,7 +127,7 @@ pub fn analyze(entry: &ModelEntry, values: &[f64]) -> Result<PlantAnalysis, Anal
     let realise = entry
         .realise
         .ok_or_else(|| error(format!("{} is not a linear plant", entry.spec.model_name)))?;
-    // Seed 1's analyses are of the plant: its comfort weighting is left out.
+    // Paper 1's analyses are of the plant: its comfort weighting is left out.
     let ports = Ports::of(entry.spec);
     let (realisation, kept, linear_inputs) =
         realise(values).map_err(error)?.without_weightings(&ports);

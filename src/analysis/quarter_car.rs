@@ -1,4 +1,4 @@
-//! Seed 1's analyses of the quarter car for a parameter set (Ms, Mu, Ks, Bs, Kt, Bt):
+//! Paper 1's analyses of the quarter car for a parameter set (Ms, Mu, Ks, Bs, Kt, Bt):
 //! modes (body bounce, wheel hop), stability, controllability from zr and Fa,
 //! observability from the outputs a car offers, transfer functions, Bode data and the
 //! static deflections under gravity.
@@ -75,7 +75,7 @@ pub const OUTPUT_SETS: [(&str, &[usize]); 4] = [
     ("all outputs", &[0, 1, 2, 3, 4, 5, 6, 7, 8, 9]),
 ];
 
-/// Everything seed 1 asks of the state space.
+/// Everything paper 1 asks of the state space.
 #[derive(Debug, Clone)]
 pub struct Analysis {
     pub parameters: Parameters,

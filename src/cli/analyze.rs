@@ -1,4 +1,4 @@
-//! `suspension analyze`: seed 1's analyses for a parameter set, as a readable report,
+//! `suspension analyze`: paper 1's analyses for a parameter set, as a readable report,
 //! as JSON, and as Bode CSV.
 
 use super::CliError;
@@ -441,7 +441,10 @@ pub(super) fn polynomial(coefficients: &[f64]) -> String {
 fn report(a: &Analysis) -> String {
     let mut out = String::new();
     let ss = &a.state_space;
-    let _ = writeln!(out, "Quarter car (seed 1): x' = A x + B u, y = C x + D u\n");
+    let _ = writeln!(
+        out,
+        "Quarter car (paper 1): x' = A x + B u, y = C x + D u\n"
+    );
     let _ = write!(out, "parameters:");
     for (name, value) in PARAMETER_NAMES.iter().zip(parameter_values(&a.parameters)) {
         let _ = write!(out, "  {name} = {value}");

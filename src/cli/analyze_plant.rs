@@ -1,4 +1,4 @@
-//! `suspension analyze --model HalfCar|FullCar`: seed 1's analyses of any linear model
+//! `suspension analyze --model HalfCar|FullCar`: paper 1's analyses of any linear model
 //! but the quarter car (whose report keeps its own layout), with the same options and
 //! the same JSON keys.
 
@@ -154,7 +154,7 @@ fn report(a: &PlantAnalysis) -> String {
     let n = r.a.nrows();
     let _ = writeln!(
         out,
-        "{} (seed 1's analyses): x' = A x + B u, y = C x + D u + E u'\n",
+        "{} (paper 1's analyses): x' = A x + B u, y = C x + D u + E u'\n",
         a.model
     );
     let _ = write!(out, "parameters:");

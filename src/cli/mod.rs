@@ -41,9 +41,8 @@ commands:
                                   write target/fmu/<Model>.fmu for every model and
                                   target/ssp/<System>.ssp for every system (Vehicle, FullCarOnRoad)
   analyze [--model MODEL] [--param NAME=VALUE]... [--json] [--bode FILE.csv [--fmin HZ] [--fmax HZ] [--points N]]
-                                  seed 1's analyses of a linear model: QuarterCar (the default;
-                                  NAME: Ms Mu Ks Bs Kt Bt), HalfCar or FullCar (NAME: any of its
-                                  real parameters)
+                                  paper 1's analyses of a linear model, MODEL one of
+                                  {linear_models}; NAME: any of its real parameters
   analyze --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--json]
                                   exact stationary RMS of every output on an ISO 8608 road
                                   and the ISO 2631-1 Wk comfort figure
@@ -52,7 +51,8 @@ commands:
   sweep --grid NAME=LO:HI:COUNT... --road iso:A..H --speed V [--model MODEL] [--param NAME=VALUE]... [--out FILE.csv]
                                   the comfort, road-holding and travel figures of every
                                   design on a parameter grid, as CSV, on all cores
-  describe [--out DIR]            write modelDescription/<Model>.xml for every model
+  describe [--out DIR]            write modelDescription/: every model's XML and the
+                                  manifest models.json; docs/models/<Model>.md
   variables [MODEL]               print the variable table as Markdown
   help, --help                    print this text
   --version                       print the version";
@@ -73,7 +73,8 @@ built library, then the SSP 1.0 systems with their FMUs inside: <SSP-DIR>/Vehicl
 const HELP_DESCRIBE: &str = "usage: suspension describe [--out DIR]
 
 Write <DIR>/<Model>.xml and <DIR>/fmi3/<Model>.xml, the FMI 2.0 and 3.0
-modelDescription.xml of every model.
+modelDescription.xml of every model, and <DIR>/models.json, the manifest of every
+model the tests read; then docs/models/<Model>.md, each model's page.
   --out DIR    where to write (default: modelDescription/ in the source tree)";
 
 const HELP_VARIABLES: &str = "usage: suspension variables [MODEL]
@@ -85,11 +86,11 @@ const HELP_ANALYZE: &str =
     "usage: suspension analyze [--model MODEL] [--param NAME=VALUE]... [--json]
                           [--bode FILE.csv|- [--fmin HZ] [--fmax HZ] [--points N]]
 
-Seed 1's analyses of a linear model for one parameter set: state space, eigenvalues,
+Paper 1's analyses of a linear model for one parameter set: state space, eigenvalues,
 modes, stability, controllability, observability, transfer functions, static deflections.
-  --model MODEL       QuarterCar (default), HalfCar or FullCar
-  --param NAME=VALUE  set a parameter (QuarterCar: Ms Mu Ks Bs Kt Bt; HalfCar and FullCar:
-                      any of their real parameters); each at most once; others keep defaults
+  --model MODEL       {linear_models}
+  --param NAME=VALUE  set a real parameter of the model (QuarterCar: Ms Mu Ks Bs Kt Bt);
+                      each at most once; others keep defaults
   --json              print one JSON object instead of the report
   --bode FILE.csv     also write Bode data (magnitude dB, unwrapped phase) of every transfer
                       function; `-` writes only the CSV, to standard output
@@ -108,6 +109,29 @@ modes, stability, controllability, observability, transfer functions, static def
                       Q susp_defl^2 + Q tire_defl^2 + R Fa^2 (defaults 1e4, 1e5, 1e-8), for
                       Controller.fmu's law 7; with --param and --json";
 
+/// The linear models the analyses take, from the registry: "QuarterCar (the default),
+/// HalfCar, ... or Body".
+fn linear_models() -> String {
+    let names: Vec<String> = crate::model::MODELS
+        .iter()
+        .filter(|entry| entry.realise.is_some())
+        .map(|entry| match entry.spec.model_identifier {
+            "QuarterCar" => "QuarterCar (the default)".to_string(),
+            other => other.to_string(),
+        })
+        .collect();
+    match names.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
+/// A help text with the registry's lists filled in.
+fn filled(text: &str) -> String {
+    format!("{}\n", text.replace("{linear_models}", &linear_models()))
+}
+
 /// `--help` or `-h` among the arguments.
 fn wants_help(args: &[String]) -> bool {
     args.iter().any(|a| a == "--help" || a == "-h")
@@ -116,9 +140,9 @@ fn wants_help(args: &[String]) -> bool {
 /// Run the command line; returns what to print on stdout.
 pub fn run(args: &[String]) -> Result<String, CliError> {
     let Some((command, rest)) = args.split_first() else {
-        return Err(CliError::usage(USAGE));
+        return Err(CliError::usage(filled(USAGE).trim_end()));
     };
-    let help = |text: &str| Ok(format!("{text}\n"));
+    let help = |text: &str| Ok(filled(text));
     match command.as_str() {
         "pack" if wants_help(rest) => help(HELP_PACK),
         "analyze" if wants_help(rest) => help(HELP_ANALYZE),

@@ -2,7 +2,8 @@
 //! from the variable tables.
 
 use super::{options, CliError};
-use crate::description::{fmi3, html::markdown_table, model_description};
+use crate::description::html::{markdown_table, model_page};
+use crate::description::{fmi3, model_description};
 use crate::model::{self, MODELS};
 use crate::pack::ssp::write_ssp;
 use crate::pack::{
@@ -125,6 +126,24 @@ pub fn describe(args: &[String]) -> Result<String, CliError> {
             report.push_str(&format!("wrote {}\n", path.display()));
         }
     }
+    // The pages go to docs/models/ of the source tree, or with --out to DIR/docs/models.
+    let docs = if args.is_empty() {
+        source_root(&profile_dir()?).join("docs").join("models")
+    } else {
+        out_dir.join("docs").join("models")
+    };
+    fs::create_dir_all(&docs)
+        .map_err(|e| CliError::usage(format!("cannot create {}: {e}", docs.display())))?;
+    for entry in MODELS {
+        let path = docs.join(format!("{}.md", entry.spec.model_identifier));
+        fs::write(&path, model_page(entry.spec))
+            .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
+        report.push_str(&format!("wrote {}\n", path.display()));
+    }
+    let path = out_dir.join("models.json");
+    fs::write(&path, crate::description::manifest::manifest())
+        .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
+    report.push_str(&format!("wrote {}\n", path.display()));
     Ok(report)
 }
 

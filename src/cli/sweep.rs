@@ -29,7 +29,7 @@ Runs on all cores. The first --grid varies slowest.
   --grid NAME=LO:HI:COUNT  COUNT evenly spaced values of the real parameter NAME from LO
                            to HI (COUNT >= 1); at least one, each parameter once
   --road iso:X --speed V   the ISO 8608 road class and the speed [m/s]
-  --model MODEL            QuarterCar (default), HalfCar, FullCar, Corner or Body
+  --model MODEL            {linear_models}
   --param NAME=VALUE       a fixed parameter that is not swept
   --out FILE.csv           write the CSV there (and the time taken to stderr) instead
                            of to standard output";

@@ -1,13 +1,13 @@
-//! modelDescription.xml and the GUID, derived from a model's variable table.
-//!
-//! The GUID is a SHA-1 hash of the generated XML with the GUID and the generation tool
-//! left blank, written as a name-based UUID: it changes exactly when the interface does
-//! and is the same on every build.
+//! Files derived from a model's variable table: modelDescription.xml (FMI 2.0 and 3.0,
+//! with the GUID the compiler computed, `model::guid`), the model's page ([`html`]),
+//! the manifest of every model ([`manifest`]) and the SSP system descriptions
+//! ([`ssd`]).
 
 #![forbid(unsafe_code)]
 
 pub mod fmi3;
 pub mod html;
+pub mod manifest;
 pub mod ssd;
 mod xml;
 mod xml3;

@@ -10,7 +10,7 @@
 #![forbid(unsafe_code)]
 
 use super::variable::{Initial, Role, Statistic};
-use super::{Capability, ModelSpec, Variable};
+use super::{ModelSpec, Variable};
 
 /// Length of a GUID in braces: `{` 36 characters `}`.
 pub const GUID_LENGTH: usize = 38;
@@ -93,8 +93,7 @@ impl Fnv {
             Role::Plain => self.byte(0),
             Role::Statistic(Statistic::Rms, of) => self.byte(1).word(of as u64),
             Role::Statistic(Statistic::Max, of) => self.byte(2).word(of as u64),
-            Role::Switch(Capability::Statistics) => self.byte(3),
-            Role::Switch(Capability::StartInEquilibrium) => self.byte(4),
+            Role::Switch(capability) => self.byte(3).text(capability.label()),
         }
     }
 }

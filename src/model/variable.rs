@@ -142,6 +142,38 @@ pub enum Capability {
     Statistics,
     /// Start at rest in the static equilibrium for the inputs at the start time.
     StartInEquilibrium,
+    /// Tires that push but cannot pull: wheels leave the road and land.
+    TireLiftOff,
+    /// Elastic bump and rebound stops beyond the clearances.
+    EndStops,
+    /// Dampers with one rate in compression and another in rebound.
+    TwoRateDamper,
+    /// Damper coefficients commanded by an input, clamped and held over each step.
+    SemiActive,
+}
+
+impl Capability {
+    /// Every capability, in the order of the manifest.
+    pub const ALL: [Capability; 6] = [
+        Capability::Statistics,
+        Capability::StartInEquilibrium,
+        Capability::TireLiftOff,
+        Capability::EndStops,
+        Capability::TwoRateDamper,
+        Capability::SemiActive,
+    ];
+
+    /// The capability's name in the manifest and the docs.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Capability::Statistics => "statistics",
+            Capability::StartInEquilibrium => "start_in_equilibrium",
+            Capability::TireLiftOff => "tire_lift_off",
+            Capability::EndStops => "end_stops",
+            Capability::TwoRateDamper => "two_rate_damper",
+            Capability::SemiActive => "semi_active",
+        }
+    }
 }
 
 impl Variable {
@@ -529,8 +561,9 @@ pub struct ModelSpec {
     pub access: &'static [Access],
     pub units: &'static [UnitDef],
     pub default_experiment: DefaultExperiment,
-    /// HTML fragment for documentation/index.html: equations and sources.
-    pub documentation_html: &'static str,
+    /// The model's page in Markdown, `{{variables}}` where its variable table goes: the
+    /// source of docs/models/<Model>.md and of the FMU's documentation/index.html.
+    pub documentation: &'static str,
     /// Whether the model offers Model Exchange besides Co-Simulation (a sampled
     /// controller does not: see `model::controller`).
     pub model_exchange: bool,

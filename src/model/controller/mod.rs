@@ -67,7 +67,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 5.0,
         step_size: 1e-3,
     },
-    documentation_html: include_str!("documentation.html"),
+    documentation: include_str!("documentation.md"),
     model_exchange: false,
 };
 

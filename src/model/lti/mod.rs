@@ -56,7 +56,7 @@ pub struct Realisation {
 }
 
 impl Realisation {
-    /// The plant without its weightings and damper commands, for seed 1's analyses of
+    /// The plant without its weightings and damper commands, for paper 1's analyses of
     /// the plant itself: the leading states, the outputs that do not read a weighting
     /// and do not report a command (their rows in the second value, in output order),
     /// and the inputs that are no command (their columns in the third, for `ports`).

@@ -976,7 +976,7 @@ mod tests {
         assert!(worst <= 1e-9, "worst {worst:e}");
     }
 
-    /// A mass on a spring with dry friction against the frame (seed 2's rig): each
+    /// A mass on a spring with dry friction against the frame (paper 2's rig): each
     /// half cycle is a cosine about +-F/k, the turning points fall by 2F/k, and it
     /// sticks at the first turning point within F/k of the spring's rest.
     #[test]

@@ -1,4 +1,4 @@
-//! The 2-DOF quarter car of the seed papers: sprung mass Ms on spring Ks and damper Bs
+//! The 2-DOF quarter car of the two papers: sprung mass Ms on spring Ks and damper Bs
 //! over unsprung mass Mu on tire spring Kt (and optional tire damper Bt), driven by the
 //! road displacement zr and an actuator force Fa. Owns the variable table and the
 //! mechanism; stepping, outputs and FMU state come from [`super::lti`].
@@ -34,7 +34,7 @@ crate::variable_table! {
     zu: output("m", "unsprung-mass displacement Z_u"),
     vs: output("m/s", "sprung-mass velocity Z_s'"),
     vu: output("m/s", "unsprung-mass velocity Z_u'") <- [zr],
-    acc_s: output("m/s2", "sprung-mass acceleration Z_s'' (ride comfort, seed 1)") <- [zr, Fa, Bs_cmd],
+    acc_s: output("m/s2", "sprung-mass acceleration Z_s'' (ride comfort, paper 1)") <- [zr, Fa, Bs_cmd],
     acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [zr, Fa, Bs_cmd],
     susp_defl: output("m", "suspension deflection Z_s - Z_u (rattle space)"),
     tire_defl: output("m", "tire deflection Z_u - Z_r (road holding)") <- [zr],
@@ -53,17 +53,17 @@ crate::variable_table! {
     der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
     der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
     der_x_vu: derivative(vr::x_vu, "m/s2", "time derivative of x_vu").named("der(x_vu)"),
-    tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down"),
+    tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static loads (Ms + Mu) g on the tire and Ms g on the spring"),
-    two_rate_damper: boolean_parameter(false, "the damper has rate Bs in compression and Bs_rebound in rebound (extension)"),
+    two_rate_damper: boolean_parameter(false, "the damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches(Capability::TwoRateDamper),
     Bs_rebound: parameter(3000.0, "N.s/m", "damping coefficient in rebound, with two_rate_damper"),
-    end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances"),
+    end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances").switches(Capability::EndStops),
     bump_clearance: parameter(0.05, "m", "compression Z_u - Z_s from static equilibrium to the bump stop, with end_stops"),
     rebound_clearance: parameter(0.05, "m", "extension Z_s - Z_u from static equilibrium to the rebound stop, with end_stops"),
     K_stop: parameter(200000.0, "N/m", "stiffness of each stop, with end_stops"),
     B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
     F_strut: parameter(0.0, "N", "dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none"),
-    F_body: parameter(0.0, "N", "dry friction of the body against the fixed frame (seed 2's rig bearings); 0 for none"),
+    F_body: parameter(0.0, "N", "dry friction of the body against the fixed frame (paper 2's rig bearings); 0 for none"),
     F_wheel: parameter(0.0, "N", "dry friction of the wheel against the fixed frame; 0 for none"),
     contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
     tire_force_total: output("N", "total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero") <- [zr],
@@ -89,7 +89,7 @@ crate::variable_table! {
     rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force),
     rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl),
     max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl),
-    semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)"),
+    semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)").switches(Capability::SemiActive),
     Bs_min: parameter(300.0, "N.s/m", "least coefficient of the semi-active damper (>= 0: it can only dissipate)").tunable(),
     Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
     Bs_cmd: input(1500.0, "N.s/m", "damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
@@ -122,7 +122,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 5.0,
         step_size: 1e-3,
     },
-    documentation_html: include_str!("documentation.html"),
+    documentation: include_str!("documentation.md"),
     model_exchange: true,
 };
 

@@ -1,5 +1,5 @@
 //! Road: a road-profile source to pair with QuarterCar. Outputs the displacement zr
-//! and its exact derivative zr_dot for a profile chosen by a parameter: seed 2's
+//! and its exact derivative zr_dot for a profile chosen by a parameter: paper 2's
 //! pulse train, a bump, a sine, a sine sweep, or an ISO 8608 random road. Owns the
 //! variable table; the profiles, their checks and the model live in `roads`.
 
@@ -24,7 +24,7 @@ pub static SPEC: ModelSpec = ModelSpec {
     model_name: "Road",
     model_identifier: "Road",
     description:
-        "road profile source: seed 2's pulse train, bump, sine, sine sweep, ISO 8608 random road",
+        "road profile source: paper 2's pulse train, bump, sine, sine sweep, ISO 8608 random road",
     variables: &VARIABLES,
     access: &ACCESS,
     units: &UNITS,
@@ -33,7 +33,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 4.0,
         step_size: 1e-3,
     },
-    documentation_html: include_str!("documentation.html"),
+    documentation: include_str!("documentation.md"),
     model_exchange: true,
 };
 

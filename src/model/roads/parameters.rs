@@ -138,12 +138,12 @@ pub fn read_profile(
 macro_rules! road_variable_table {
     (speed: $speed:expr, bump_start: $bump_start:expr; $($rows:tt)*) => {
         $crate::variable_table! {
-            profile: integer_parameter($crate::model::roads::parameters::PULSE, "road profile: 1 pulse train (seed 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road"),
+            profile: integer_parameter($crate::model::roads::parameters::PULSE, "road profile: 1 pulse train (paper 2), 2 bump, 3 sine, 4 sine sweep, 5 ISO 8608 random road"),
             pulse_amplitude: parameter(0.01, "m", "pulse train: height of the square command"),
             pulse_period: parameter(1.0, "s", "pulse train: period of one cycle"),
             pulse_width: plain_parameter(50.0, "pulse train: pulse width in percent of the period (0..100)"),
             pulse_start: parameter(0.0, "s", "pulse train: time of the first rising edge"),
-            pulse_time_constant: parameter(0.05, "s", "pulse train: first-order lag of the actuator (seed 2's pneumatic cylinder); 0 = square wave"),
+            pulse_time_constant: parameter(0.05, "s", "pulse train: first-order lag of the actuator (paper 2's pneumatic cylinder); 0 = square wave"),
             bump_height: parameter(0.05, "m", "bump: height of the (1 - cos) bump"),
             bump_length: parameter(0.5, "m", "bump: length along the road"),
             bump_start: parameter(0.5, "s", $bump_start),

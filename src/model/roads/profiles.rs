@@ -38,7 +38,7 @@ pub struct Wave {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Profile {
-    /// Seed 2's pneumatic road: a square command of `amplitude`, `period`, high for
+    /// Paper 2's pneumatic road: a square command of `amplitude`, `period`, high for
     /// `width` (fraction) of each period from `start` on, through a first-order lag of
     /// time constant `tau` (0: the square wave itself).
     Pulse {

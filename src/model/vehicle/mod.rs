@@ -35,7 +35,7 @@ pub fn require(name: &'static str, value: f64, ok: bool, rule: &str) -> Result<(
     Ok(())
 }
 
-/// A suspension corner, in the seeds' symbols.
+/// A suspension corner, in the papers' symbols.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corner {
     /// Unsprung mass Mu [kg].
@@ -263,7 +263,7 @@ pub struct BodyOutputs {
 pub const COMFORT: usize = 0;
 
 /// ISO 2631-1's Wk on the vertical acceleration of `point`, for [`Mechanism::weigh`]:
-/// the comfort figure of seed 1's body acceleration.
+/// the comfort figure of paper 1's body acceleration.
 pub fn comfort_weighting(point: Coordinate) -> Result<Weighted, ModelError> {
     let filter = WK
         .filter()
