@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{02a2e583-51dc-87e8-8c2d-1ab18ef1e583}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{6ae3f50b-fe4b-86fe-8dca-54039aed04a3}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -178,7 +178,7 @@
     <ScalarVariable name="acc_u_fl" valueReference="40" description="front left unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_fl" valueReference="41" description="front left suspension deflection: body at the corner minus zu_fl" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_fl" valueReference="41" description="front left suspension deflection: the body at the mount minus zu_fl" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="tire_defl_fl" valueReference="42" description="front left tire deflection zu_fl - zr_fl" causality="output" variability="continuous" initial="calculated">
@@ -199,7 +199,7 @@
     <ScalarVariable name="acc_u_fr" valueReference="47" description="front right unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_fr" valueReference="48" description="front right suspension deflection: body at the corner minus zu_fr" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_fr" valueReference="48" description="front right suspension deflection: the body at the mount minus zu_fr" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="tire_defl_fr" valueReference="49" description="front right tire deflection zu_fr - zr_fr" causality="output" variability="continuous" initial="calculated">
@@ -220,7 +220,7 @@
     <ScalarVariable name="acc_u_rl" valueReference="54" description="rear left unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rl" valueReference="55" description="rear left suspension deflection: body at the corner minus zu_rl" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rl" valueReference="55" description="rear left suspension deflection: the body at the mount minus zu_rl" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="tire_defl_rl" valueReference="56" description="rear left tire deflection zu_rl - zr_rl" causality="output" variability="continuous" initial="calculated">
@@ -241,7 +241,7 @@
     <ScalarVariable name="acc_u_rr" valueReference="61" description="rear right unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_rr" valueReference="62" description="rear right suspension deflection: body at the corner minus zu_rr" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_rr" valueReference="62" description="rear right suspension deflection: the body at the mount minus zu_rr" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="tire_defl_rr" valueReference="63" description="rear right tire deflection zu_rr - zr_rr" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{aed0da1b-b2f5-8a97-b2a4-7cbcc922e2da}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{e22f1022-e838-84a5-93b1-b2c73a0317de}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -136,7 +136,7 @@
     <ScalarVariable name="acc_u_f" valueReference="27" description="front unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_f" valueReference="28" description="front suspension deflection: body at the front axle minus zu_f" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_f" valueReference="28" description="front suspension deflection: the body at the mount minus zu_f" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="tire_defl_f" valueReference="29" description="front tire deflection zu_f - zr_f" causality="output" variability="continuous" initial="calculated">
@@ -157,7 +157,7 @@
     <ScalarVariable name="acc_u_r" valueReference="34" description="rear unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="susp_defl_r" valueReference="35" description="rear suspension deflection: body at the rear axle minus zu_r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="susp_defl_r" valueReference="35" description="rear suspension deflection: the body at the mount minus zu_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="tire_defl_r" valueReference="36" description="rear tire deflection zu_r - zr_r" causality="output" variability="continuous" initial="calculated">
@@ -403,16 +403,16 @@
     <ScalarVariable name="Bs_applied_r" valueReference="116" description="Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="vs_f" valueReference="117" description="body vertical velocity at the front axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vs_f" valueReference="117" description="body vertical velocity at the front suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_s_f" valueReference="118" description="body vertical acceleration at the front axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_s_f" valueReference="118" description="body vertical acceleration at the front suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="vs_r" valueReference="119" description="body vertical velocity at the rear axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vs_r" valueReference="119" description="body vertical velocity at the rear suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="statistics" valueReference="121" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact">

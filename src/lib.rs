@@ -6,6 +6,8 @@
 //! from a model's variable table; [`pack`] writes the `.fmu` archive.
 
 #![deny(unsafe_op_in_unsafe_fn)]
+// The variable tables are read row by row by a recursive macro (model::variable).
+#![recursion_limit = "512"]
 // `unsafe` only in the C ABI layers (docs/architecture.md; tests/layers.rs checks it).
 #![deny(unsafe_code)]
 

@@ -65,7 +65,10 @@ fn imports(module: &str) -> Vec<(String, String)> {
                 .chars()
                 .take_while(|c| c.is_alphanumeric() || *c == '_')
                 .collect();
-            found.push((path.display().to_string(), name));
+            // `$crate::$macro` in a macro names its module at the call site.
+            if !name.is_empty() {
+                found.push((path.display().to_string(), name));
+            }
         }
     }
     found

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{02a2e583-51dc-87e8-8c2d-1ab18ef1e583}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{6ae3f50b-fe4b-86fe-8dca-54039aed04a3}" description="7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -97,28 +97,28 @@
     <Float64 name="zu_fl" valueReference="38" description="front left unsprung-mass displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vu_fl" valueReference="39" description="front left unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="acc_u_fl" valueReference="40" description="front left unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="susp_defl_fl" valueReference="41" description="front left suspension deflection: body at the corner minus zu_fl" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_defl_fl" valueReference="41" description="front left suspension deflection: the body at the mount minus zu_fl" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl_fl" valueReference="42" description="front left tire deflection zu_fl - zr_fl" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="susp_force_fl" valueReference="43" description="front left suspension force on the body" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tire_force_fl" valueReference="44" description="front left dynamic tire force" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="zu_fr" valueReference="45" description="front right unsprung-mass displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vu_fr" valueReference="46" description="front right unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="acc_u_fr" valueReference="47" description="front right unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="susp_defl_fr" valueReference="48" description="front right suspension deflection: body at the corner minus zu_fr" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_defl_fr" valueReference="48" description="front right suspension deflection: the body at the mount minus zu_fr" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl_fr" valueReference="49" description="front right tire deflection zu_fr - zr_fr" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="susp_force_fr" valueReference="50" description="front right suspension force on the body" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tire_force_fr" valueReference="51" description="front right dynamic tire force" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="zu_rl" valueReference="52" description="rear left unsprung-mass displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vu_rl" valueReference="53" description="rear left unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="acc_u_rl" valueReference="54" description="rear left unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="susp_defl_rl" valueReference="55" description="rear left suspension deflection: body at the corner minus zu_rl" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_defl_rl" valueReference="55" description="rear left suspension deflection: the body at the mount minus zu_rl" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl_rl" valueReference="56" description="rear left tire deflection zu_rl - zr_rl" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="susp_force_rl" valueReference="57" description="rear left suspension force on the body" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tire_force_rl" valueReference="58" description="rear left dynamic tire force" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="zu_rr" valueReference="59" description="rear right unsprung-mass displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vu_rr" valueReference="60" description="rear right unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="acc_u_rr" valueReference="61" description="rear right unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="susp_defl_rr" valueReference="62" description="rear right suspension deflection: body at the corner minus zu_rr" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_defl_rr" valueReference="62" description="rear right suspension deflection: the body at the mount minus zu_rr" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl_rr" valueReference="63" description="rear right tire deflection zu_rr - zr_rr" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="susp_force_rr" valueReference="64" description="rear right suspension force on the body" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tire_force_rr" valueReference="65" description="rear right dynamic tire force" causality="output" variability="continuous" initial="calculated" unit="N"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{aed0da1b-b2f5-8a97-b2a4-7cbcc922e2da}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{e22f1022-e838-84a5-93b1-b2c73a0317de}" description="4-DOF half car (pitch plane): body heave and pitch, front and rear wheel, with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="HalfCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -81,14 +81,14 @@
     <Float64 name="zu_f" valueReference="25" description="front unsprung-mass displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vu_f" valueReference="26" description="front unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="acc_u_f" valueReference="27" description="front unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="susp_defl_f" valueReference="28" description="front suspension deflection: body at the front axle minus zu_f" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_defl_f" valueReference="28" description="front suspension deflection: the body at the mount minus zu_f" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl_f" valueReference="29" description="front tire deflection zu_f - zr_f" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="susp_force_f" valueReference="30" description="front suspension force on the body" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tire_force_f" valueReference="31" description="front dynamic tire force" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="zu_r" valueReference="32" description="rear unsprung-mass displacement" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="vu_r" valueReference="33" description="rear unsprung-mass velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="acc_u_r" valueReference="34" description="rear unsprung-mass acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="susp_defl_r" valueReference="35" description="rear suspension deflection: body at the rear axle minus zu_r" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="susp_defl_r" valueReference="35" description="rear suspension deflection: the body at the mount minus zu_r" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="tire_defl_r" valueReference="36" description="rear tire deflection zu_r - zr_r" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="susp_force_r" valueReference="37" description="rear suspension force on the body" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="tire_force_r" valueReference="38" description="rear dynamic tire force" causality="output" variability="continuous" initial="calculated" unit="N"/>
@@ -170,10 +170,10 @@
     <Float64 name="Bs_applied_f" valueReference="114" description="Front damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_f" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
     <Float64 name="Bs_cmd_r" valueReference="115" description="Rear damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="2800.0"/>
     <Float64 name="Bs_applied_r" valueReference="116" description="Rear damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd_r" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
-    <Float64 name="vs_f" valueReference="117" description="body vertical velocity at the front axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="acc_s_f" valueReference="118" description="body vertical acceleration at the front axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="vs_r" valueReference="119" description="body vertical velocity at the rear axle suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear axle suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs_f" valueReference="117" description="body vertical velocity at the front suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_f" valueReference="118" description="body vertical acceleration at the front suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="vs_r" valueReference="119" description="body vertical velocity at the rear suspension mount (a corner controller's vs)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="acc_s_r" valueReference="120" description="body vertical acceleration at the rear suspension mount (a corner controller's acc_s)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Boolean name="statistics" valueReference="121" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact" start="true"/>
   </ModelVariables>
   <ModelStructure>

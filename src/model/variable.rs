@@ -618,17 +618,38 @@ impl ModelSpec {
 ///     Ms: parameter(250.0, "kg", "sprung mass M_s"),
 ///     zr: input(0.0, "m", "road displacement Z_r"),
 ///     tire_defl: output("m", "tire deflection Z_u - Z_r") <- [zr],
+///     comfort_filter_rows!(acc_s_wk, "acc_s", "body"),
 /// }
 /// ```
 /// Each row is `name: constructor(arguments)` with a [`Variable`] constructor, then
 /// optionally modifiers such as `.tunable()`, and for outputs optionally `<- [inputs]`
-/// for their direct feedthrough. It defines, in the
-/// calling module, `vr::<name>` (the value reference, numbered from 0 in order),
-/// `VARIABLE_COUNT`, the const `TABLE`, `VARIABLES` and `ACCESS`. A misspelt name in a
-/// dependency or in the model's code does not compile.
+/// for their direct feedthrough. A row may also be a *fragment*, `fragment!(args)`: a
+/// macro of the kit that emits several rows in its place (see
+/// `model::vehicle::fragments`). The table defines, in the calling module,
+/// `vr::<name>` (the value reference, numbered from 0 in order), `VARIABLE_COUNT`, the
+/// const `TABLE`, `VARIABLES` and `ACCESS`. A misspelt name in a dependency or in the
+/// model's code does not compile.
 #[macro_export]
 macro_rules! variable_table {
-    ($($name:ident : $kind:ident ( $($arg:expr),* $(,)? ) $(. $modifier:ident ( $($modifier_arg:expr),* ))* $(<- [$($dep:ident),* $(,)?])?),* $(,)?) => {
+    // A row: normalised to (name, constructor, (arguments), (modifiers), [dependencies]).
+    (@rows [$($done:tt)*]
+        $name:ident : $kind:ident ( $($arg:expr),* $(,)? )
+        $(. $modifier:ident ( $($modifier_arg:expr),* ))*
+        $(<- [$($dep:ident),* $(,)?])?
+        , $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*
+            ($name, $kind, ($($arg),*), ($(.$modifier($($modifier_arg),*))*), [$($($dep),*)?])
+        ] $($rest)* }
+    };
+    // A fragment: the kit's macro emits its rows and hands the rest back here.
+    (@rows [$($done:tt)*] $fragment:ident ! ( $($fragment_arg:tt)* ) , $($rest:tt)*) => {
+        $crate::$fragment! { ($($fragment_arg)*) [$($done)*] $($rest)* }
+    };
+    (@rows [$($done:tt)*] , $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*] $($rest)* }
+    };
+    // Every row read: the table itself.
+    (@rows [$(($name:ident, $kind:ident, ($($arg:expr),*), ($($modifier:tt)*), [$($dep:ident),*]))*]) => {
         #[allow(non_camel_case_types, dead_code, clippy::upper_case_acronyms)]
         #[repr(usize)]
         enum Row { $($name,)* __Count }
@@ -644,13 +665,16 @@ macro_rules! variable_table {
 
         const TABLE: [$crate::model::Variable; VARIABLE_COUNT] = [
             $($crate::model::Variable::$kind(stringify!($name), $($arg),*)
-                $(.$modifier($($modifier_arg),*))*
-                $(.depends_on(&[$(vr::$dep),*]))?),*
+                $($modifier)*
+                .depends_on(&[$(vr::$dep),*])),*
         ];
 
         /// The variable table, in value-reference order.
         pub static VARIABLES: [$crate::model::Variable; VARIABLE_COUNT] = TABLE;
 
         static ACCESS: [$crate::model::Access; VARIABLE_COUNT] = $crate::model::access_table(&TABLE);
+    };
+    ($($rows:tt)*) => {
+        $crate::variable_table! { @rows [] $($rows)* , }
     };
 }

@@ -10,7 +10,7 @@ use super::mechanical::{Coordinate, Mechanism};
 use super::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
-use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -56,26 +56,9 @@ crate::variable_table! {
     der_x_pitch_rate: derivative(vr::x_pitch_rate, "rad/s2", "time derivative of x_pitch_rate").named("der(x_pitch_rate)"),
     der_x_roll: derivative(vr::x_roll, "rad/s", "time derivative of x_roll").named("der(x_roll)"),
     der_x_roll_rate: derivative(vr::x_roll_rate, "rad/s2", "time derivative of x_roll_rate").named("der(x_roll_rate)"),
-    acc_seat_wk: output("m/s2", "ride comfort at the seat: acc_seat weighted by ISO 2631-1 Wk (the standard's analog filter, its 8 states x_wk1 to x_wk8 stepped exactly with the plant and starting at rest)"),
-    x_wk1: state("", "state 1 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk2: state("", "state 2 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk3: state("", "state 3 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk4: state("", "state 4 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk5: state("", "state 5 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk6: state("", "state 6 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk7: state("", "state 7 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    x_wk8: state("", "state 8 of the Wk weighting of acc_seat, driven by the position of the seat").without_unit(),
-    der_x_wk1: derivative(vr::x_wk1, "", "time derivative of x_wk1").named("der(x_wk1)").without_unit(),
-    der_x_wk2: derivative(vr::x_wk2, "", "time derivative of x_wk2").named("der(x_wk2)").without_unit(),
-    der_x_wk3: derivative(vr::x_wk3, "", "time derivative of x_wk3").named("der(x_wk3)").without_unit(),
-    der_x_wk4: derivative(vr::x_wk4, "", "time derivative of x_wk4").named("der(x_wk4)").without_unit(),
-    der_x_wk5: derivative(vr::x_wk5, "", "time derivative of x_wk5").named("der(x_wk5)").without_unit(),
-    der_x_wk6: derivative(vr::x_wk6, "", "time derivative of x_wk6").named("der(x_wk6)").without_unit(),
-    der_x_wk7: derivative(vr::x_wk7, "", "time derivative of x_wk7").named("der(x_wk7)").without_unit(),
-    der_x_wk8: derivative(vr::x_wk8, "", "time derivative of x_wk8").named("der(x_wk8)").without_unit(),
-    rms_acc_seat_wk: output("m/s2", "RMS of acc_seat_wk since the start of the run (ride comfort): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::acc_seat_wk),
-    max_acc_seat_wk: output("m/s2", "largest |acc_seat_wk| since the start of the run (ride comfort), located exactly within each step; 0 before the first step").max_of(vr::acc_seat_wk),
-    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work").switches(Capability::Statistics),
+    comfort_filter_rows!(acc_seat_wk, "acc_seat", "seat"),
+    comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
+    statistics_switch_row!(),
 }
 
 static UNITS: [UnitDef; 10] = [

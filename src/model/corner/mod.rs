@@ -33,7 +33,7 @@ crate::variable_table! {
     tire_defl: output("m", "tire deflection Z_u - Z_r") <- [zr],
     susp_force: output("N", "suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)") <- [z_mount, v_mount, zr, Bs_cmd],
     tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')") <- [zr],
-    start_in_equilibrium: boolean_parameter(false, "start at rest in the static equilibrium for the inputs at the start time (A x + B u = 0) instead of at zero").switches(Capability::StartInEquilibrium),
+    equilibrium_switch_row!("at zero"),
     x_zu: state("m", "state: unsprung-mass displacement zu"),
     x_vu: state("m/s", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)"),
     der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
@@ -50,15 +50,12 @@ crate::variable_table! {
     B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
     contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
     tire_force_total: output("N", "total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero") <- [zr],
-    rms_tire_force: output("N", "RMS of tire_force since the start of the run (road holding): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::tire_force),
-    rms_susp_defl: output("m", "RMS of susp_defl since the start of the run (suspension travel): the integral of its square is exact over every step, so it does not depend on the step size; 0 before the first step").rms_of(vr::susp_defl),
-    max_susp_defl: output("m", "largest |susp_defl| since the start of the run (rattle space), located exactly within each step; 0 before the first step").max_of(vr::susp_defl),
+    corner_statistics_rows!(rms_tire_force, tire_force, rms_susp_defl, max_susp_defl, susp_defl),
     semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)").switches(Capability::SemiActive),
     Bs_min: parameter(300.0, "N.s/m", "least coefficient of the semi-active damper (>= 0: it can only dissipate)").tunable(),
     Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
-    Bs_cmd: input(1500.0, "N.s/m", "damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max"),
-    Bs_applied: output("N.s/m", "damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd") <- [Bs_cmd],
-    statistics: boolean_parameter(true, "keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work").switches(Capability::Statistics),
+    damper_command_rows!(Bs_cmd, Bs_applied; "The", 1500.0),
+    statistics_switch_row!(),
 }
 
 static UNITS: [UnitDef; 7] = [

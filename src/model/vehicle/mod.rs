@@ -10,6 +10,7 @@
 
 pub mod assembly;
 pub mod effects;
+pub mod rows;
 pub mod semi_active;
 
 use super::lti::{MechanicalOutputs, Ports, Term};
