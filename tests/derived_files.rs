@@ -1,7 +1,9 @@
 //! Files derived from the variable table stay in step with the code: the committed
 //! modelDescription XML, the manifest, and each model's page (docs/models/).
 
-use suspension_fmu::description::html::{model_page, VARIABLES_PLACEHOLDER};
+use suspension_fmu::description::html::{
+    between_markers, model_list, model_page, MODEL_LIST_MARKERS, VARIABLES_PLACEHOLDER,
+};
 use suspension_fmu::description::{fmi3, model_description};
 use suspension_fmu::model::MODELS;
 
@@ -55,6 +57,19 @@ fn model_pages_match_the_code() {
              and variable table. Run `cargo run --release -- describe` and commit the diff."
         );
     }
+}
+
+#[test]
+fn readme_lists_every_model() {
+    let path = format!("{ROOT}/README.md");
+    let readme = std::fs::read_to_string(&path).unwrap_or_default();
+    let (begin, end) = MODEL_LIST_MARKERS;
+    let generated = between_markers(&readme, begin, end, &model_list());
+    assert!(
+        generated.as_deref() == Some(readme.as_str()),
+        "{path}: the list of FMUs between {begin} and {end} is not the registry's. \
+         Run `cargo run --release -- describe` and commit the diff."
+    );
 }
 
 #[test]

@@ -2,7 +2,9 @@
 //! from the variable tables.
 
 use super::{options, CliError};
-use crate::description::html::{markdown_table, model_page};
+use crate::description::html::{
+    between_markers, markdown_table, model_list, model_page, MODEL_LIST_MARKERS,
+};
 use crate::description::{fmi3, model_description};
 use crate::model::{self, MODELS};
 use crate::pack::ssp::write_ssp;
@@ -139,6 +141,21 @@ pub fn describe(args: &[String]) -> Result<String, CliError> {
         fs::write(&path, model_page(entry.spec))
             .map_err(|e| CliError::usage(format!("cannot write {}: {e}", path.display())))?;
         report.push_str(&format!("wrote {}\n", path.display()));
+    }
+    if args.is_empty() {
+        let readme = source_root(&profile_dir()?).join("README.md");
+        let text = fs::read_to_string(&readme)
+            .map_err(|e| CliError::usage(format!("cannot read {}: {e}", readme.display())))?;
+        let (begin, end) = MODEL_LIST_MARKERS;
+        let updated = between_markers(&text, begin, end, &model_list()).ok_or_else(|| {
+            CliError::usage(format!(
+                "{} has no {begin} ... {end} markers",
+                readme.display()
+            ))
+        })?;
+        fs::write(&readme, updated)
+            .map_err(|e| CliError::usage(format!("cannot write {}: {e}", readme.display())))?;
+        report.push_str(&format!("wrote {} (the list of FMUs)\n", readme.display()));
     }
     let path = out_dir.join("models.json");
     fs::write(&path, crate::description::manifest::manifest())

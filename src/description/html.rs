@@ -75,3 +75,28 @@ pub fn markdown_table(spec: &ModelSpec) -> String {
     }
     out
 }
+
+/// The README's list of FMUs: one row per registered model, linking its page.
+pub fn model_list() -> String {
+    let mut out = String::from("| FMU | what it is |\n|---|---|\n");
+    for entry in crate::model::MODELS {
+        let id = entry.spec.model_identifier;
+        out.push_str(&format!(
+            "| [{id}](docs/models/{id}.md) | {} |\n",
+            entry.spec.summary
+        ));
+    }
+    out
+}
+
+/// `text` with the part between `begin` and `end` (marker lines) replaced by `body`;
+/// `None` when the markers are missing.
+pub fn between_markers(text: &str, begin: &str, end: &str, body: &str) -> Option<String> {
+    let start = text.find(begin)? + begin.len();
+    let start = text[start..].find('\n')? + start + 1;
+    let stop = text[start..].find(end)? + start;
+    Some(format!("{}{body}{}", &text[..start], &text[stop..]))
+}
+
+/// The README's markers around the list of FMUs.
+pub const MODEL_LIST_MARKERS: (&str, &str) = ("<!-- models:", "<!-- /models -->");

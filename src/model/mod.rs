@@ -3,22 +3,14 @@
 
 #![forbid(unsafe_code)]
 
-pub mod body;
-pub mod controller;
-pub mod corner;
-pub mod full_car;
 pub mod guid;
-pub mod half_car;
 pub mod lti;
 pub mod mechanical;
 pub mod piecewise;
-pub mod quarter_car;
-pub mod road;
 pub mod roads;
 pub mod units;
 pub mod variable;
 pub mod vehicle;
-pub mod vehicle_road;
 pub mod weighting;
 
 pub use variable::{
@@ -241,17 +233,28 @@ pub fn boxed<T: Model + Default + 'static>() -> Box<dyn Model> {
     Box::new(T::default())
 }
 
-/// Every model this library serves; a new model is one line here.
-pub static MODELS: &[&ModelEntry] = &[
-    &quarter_car::ENTRY,
-    &road::ENTRY,
-    &half_car::ENTRY,
-    &full_car::ENTRY,
-    &corner::ENTRY,
-    &body::ENTRY,
-    &vehicle_road::ENTRY,
-    &controller::ENTRY,
-];
+/// Declares each model's module and lists its entry in [`MODELS`], in this order.
+macro_rules! registry {
+    ($($model:ident),* $(,)?) => {
+        $(pub mod $model;)*
+
+        /// Every model this library serves, in registry order.
+        pub static MODELS: &[&ModelEntry] = &[$(&$model::ENTRY),*];
+    };
+}
+
+// Every model: a new model is its folder and one line here.
+registry! {
+    quarter_car,
+    road,
+    half_car,
+    full_car,
+    corner,
+    body,
+    vehicle_road,
+    controller,
+    quarter_car_seat,
+}
 
 /// The model with this model identifier.
 pub fn find(model_identifier: &str) -> Option<&'static ModelEntry> {

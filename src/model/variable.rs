@@ -561,6 +561,8 @@ pub struct ModelSpec {
     pub access: &'static [Access],
     pub units: &'static [UnitDef],
     pub default_experiment: DefaultExperiment,
+    /// One line on what the model is, for the README's list of FMUs.
+    pub summary: &'static str,
     /// The model's page in Markdown, `{{variables}}` where its variable table goes: the
     /// source of docs/models/<Model>.md and of the FMU's documentation/index.html.
     pub documentation: &'static str,

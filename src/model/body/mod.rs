@@ -87,6 +87,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 5.0,
         step_size: 1e-3,
     },
+    summary: "the full car's rigid body alone, driven by four mount forces",
     documentation: include_str!("documentation.md"),
     model_exchange: true,
 };

@@ -67,6 +67,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 5.0,
         step_size: 1e-3,
     },
+    summary: "semi-active and active control laws: skyhook, groundhook, their hybrid, ADD, LQR state feedback",
     documentation: include_str!("documentation.md"),
     model_exchange: false,
 };

@@ -7,7 +7,7 @@
 use super::lti::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation};
 use super::mechanical::modes::Motion;
 use super::mechanical::Coordinate;
-use super::vehicle::assembly::Vehicle;
+use super::vehicle::assembly::{Link, Vehicle};
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
@@ -175,6 +175,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 5.0,
         step_size: 1e-3,
     },
+    summary: "the 7-DOF car: heave, pitch, roll, four wheels, anti-roll bars",
     documentation: include_str!("documentation.md"),
     model_exchange: true,
 };
@@ -398,7 +399,7 @@ impl LinearPlant for FullCar {
             let axle_roll = Coordinate::dof(left)
                 .minus(&Coordinate::dof(right))
                 .scaled(1.0 / tw);
-            (roll.minus(&axle_roll), karb)
+            Link::spring(roll.minus(&axle_roll), karb)
         });
         let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
         let vehicle = Vehicle {
@@ -411,7 +412,7 @@ impl LinearPlant for FullCar {
                 .zip(effects)
                 .map(|((c, p), e)| (c, p, e))
                 .collect(),
-            springs: springs.into(),
+            links: springs.into(),
             frame_friction: Vec::new(),
             weighted: vec![comfort_weighting(body.seat_point())?],
             semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,

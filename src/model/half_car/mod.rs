@@ -133,6 +133,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 5.0,
         step_size: 1e-3,
     },
+    summary: "the 4-DOF pitch plane: heave, pitch, a front and a rear wheel",
     documentation: include_str!("documentation.md"),
     model_exchange: true,
 };
@@ -276,7 +277,7 @@ impl LinearPlant for HalfCar {
                 (front, front_place, front_effects),
                 (rear, rear_place, rear_effects),
             ],
-            springs: Vec::new(),
+            links: Vec::new(),
             frame_friction: Vec::new(),
             weighted: vec![comfort_weighting(body.seat_point())?],
             semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,

@@ -33,6 +33,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 4.0,
         step_size: 1e-3,
     },
+    summary: "road profiles as exact functions of time: the rig's pulse train, a bump, a sine, a sine sweep, ISO 8608 random roads",
     documentation: include_str!("documentation.md"),
     model_exchange: true,
 };

@@ -1,7 +1,7 @@
-//! A vehicle put together from its degrees of freedom, corners and extra springs, so
+//! A vehicle put together from its degrees of freedom, corners and extra links, so
 //! that every vehicle model realises the same way: the linear plant and, with an
 //! effect on, the switched plant.
-//! Owns the order in which parts enter the mechanism (corners, then the extra springs),
+//! Owns the order in which parts enter the mechanism (corners, then the extra links),
 //! which keeps a model with every effect off bit-identical to its linear build.
 
 #![forbid(unsafe_code)]
@@ -19,6 +19,34 @@ use crate::model::{ModelError, ModelSpec};
 /// Defines the outputs that are not a corner's (the body's).
 pub type BodyOutputsFn<'a> = &'a dyn Fn(&mut MechanicalOutputs) -> Result<(), ModelError>;
 
+/// A spring and a damper in parallel on a coordinate (a relative motion).
+pub struct Link {
+    pub coordinate: Coordinate,
+    /// Stiffness [N/m, or N.m/rad for a rotation].
+    pub stiffness: f64,
+    /// Damping [N.s/m, or N.m.s/rad]; 0 for a bare spring.
+    pub damping: f64,
+}
+
+impl Link {
+    /// A bare spring.
+    pub fn spring(coordinate: Coordinate, stiffness: f64) -> Self {
+        Link {
+            coordinate,
+            stiffness,
+            damping: 0.0,
+        }
+    }
+
+    fn attach(&self, mechanism: &mut Mechanism) {
+        mechanism.spring(&self.coordinate, self.stiffness);
+        // A bare spring adds no damper terms, so its plant is the one without them.
+        if self.damping != 0.0 {
+            mechanism.damper(&self.coordinate, self.damping);
+        }
+    }
+}
+
 /// A vehicle's parts, checked.
 pub struct Vehicle<'a> {
     pub spec: &'static ModelSpec,
@@ -27,8 +55,8 @@ pub struct Vehicle<'a> {
     /// The degrees of freedom that are rotations (gravity does not act on them).
     pub rotations: &'a [usize],
     pub corners: Vec<(Corner, Placement, CornerEffects)>,
-    /// Springs that belong to no corner (the anti-roll bars).
-    pub springs: Vec<(Coordinate, f64)>,
+    /// Springs and dampers that belong to no corner (anti-roll bars, a seat cushion).
+    pub links: Vec<Link>,
     /// Dry friction of a coordinate against the fixed frame (a rig's body bearings).
     pub frame_friction: Vec<(Coordinate, f64)>,
     /// Weightings appended after the degrees of freedom (the comfort weighting).
@@ -53,8 +81,8 @@ impl Vehicle<'_> {
         for (corner, placement, _) in &self.corners {
             corner.attach(&mut mechanism, &ports, placement)?;
         }
-        for (coordinate, k) in &self.springs {
-            mechanism.spring(coordinate, *k);
+        for link in &self.links {
+            link.attach(&mut mechanism);
         }
         Ok(mechanism)
     }
@@ -138,8 +166,8 @@ impl Vehicle<'_> {
                 effects,
             )?);
         }
-        for (coordinate, k) in &self.springs {
-            base.spring(coordinate, *k);
+        for link in &self.links {
+            link.attach(&mut base);
         }
         for (sliding, force) in &self.frame_friction {
             if *force > 0.0 {

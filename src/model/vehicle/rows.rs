@@ -139,3 +139,35 @@ macro_rules! mount_motion_rows {
         }
     };
 }
+
+/// A single damper's two-rate and end-stop rows, the compression measured as
+/// `$compression` and the extension as `$extension` in the descriptions.
+#[macro_export]
+macro_rules! damper_effect_rows {
+    (($compression:literal, $extension:literal) [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            two_rate_damper: boolean_parameter(false, "the damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches($crate::model::Capability::TwoRateDamper),
+            Bs_rebound: parameter(3000.0, "N.s/m", "damping coefficient in rebound, with two_rate_damper"),
+            end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances").switches($crate::model::Capability::EndStops),
+            bump_clearance: parameter(0.05, "m", concat!("compression ", $compression, " from static equilibrium to the bump stop, with end_stops")),
+            rebound_clearance: parameter(0.05, "m", concat!("extension ", $extension, " from static equilibrium to the rebound stop, with end_stops")),
+            K_stop: parameter(200000.0, "N/m", "stiffness of each stop, with end_stops"),
+            B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
+            $($rest)*
+        }
+    };
+}
+
+/// A single semi-active damper's switch and bounds (its command is
+/// `damper_command_rows!`).
+#[macro_export]
+macro_rules! semi_active_rows {
+    (() [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            semi_active: boolean_parameter(false, "semi-active damper: its coefficient is the input Bs_cmd clamped to Bs_min..Bs_max and held over each step, instead of Bs (two_rate_damper off)").switches($crate::model::Capability::SemiActive),
+            Bs_min: parameter(300.0, "N.s/m", "least coefficient of the semi-active damper (>= 0: it can only dissipate)").tunable(),
+            Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of the semi-active damper").tunable(),
+            $($rest)*
+        }
+    };
+}

@@ -48,6 +48,7 @@ pub static SPEC: ModelSpec = ModelSpec {
         stop_time: 3.0,
         step_size: 1e-3,
     },
+    summary: "one road under four wheels: the rear ones a wheelbase behind, the right track the same, independent or flat",
     documentation: include_str!("documentation.md"),
     model_exchange: true,
 };
