@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoad" guid="{e2430910-70a6-865e-ac5a-15312bdef552}" description="road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRoad" guid="{a8d17f13-b2c3-87bd-8d1d-49c9d9c771c7}" description="road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="VehicleRoad" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="VehicleRoad" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
-    <Unit name="s">
-      <BaseUnit s="1"/>
-    </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>

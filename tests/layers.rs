@@ -22,6 +22,7 @@ const LAYERS: &[(&str, &[&str])] = &[
             "solver",
             "variable_table",
             "road_variable_table",
+            "model_spec",
         ],
     ),
     ("system", &["model"]),

@@ -120,8 +120,8 @@ fn xml_document(document: &impl Serialize) -> Result<String, DescriptionError> {
 fn unit_definitions(spec: &ModelSpec) -> xml::UnitDefinitions {
     xml::UnitDefinitions {
         units: spec
-            .units
-            .iter()
+            .units()
+            .into_iter()
             .map(|u| xml::Unit {
                 name: u.name,
                 base_unit: xml::BaseUnit {
@@ -408,14 +408,6 @@ mod tests {
             ..SPEC
         };
         assert_ne!(first, guid(&changed).expect("guid"), "a dependency");
-        let mut units = SPEC.units.to_vec();
-        units[0].kg += 1;
-        let leaked_units: &'static [crate::model::UnitDef] = Box::leak(units.into_boxed_slice());
-        let changed = ModelSpec {
-            units: leaked_units,
-            ..SPEC
-        };
-        assert_ne!(first, guid(&changed).expect("guid"), "a unit definition");
     }
 
     #[test]

@@ -9,6 +9,7 @@
 
 #![forbid(unsafe_code)]
 
+use super::units::ALL;
 use super::variable::{Initial, Role, Statistic};
 use super::{ModelSpec, Variable};
 
@@ -114,10 +115,11 @@ pub const fn interface_guid(spec: &ModelSpec) -> [u8; GUID_LENGTH] {
         h = h.variable(&spec.variables[i]);
         i += 1;
     }
-    h = h.word(spec.units.len() as u64);
+    // Every unit's definition (the model lists those its variables name).
+    h = h.word(ALL.len() as u64);
     let mut i = 0;
-    while i < spec.units.len() {
-        let u = &spec.units[i];
+    while i < ALL.len() {
+        let u = &ALL[i];
         h = h
             .text(u.name)
             .word(u.kg as u64)

@@ -1,4 +1,5 @@
-//! The SI units the models declare in UnitDefinitions, as exponents of kg, m, s and rad.
+//! The SI units the models use, as exponents of kg, m, s and rad: the catalogue from
+//! which each modelDescription's UnitDefinitions are the units its variables name.
 
 use super::UnitDef;
 
@@ -37,3 +38,43 @@ pub const RADIAN: UnitDef = angular("rad", 0, 0, 0, 1);
 pub const RADIAN_PER_SECOND: UnitDef = angular("rad/s", 0, 0, -1, 1);
 pub const RADIAN_PER_SECOND_SQUARED: UnitDef = angular("rad/s2", 0, 0, -2, 1);
 pub const NEWTON_METRE_PER_RADIAN: UnitDef = angular("N.m/rad", 1, 2, -2, -1);
+
+/// Every unit a variable may name, in the order UnitDefinitions lists them.
+pub const ALL: [UnitDef; 15] = [
+    KILOGRAM,
+    KILOGRAM_METRE_SQUARED,
+    METRE,
+    METRE_PER_SECOND,
+    METRE_PER_SECOND_SQUARED,
+    NEWTON,
+    NEWTON_PER_METRE,
+    NEWTON_SECOND_PER_METRE,
+    NEWTON_METRE,
+    NEWTON_METRE_PER_RADIAN,
+    RADIAN,
+    RADIAN_PER_SECOND,
+    RADIAN_PER_SECOND_SQUARED,
+    SECOND,
+    HERTZ,
+];
+
+#[cfg(test)]
+mod tests {
+    use crate::model::MODELS;
+
+    #[test]
+    fn every_unit_a_variable_names_is_in_the_catalogue() {
+        for entry in MODELS {
+            for v in entry.spec.variables {
+                if let Some(unit) = v.unit {
+                    assert!(
+                        super::ALL.iter().any(|u| u.name == unit),
+                        "{}: {} names the unit {unit:?}, which model/units.rs does not define",
+                        entry.spec.model_identifier,
+                        v.name
+                    );
+                }
+            }
+        }
+    }
+}

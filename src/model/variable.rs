@@ -559,7 +559,6 @@ pub struct ModelSpec {
     pub variables: &'static [Variable],
     /// One [`Access`] per variable, from [`access_table`].
     pub access: &'static [Access],
-    pub units: &'static [UnitDef],
     pub default_experiment: DefaultExperiment,
     /// One line on what the model is, for the README's list of FMUs.
     pub summary: &'static str,
@@ -596,6 +595,14 @@ impl ModelSpec {
         pairs
     }
 
+    /// The units the variables name, in the catalogue's order ([`super::units::ALL`]).
+    pub fn units(&self) -> Vec<UnitDef> {
+        super::units::ALL
+            .into_iter()
+            .filter(|u| self.variables.iter().any(|v| v.unit == Some(u.name)))
+            .collect()
+    }
+
     /// The value reference of the Boolean parameter that switches `capability`.
     pub fn switch(&self, capability: Capability) -> Option<usize> {
         self.variables.iter().position(|v| {
@@ -612,6 +619,36 @@ impl ModelSpec {
             .map(|v| v.start.unwrap_or(0.0))
             .collect()
     }
+}
+
+/// Declare a model's `SPEC` (its variable table is the module's `VARIABLES`; its page
+/// the folder's documentation.md):
+/// ```ignore
+/// model_spec! {
+///     "QuarterCar", "2-DOF quarter car ... with exact steps",
+///     summary: "the 2-DOF quarter car of [1, 2]",
+///     stop_time: 5.0, model_exchange: true,
+/// }
+/// ```
+#[macro_export]
+macro_rules! model_spec {
+    ($name:literal, $description:expr, summary: $summary:expr, stop_time: $stop:expr, model_exchange: $me:expr $(,)?) => {
+        pub static SPEC: $crate::model::ModelSpec = $crate::model::ModelSpec {
+            model_name: $name,
+            model_identifier: $name,
+            description: $description,
+            variables: &VARIABLES,
+            access: &ACCESS,
+            default_experiment: $crate::model::DefaultExperiment {
+                start_time: 0.0,
+                stop_time: $stop,
+                step_size: 1e-3,
+            },
+            summary: $summary,
+            documentation: include_str!("documentation.md"),
+            model_exchange: $me,
+        };
+    };
 }
 
 /// Declare a model's variable table in value-reference order:

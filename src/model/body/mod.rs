@@ -10,7 +10,7 @@ use super::mechanical::{Coordinate, Mechanism};
 use super::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
-use super::{units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -61,36 +61,15 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-static UNITS: [UnitDef; 10] = [
-    units::KILOGRAM,
-    units::KILOGRAM_METRE_SQUARED,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::RADIAN,
-    units::RADIAN_PER_SECOND,
-    units::RADIAN_PER_SECOND_SQUARED,
-    units::SECOND,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "Body",
-    model_identifier: "Body",
-    description: "The FullCar's rigid body alone: heave, pitch and roll under four mount forces, \
+crate::model_spec! {
+    "Body",
+    "The FullCar's rigid body alone: heave, pitch and roll under four mount forces, \
                   with exact steps",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "the full car's rigid body alone, driven by four mount forces",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<Body>(&SPEC);
 

@@ -17,8 +17,7 @@
 pub mod laws;
 
 use super::{
-    boxed, check_saved_finite, saved_flag, units, DefaultExperiment, Model, ModelEntry, ModelError,
-    ModelSpec, UnitDef,
+    boxed, check_saved_finite, saved_flag, Model, ModelEntry, ModelError,
 };
 use laws::{command, Command, Gains, Law, Measured};
 
@@ -44,33 +43,15 @@ crate::variable_table! {
     Fa: discrete_output("N", "actuator force for the plant's Fa, + pushes the body up (0 before the first sample and for the semi-active laws)"),
 }
 
-static UNITS: [UnitDef; 7] = [
-    units::SECOND,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::NEWTON_PER_METRE,
-    units::NEWTON_SECOND_PER_METRE,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "Controller",
-    model_identifier: "Controller",
-    description: "sampled semi-active and active suspension controller for one corner: \
+crate::model_spec! {
+    "Controller",
+    "sampled semi-active and active suspension controller for one corner: \
                   skyhook, groundhook, hybrid, ADD, LQR state feedback",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "semi-active and active control laws: skyhook, groundhook, their hybrid, ADD, LQR state feedback",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: false,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<Controller>);
 

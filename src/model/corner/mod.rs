@@ -13,7 +13,7 @@ use super::vehicle::effects::{
 };
 use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{require, Corner as CornerParameters, CornerOutputs, Mount, Placement};
-use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{Capability, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)"),
@@ -50,33 +50,15 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-static UNITS: [UnitDef; 7] = [
-    units::KILOGRAM,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::NEWTON_PER_METRE,
-    units::NEWTON_SECOND_PER_METRE,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "Corner",
-    model_identifier: "Corner",
-    description: "One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa \
+crate::model_spec! {
+    "Corner",
+    "One suspension corner (Mu on tire Kt, Bt; spring Ks, damper Bs and actuator Fa \
                   to a mount moved from outside), to cut a vehicle at its suspension mount",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "one suspension corner cut at its mount, for your own body model",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<Corner>(&SPEC);
 

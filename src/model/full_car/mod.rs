@@ -16,7 +16,7 @@ use super::vehicle::{
     comfort_weighting, require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount,
     Placement, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
-use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{Capability, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -145,40 +145,15 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-static UNITS: [UnitDef; 14] = [
-    units::KILOGRAM,
-    units::KILOGRAM_METRE_SQUARED,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::NEWTON_PER_METRE,
-    units::NEWTON_SECOND_PER_METRE,
-    units::NEWTON_METRE_PER_RADIAN,
-    units::RADIAN,
-    units::RADIAN_PER_SECOND,
-    units::RADIAN_PER_SECOND_SQUARED,
-    units::SECOND,
-    units::HERTZ,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "FullCar",
-    model_identifier: "FullCar",
-    description: "7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, \
+crate::model_spec! {
+    "FullCar",
+    "7-DOF full car: body heave, pitch and roll, four wheels, anti-roll bars, \
                   with exact steps",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "the 7-DOF car: heave, pitch, roll, four wheels, anti-roll bars",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<FullCar>(&SPEC);
 

@@ -16,7 +16,7 @@ use super::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount, Placement,
     RigidBody, HEAVE, PITCH,
 };
-use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{Capability, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -104,39 +104,15 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-static UNITS: [UnitDef; 13] = [
-    units::KILOGRAM,
-    units::KILOGRAM_METRE_SQUARED,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::NEWTON_PER_METRE,
-    units::NEWTON_SECOND_PER_METRE,
-    units::RADIAN,
-    units::RADIAN_PER_SECOND,
-    units::RADIAN_PER_SECOND_SQUARED,
-    units::SECOND,
-    units::HERTZ,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "HalfCar",
-    model_identifier: "HalfCar",
-    description: "4-DOF half car (pitch plane): body heave and pitch, front and rear \
+crate::model_spec! {
+    "HalfCar",
+    "4-DOF half car (pitch plane): body heave and pitch, front and rear \
                   wheel, with exact steps",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "the 4-DOF pitch plane: heave, pitch, a front and a rear wheel",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<HalfCar>(&SPEC);
 

@@ -14,7 +14,7 @@ use super::vehicle::effects::{
 };
 use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
 use super::vehicle::{comfort_weighting, require, CornerOutputs, Mount, Placement, COMFORT};
-use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{Capability, ModelEntry, ModelError, ModelSpec};
 use equations::Parameters;
 
 crate::variable_table! {
@@ -69,35 +69,15 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-static UNITS: [UnitDef; 9] = [
-    units::KILOGRAM,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::NEWTON_PER_METRE,
-    units::NEWTON_SECOND_PER_METRE,
-    units::SECOND,
-    units::HERTZ,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "QuarterCar",
-    model_identifier: "QuarterCar",
-    description: "2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, \
+crate::model_spec! {
+    "QuarterCar",
+    "2-DOF quarter-car suspension (sprung mass Ms, unsprung mass Mu, \
                   spring Ks, damper Bs, tire Kt) with exact steps",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "the 2-DOF quarter car of [1, 2] (Ms, Mu, Ks, Bs, Kt, Bt), with the nonlinear effects, a semi-active damper, an actuator force and ride metrics",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<QuarterCar>(&SPEC);
 

@@ -15,7 +15,7 @@ use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameter
 use super::vehicle::{
     comfort_weighting, require, Corner, CornerOutputs, Mount, Placement, COMFORT,
 };
-use super::{units, Capability, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{Capability, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     M_seat: parameter(75.0, "kg", "seat mass M_seat: the seat with its occupant"),
@@ -70,34 +70,15 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-static UNITS: [UnitDef; 8] = [
-    units::KILOGRAM,
-    units::METRE,
-    units::METRE_PER_SECOND,
-    units::METRE_PER_SECOND_SQUARED,
-    units::NEWTON,
-    units::NEWTON_PER_METRE,
-    units::NEWTON_SECOND_PER_METRE,
-    units::HERTZ,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "QuarterCarSeat",
-    model_identifier: "QuarterCarSeat",
-    description: "3-DOF quarter car with a seat (seat mass M_seat on cushion K_seat, B_seat; \
+crate::model_spec! {
+    "QuarterCarSeat",
+    "3-DOF quarter car with a seat (seat mass M_seat on cushion K_seat, B_seat; \
                   body Ms; wheel Mu on spring Ks, damper Bs, tire Kt) with exact steps",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 1e-3,
-    },
     summary: "the 3-DOF quarter car with a seat: seat mass and cushion on the body, ride comfort at the seat",
-    documentation: include_str!("documentation.md"),
+    stop_time: 5.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::linear::<QuarterCarSeat>(&SPEC);
 

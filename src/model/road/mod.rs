@@ -4,7 +4,7 @@
 //! variable table; the profiles, their checks and the model live in `roads`.
 
 use super::roads::{read_profile, ProfileSource, RoadLayout, Tap, Tracks};
-use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{boxed, ModelEntry, ModelError};
 
 crate::road_variable_table! {
     speed: "vehicle speed (bump and ISO 8608 road)",
@@ -13,30 +13,14 @@ crate::road_variable_table! {
     zr_dot: output("m/s", "road velocity Z_r' (exact derivative of the profile)"),
 }
 
-static UNITS: [UnitDef; 4] = [
-    units::METRE,
-    units::SECOND,
-    units::METRE_PER_SECOND,
-    units::HERTZ,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "Road",
-    model_identifier: "Road",
-    description:
-        "road profile source: paper 2's pulse train, bump, sine, sine sweep, ISO 8608 random road",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 4.0,
-        step_size: 1e-3,
-    },
+crate::model_spec! {
+    "Road",
+    "road profile source: paper 2's pulse train, bump, sine, sine sweep, ISO 8608 random road",
     summary: "road profiles as exact functions of time: the rig's pulse train, a bump, a sine, a sine sweep, ISO 8608 random roads",
-    documentation: include_str!("documentation.md"),
+    stop_time: 4.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<ProfileSource<Road>>);
 

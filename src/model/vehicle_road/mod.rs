@@ -6,7 +6,7 @@
 
 use super::roads::parameters::{checked, ISO_RANDOM};
 use super::roads::{read_profile, ProfileSource, RoadLayout, Tap, Tracks};
-use super::{boxed, units, DefaultExperiment, ModelEntry, ModelError, ModelSpec, UnitDef};
+use super::{boxed, ModelEntry, ModelError};
 
 /// Codes of the `right_track` parameter.
 pub const SAME_AS_LEFT: i32 = 1;
@@ -29,29 +29,14 @@ crate::road_variable_table! {
     zr_dot_rr: output("m/s", "road velocity under the rear right tire (exact derivative of zr_rr)"),
 }
 
-static UNITS: [UnitDef; 4] = [
-    units::METRE,
-    units::SECOND,
-    units::METRE_PER_SECOND,
-    units::HERTZ,
-];
 
-pub static SPEC: ModelSpec = ModelSpec {
-    model_name: "VehicleRoad",
-    model_identifier: "VehicleRoad",
-    description: "road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided",
-    variables: &VARIABLES,
-    access: &ACCESS,
-    units: &UNITS,
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 3.0,
-        step_size: 1e-3,
-    },
+crate::model_spec! {
+    "VehicleRoad",
+    "road for four wheels: the rear wheels see the front track wheelbase/speed later; left and right identical, independent ISO 8608 tracks, or one-sided",
     summary: "one road under four wheels: the rear ones a wheelbase behind, the right track the same, independent or flat",
-    documentation: include_str!("documentation.md"),
+    stop_time: 3.0,
     model_exchange: true,
-};
+}
 
 pub static ENTRY: ModelEntry = ModelEntry::new(&SPEC, boxed::<ProfileSource<VehicleRoad>>);
 
