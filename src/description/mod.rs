@@ -370,10 +370,10 @@ mod tests {
             }),
             ("description", |v| v.description = "changed"),
             ("role", |v| {
-                v.role = if v.role == Role::Plain {
-                    Role::Switch(Capability::Statistics)
-                } else {
-                    Role::Plain
+                // A corner's wiring hashes as a plain row: a switch is a change.
+                v.role = match v.role {
+                    Role::Switch(_) => Role::Plain,
+                    _ => Role::Switch(Capability::Statistics),
                 }
             }),
         ];

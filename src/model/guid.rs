@@ -95,6 +95,9 @@ impl Fnv {
             Role::Statistic(Statistic::Rms, of) => self.byte(1).word(of as u64),
             Role::Statistic(Statistic::Max, of) => self.byte(2).word(of as u64),
             Role::Switch(capability) => self.byte(3).text(capability.label()),
+            // The wiring of a corner is inside the plant: an importer sees the same
+            // interface as for a plain row, so the GUID hashes it as one.
+            Role::Corner(..) | Role::CornerParameter(..) => self.byte(0),
         }
     }
 }

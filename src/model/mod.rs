@@ -14,8 +14,8 @@ pub mod vehicle;
 pub mod weighting;
 
 pub use variable::{
-    access_table, Access, Capability, Causality, DefaultExperiment, Initial, ModelSpec, Role,
-    Statistic, UnitDef, VarType, Variability, Variable,
+    access_table, Access, Capability, Causality, CornerParameter, CornerPart, DefaultExperiment,
+    Initial, ModelSpec, Role, Statistic, UnitDef, VarType, Variability, Variable,
 };
 
 use std::fmt;

@@ -124,6 +124,56 @@ pub enum Role {
     Statistic(Statistic, usize),
     /// The Boolean parameter that turns a capability on or off.
     Switch(Capability),
+    /// A row of the suspension corner with this index (its inputs and outputs).
+    Corner(u8, CornerPart),
+    /// A parameter of the corner parameter set with this index (an axle's corners
+    /// share one set).
+    CornerParameter(u8, CornerParameter),
+}
+
+/// What a corner's row is to the corner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CornerPart {
+    /// The road displacement under the tire (an input).
+    Road,
+    /// The actuator force (an input).
+    Actuator,
+    /// The semi-active damper's command (an input).
+    DamperCommand,
+    /// The damper coefficient in force (an output).
+    DamperApplied,
+    Zu,
+    Vu,
+    AccU,
+    SuspDefl,
+    TireDefl,
+    SuspForce,
+    TireForce,
+    Contact,
+    TireForceTotal,
+    /// For a corner cut at its mount: the force on the mount.
+    MountForce,
+    /// For a mount on a body of the plant: the body's vertical velocity there.
+    MountVelocity,
+    /// ... and its vertical acceleration.
+    MountAcceleration,
+}
+
+/// A corner parameter: the corner's mechanics and the parameters of its effects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CornerParameter {
+    Mu,
+    Ks,
+    Bs,
+    Kt,
+    Bt,
+    BsRebound,
+    BumpClearance,
+    ReboundClearance,
+    KStop,
+    BStop,
+    FStrut,
+    FWheel,
 }
 
 /// What a running-statistic output reports about its source output.
@@ -384,6 +434,22 @@ impl Variable {
     pub const fn max_of(self, of: usize) -> Self {
         Variable {
             role: Role::Statistic(Statistic::Max, of),
+            ..self
+        }
+    }
+
+    /// The same row as `part` of corner `corner`.
+    pub const fn corner(self, corner: u8, part: CornerPart) -> Self {
+        Variable {
+            role: Role::Corner(corner, part),
+            ..self
+        }
+    }
+
+    /// The same parameter as `parameter` of corner parameter set `set`.
+    pub const fn corner_parameter(self, set: u8, parameter: CornerParameter) -> Self {
+        Variable {
+            role: Role::CornerParameter(set, parameter),
             ..self
         }
     }

@@ -11,28 +11,29 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
-use super::vehicle::{require, Corner as CornerParameters, CornerOutputs, Mount, Placement};
-use super::{Capability, ModelEntry, ModelError, ModelSpec};
+use super::vehicle::semi_active::{SemiActive, SemiActiveParameters};
+use super::vehicle::wiring::CornerRows;
+use super::vehicle::{require, Corner as CornerParameters, Mount, Placement};
+use super::{Capability, CornerParameter, CornerPart, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
-    Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)"),
-    Ks: parameter(16000.0, "N/m", "suspension spring stiffness K_s").tunable(),
-    Bs: parameter(1500.0, "N.s/m", "suspension damping coefficient B_s").tunable(),
-    Kt: parameter(160000.0, "N/m", "tire vertical stiffness K_t").tunable(),
-    Bt: parameter(0.0, "N.s/m", "tire damping coefficient B_t").tunable(),
+    Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)").corner_parameter(0, CornerParameter::Mu),
+    Ks: parameter(16000.0, "N/m", "suspension spring stiffness K_s").tunable().corner_parameter(0, CornerParameter::Ks),
+    Bs: parameter(1500.0, "N.s/m", "suspension damping coefficient B_s").tunable().corner_parameter(0, CornerParameter::Bs),
+    Kt: parameter(160000.0, "N/m", "tire vertical stiffness K_t").tunable().corner_parameter(0, CornerParameter::Kt),
+    Bt: parameter(0.0, "N.s/m", "tire damping coefficient B_t").tunable().corner_parameter(0, CornerParameter::Bt),
     z_mount: input(0.0, "m", "displacement of the body at the suspension mount"),
     v_mount: input(0.0, "m/s", "velocity of the body at the suspension mount"),
-    zr: input(0.0, "m", "road displacement Z_r under the tire"),
-    Fa: input(0.0, "N", "actuator force F_a; + pushes the body up and the wheel down"),
-    F_mount: output("N", "force of the suspension on the body, + up: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount) + F_a") <- [z_mount, v_mount, zr, Fa, Bs_cmd],
-    zu: output("m", "unsprung-mass displacement Z_u"),
-    vu: output("m/s", "unsprung-mass velocity Z_u'") <- [zr],
-    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [z_mount, v_mount, zr, Fa, Bs_cmd],
-    susp_defl: output("m", "suspension deflection z_mount - Z_u") <- [z_mount],
-    tire_defl: output("m", "tire deflection Z_u - Z_r") <- [zr],
-    susp_force: output("N", "suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)") <- [z_mount, v_mount, zr, Bs_cmd],
-    tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')") <- [zr],
+    zr: input(0.0, "m", "road displacement Z_r under the tire").corner(0, CornerPart::Road),
+    Fa: input(0.0, "N", "actuator force F_a; + pushes the body up and the wheel down").corner(0, CornerPart::Actuator),
+    F_mount: output("N", "force of the suspension on the body, + up: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount) + F_a").corner(0, CornerPart::MountForce) <- [z_mount, v_mount, zr, Fa, Bs_cmd],
+    zu: output("m", "unsprung-mass displacement Z_u").corner(0, CornerPart::Zu),
+    vu: output("m/s", "unsprung-mass velocity Z_u'").corner(0, CornerPart::Vu) <- [zr],
+    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''").corner(0, CornerPart::AccU) <- [z_mount, v_mount, zr, Fa, Bs_cmd],
+    susp_defl: output("m", "suspension deflection z_mount - Z_u").corner(0, CornerPart::SuspDefl) <- [z_mount],
+    tire_defl: output("m", "tire deflection Z_u - Z_r").corner(0, CornerPart::TireDefl) <- [zr],
+    susp_force: output("N", "suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)").corner(0, CornerPart::SuspForce) <- [z_mount, v_mount, zr, Bs_cmd],
+    tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')").corner(0, CornerPart::TireForce) <- [zr],
     equilibrium_switch_row!("at zero"),
     x_zu: state("m", "state: unsprung-mass displacement zu"),
     x_vu: state("m/s", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)"),
@@ -42,11 +43,11 @@ crate::variable_table! {
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g, for the wheel's own weight Mu g on the tire"),
     body_load: parameter(2452.5, "N", "the static force the mount carries: the corner's share of the body's weight (Ms g for a quarter car's body); the tire's static load is body_load + Mu g"),
     damper_effect_rows!("Z_u - z_mount", "z_mount - Z_u"),
-    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
-    tire_force_total: output("N", "total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero") <- [zr],
+    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)").corner(0, CornerPart::Contact),
+    tire_force_total: output("N", "total tire force on the road, the static load body_load + Mu g plus tire_force; with tire_lift_off never below zero").corner(0, CornerPart::TireForceTotal) <- [zr],
     corner_statistics_rows!(rms_tire_force, tire_force, rms_susp_defl, max_susp_defl, susp_defl),
     semi_active_rows!(),
-    damper_command_rows!(Bs_cmd, Bs_applied; "The", 1500.0),
+    damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
 }
 
@@ -67,30 +68,16 @@ pub struct Corner;
 
 const WHEEL: usize = 0;
 
-const SWITCHES: EffectSwitches = EffectSwitches {
-    tire_lift_off: vr::tire_lift_off,
-    gravity: vr::gravity,
-    two_rate_damper: vr::two_rate_damper,
-    end_stops: vr::end_stops,
-};
+/// The one corner's rows.
+const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
+
+const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
 
 /// No strut friction: a stuck strut would make the wheel follow the mount, which
 /// needs the mount's acceleration, and the cut passes only its position and velocity.
-const EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound,
-    bump_clearance: vr::bump_clearance,
-    rebound_clearance: vr::rebound_clearance,
-    k_stop: vr::K_stop,
-    b_stop: vr::B_stop,
-    f_strut: None,
-    f_wheel: None,
-};
+const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
 
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
-    switch: vr::semi_active,
-    min: vr::Bs_min,
-    max: vr::Bs_max,
-};
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
 
 impl LinearPlant for Corner {
     fn spec() -> &'static ModelSpec {
@@ -98,8 +85,7 @@ impl LinearPlant for Corner {
     }
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
-        let corner = CornerParameters::read(values, [vr::Mu, vr::Ks, vr::Bs, vr::Kt, vr::Bt]);
-        corner.validate(["Mu", "Ks", "Bs", "Kt", "Bt"])?;
+        let corner = CornerParameters::read_set(values, &TABLE, 0)?;
         let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
         let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
         let body_load = values[vr::body_load];
@@ -109,33 +95,12 @@ impl LinearPlant for Corner {
             body_load >= 0.0,
             "the mount's static load must be >= 0 N",
         )?;
-        let placement = Placement {
-            wheel: WHEEL,
-            mount: Mount::Outside {
-                position: vr::z_mount,
-                velocity: vr::v_mount,
-            },
-            road: vr::zr,
-            force: vr::Fa,
-            outputs: CornerOutputs {
-                zu: vr::zu,
-                vu: vr::vu,
-                acc_u: vr::acc_u,
-                susp_defl: vr::susp_defl,
-                tire_defl: vr::tire_defl,
-                susp_force: vr::susp_force,
-                tire_force: vr::tire_force,
-                contact: vr::contact,
-                tire_force_total: vr::tire_force_total,
-                mount_force: Some(vr::F_mount),
-                mount_motion: None,
-            },
-            static_load: body_load + corner.mu * gravity,
-            damper_command: Some(DamperCommand {
-                input: vr::Bs_cmd,
-                applied: vr::Bs_applied,
-            }),
+        let mount = Mount::Outside {
+            position: vr::z_mount,
+            velocity: vr::v_mount,
         };
+        let static_load = body_load + corner.mu * gravity;
+        let placement = Placement::at(&CORNERS[0], WHEEL, mount, static_load);
         let vehicle = Vehicle {
             spec: &SPEC,
             dofs: vec![("zu", "vu", corner.mu)],

@@ -11,12 +11,13 @@ use super::vehicle::assembly::{Link, Vehicle};
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
+use super::vehicle::semi_active::{SemiActive, SemiActiveParameters};
+use super::vehicle::wiring::CornerRows;
 use super::vehicle::{
-    comfort_weighting, require, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount,
-    Placement, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
+    comfort_weighting, require, BodyOutputs, BodyParameters, Corner, Mount, Placement,
+    RigidBody, RollParameters, HEAVE, PITCH, ROLL,
 };
-use super::{Capability, ModelEntry, ModelError, ModelSpec};
+use super::{Capability, CornerParameter, CornerPart, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -26,28 +27,28 @@ crate::variable_table! {
     b: parameter(1.4, "m", "distance from the centre of gravity back to the rear axle"),
     tw_f: parameter(1.5, "m", "front track width (left wheel at y = +tw_f/2)"),
     tw_r: parameter(1.5, "m", "rear track width (left wheel at y = +tw_r/2)"),
-    Mu_f: parameter(35.0, "kg", "front unsprung mass M_u of one wheel"),
-    Ks_f: parameter(18000.0, "N/m", "front suspension stiffness K_s of one corner").tunable(),
-    Bs_f: parameter(1500.0, "N.s/m", "front suspension damping B_s of one corner").tunable(),
-    Kt_f: parameter(160000.0, "N/m", "front tire stiffness K_t of one wheel").tunable(),
-    Bt_f: parameter(0.0, "N.s/m", "front tire damping B_t of one wheel").tunable(),
+    Mu_f: parameter(35.0, "kg", "front unsprung mass M_u of one wheel").corner_parameter(0, CornerParameter::Mu),
+    Ks_f: parameter(18000.0, "N/m", "front suspension stiffness K_s of one corner").tunable().corner_parameter(0, CornerParameter::Ks),
+    Bs_f: parameter(1500.0, "N.s/m", "front suspension damping B_s of one corner").tunable().corner_parameter(0, CornerParameter::Bs),
+    Kt_f: parameter(160000.0, "N/m", "front tire stiffness K_t of one wheel").tunable().corner_parameter(0, CornerParameter::Kt),
+    Bt_f: parameter(0.0, "N.s/m", "front tire damping B_t of one wheel").tunable().corner_parameter(0, CornerParameter::Bt),
     Karb_f: parameter(15000.0, "N.m/rad", "front anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle").tunable(),
-    Mu_r: parameter(35.0, "kg", "rear unsprung mass M_u of one wheel"),
-    Ks_r: parameter(20000.0, "N/m", "rear suspension stiffness K_s of one corner").tunable(),
-    Bs_r: parameter(1400.0, "N.s/m", "rear suspension damping B_s of one corner").tunable(),
-    Kt_r: parameter(160000.0, "N/m", "rear tire stiffness K_t of one wheel").tunable(),
-    Bt_r: parameter(0.0, "N.s/m", "rear tire damping B_t of one wheel").tunable(),
+    Mu_r: parameter(35.0, "kg", "rear unsprung mass M_u of one wheel").corner_parameter(1, CornerParameter::Mu),
+    Ks_r: parameter(20000.0, "N/m", "rear suspension stiffness K_s of one corner").tunable().corner_parameter(1, CornerParameter::Ks),
+    Bs_r: parameter(1400.0, "N.s/m", "rear suspension damping B_s of one corner").tunable().corner_parameter(1, CornerParameter::Bs),
+    Kt_r: parameter(160000.0, "N/m", "rear tire stiffness K_t of one wheel").tunable().corner_parameter(1, CornerParameter::Kt),
+    Bt_r: parameter(0.0, "N.s/m", "rear tire damping B_t of one wheel").tunable().corner_parameter(1, CornerParameter::Bt),
     Karb_r: parameter(5000.0, "N.m/rad", "rear anti-roll bar: torque Karb (roll - (zu_l - zu_r)/tw) between body and axle").tunable(),
     x_seat: parameter(0.25, "m", "seat position ahead of the centre of gravity"),
     y_seat: parameter(0.37, "m", "seat position left of the centre of gravity"),
-    zr_fl: input(0.0, "m", "road displacement under the front left tire"),
-    zr_fr: input(0.0, "m", "road displacement under the front right tire"),
-    zr_rl: input(0.0, "m", "road displacement under the rear left tire"),
-    zr_rr: input(0.0, "m", "road displacement under the rear right tire"),
-    Fa_fl: input(0.0, "N", "front left actuator force; + pushes the body up and the wheel down"),
-    Fa_fr: input(0.0, "N", "front right actuator force; + pushes the body up and the wheel down"),
-    Fa_rl: input(0.0, "N", "rear left actuator force; + pushes the body up and the wheel down"),
-    Fa_rr: input(0.0, "N", "rear right actuator force; + pushes the body up and the wheel down"),
+    zr_fl: input(0.0, "m", "road displacement under the front left tire").corner(0, CornerPart::Road),
+    zr_fr: input(0.0, "m", "road displacement under the front right tire").corner(1, CornerPart::Road),
+    zr_rl: input(0.0, "m", "road displacement under the rear left tire").corner(2, CornerPart::Road),
+    zr_rr: input(0.0, "m", "road displacement under the rear right tire").corner(3, CornerPart::Road),
+    Fa_fl: input(0.0, "N", "front left actuator force; + pushes the body up and the wheel down").corner(0, CornerPart::Actuator),
+    Fa_fr: input(0.0, "N", "front right actuator force; + pushes the body up and the wheel down").corner(1, CornerPart::Actuator),
+    Fa_rl: input(0.0, "N", "rear left actuator force; + pushes the body up and the wheel down").corner(2, CornerPart::Actuator),
+    Fa_rr: input(0.0, "N", "rear right actuator force; + pushes the body up and the wheel down").corner(3, CornerPart::Actuator),
     zs: output("m", "body heave at the centre of gravity"),
     pitch: output("rad", "body pitch angle, positive nose down"),
     roll: output("rad", "body roll angle, positive right side down"),
@@ -57,10 +58,10 @@ crate::variable_table! {
     acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     roll_acc: output("rad/s2", "body roll acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
-    corner_output_rows!(zu_fl, vu_fl, acc_u_fl, susp_defl_fl, tire_defl_fl, susp_force_fl, tire_force_fl; "front left", zr_fl, Fa_fl, Bs_cmd_fl),
-    corner_output_rows!(zu_fr, vu_fr, acc_u_fr, susp_defl_fr, tire_defl_fr, susp_force_fr, tire_force_fr; "front right", zr_fr, Fa_fr, Bs_cmd_fr),
-    corner_output_rows!(zu_rl, vu_rl, acc_u_rl, susp_defl_rl, tire_defl_rl, susp_force_rl, tire_force_rl; "rear left", zr_rl, Fa_rl, Bs_cmd_rl),
-    corner_output_rows!(zu_rr, vu_rr, acc_u_rr, susp_defl_rr, tire_defl_rr, susp_force_rr, tire_force_rr; "rear right", zr_rr, Fa_rr, Bs_cmd_rr),
+    corner_output_rows!(0; zu_fl, vu_fl, acc_u_fl, susp_defl_fl, tire_defl_fl, susp_force_fl, tire_force_fl; "front left", zr_fl, Fa_fl, Bs_cmd_fl),
+    corner_output_rows!(1; zu_fr, vu_fr, acc_u_fr, susp_defl_fr, tire_defl_fr, susp_force_fr, tire_force_fr; "front right", zr_fr, Fa_fr, Bs_cmd_fr),
+    corner_output_rows!(2; zu_rl, vu_rl, acc_u_rl, susp_defl_rl, tire_defl_rl, susp_force_rl, tire_force_rl; "rear left", zr_rl, Fa_rl, Bs_cmd_rl),
+    corner_output_rows!(3; zu_rr, vu_rr, acc_u_rr, susp_defl_rr, tire_defl_rr, susp_force_rr, tire_force_rr; "rear right", zr_rr, Fa_rr, Bs_cmd_rr),
     acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
     heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
     heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
@@ -108,23 +109,23 @@ crate::variable_table! {
     tire_lift_off: boolean_parameter(false, "the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels"),
     two_rate_damper: boolean_parameter(false, "each damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches(Capability::TwoRateDamper),
-    Bs_rebound_f: parameter(3000.0, "N.s/m", "front damping in rebound of one corner, with two_rate_damper"),
-    Bs_rebound_r: parameter(2800.0, "N.s/m", "rear damping in rebound of one corner, with two_rate_damper"),
+    Bs_rebound_f: parameter(3000.0, "N.s/m", "front damping in rebound of one corner, with two_rate_damper").corner_parameter(0, CornerParameter::BsRebound),
+    Bs_rebound_r: parameter(2800.0, "N.s/m", "rear damping in rebound of one corner, with two_rate_damper").corner_parameter(1, CornerParameter::BsRebound),
     end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances").switches(Capability::EndStops),
-    bump_clearance_f: parameter(0.05, "m", "front compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops"),
-    rebound_clearance_f: parameter(0.05, "m", "front extension from static equilibrium to the rebound stop, with end_stops"),
-    K_stop_f: parameter(200000.0, "N/m", "stiffness of each front stop, with end_stops"),
-    B_stop_f: parameter(500.0, "N.s/m", "damping of each front stop while it is engaged, with end_stops"),
-    bump_clearance_r: parameter(0.05, "m", "rear compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops"),
-    rebound_clearance_r: parameter(0.05, "m", "rear extension from static equilibrium to the rebound stop, with end_stops"),
-    K_stop_r: parameter(200000.0, "N/m", "stiffness of each rear stop, with end_stops"),
-    B_stop_r: parameter(500.0, "N.s/m", "damping of each rear stop while it is engaged, with end_stops"),
-    F_strut_f: parameter(0.0, "N", "dry (Coulomb) friction in each front strut; 0 for none"),
-    F_strut_r: parameter(0.0, "N", "dry (Coulomb) friction in each rear strut; 0 for none"),
-    corner_contact_rows!(contact_fl, tire_force_total_fl; "front left", tire_force_fl, zr_fl),
-    corner_contact_rows!(contact_fr, tire_force_total_fr; "front right", tire_force_fr, zr_fr),
-    corner_contact_rows!(contact_rl, tire_force_total_rl; "rear left", tire_force_rl, zr_rl),
-    corner_contact_rows!(contact_rr, tire_force_total_rr; "rear right", tire_force_rr, zr_rr),
+    bump_clearance_f: parameter(0.05, "m", "front compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops").corner_parameter(0, CornerParameter::BumpClearance),
+    rebound_clearance_f: parameter(0.05, "m", "front extension from static equilibrium to the rebound stop, with end_stops").corner_parameter(0, CornerParameter::ReboundClearance),
+    K_stop_f: parameter(200000.0, "N/m", "stiffness of each front stop, with end_stops").corner_parameter(0, CornerParameter::KStop),
+    B_stop_f: parameter(500.0, "N.s/m", "damping of each front stop while it is engaged, with end_stops").corner_parameter(0, CornerParameter::BStop),
+    bump_clearance_r: parameter(0.05, "m", "rear compression (the wheel minus the body at the corner) from static equilibrium to the bump stop, with end_stops").corner_parameter(1, CornerParameter::BumpClearance),
+    rebound_clearance_r: parameter(0.05, "m", "rear extension from static equilibrium to the rebound stop, with end_stops").corner_parameter(1, CornerParameter::ReboundClearance),
+    K_stop_r: parameter(200000.0, "N/m", "stiffness of each rear stop, with end_stops").corner_parameter(1, CornerParameter::KStop),
+    B_stop_r: parameter(500.0, "N.s/m", "damping of each rear stop while it is engaged, with end_stops").corner_parameter(1, CornerParameter::BStop),
+    F_strut_f: parameter(0.0, "N", "dry (Coulomb) friction in each front strut; 0 for none").corner_parameter(0, CornerParameter::FStrut),
+    F_strut_r: parameter(0.0, "N", "dry (Coulomb) friction in each rear strut; 0 for none").corner_parameter(1, CornerParameter::FStrut),
+    corner_contact_rows!(0; contact_fl, tire_force_total_fl; "front left", tire_force_fl, zr_fl),
+    corner_contact_rows!(1; contact_fr, tire_force_total_fr; "front right", tire_force_fr, zr_fr),
+    corner_contact_rows!(2; contact_rl, tire_force_total_rl; "rear left", tire_force_rl, zr_rl),
+    corner_contact_rows!(3; contact_rr, tire_force_total_rr; "rear right", tire_force_rr, zr_rr),
     comfort_filter_rows!(acc_seat_wk, "acc_seat", "seat"),
     comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
     corner_statistics_rows!(rms_tire_force_fl, tire_force_fl, rms_susp_defl_fl, max_susp_defl_fl, susp_defl_fl),
@@ -134,14 +135,14 @@ crate::variable_table! {
     semi_active: boolean_parameter(false, "semi-active dampers: each one's coefficient is its command input Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)").switches(Capability::SemiActive),
     Bs_min: parameter(300.0, "N.s/m", "least coefficient of a semi-active damper (>= 0: it can only dissipate)").tunable(),
     Bs_max: parameter(4000.0, "N.s/m", "largest coefficient of a semi-active damper").tunable(),
-    damper_command_rows!(Bs_cmd_fl, Bs_applied_fl; "Front left", 1500.0),
-    damper_command_rows!(Bs_cmd_fr, Bs_applied_fr; "Front right", 1500.0),
-    damper_command_rows!(Bs_cmd_rl, Bs_applied_rl; "Rear left", 1400.0),
-    damper_command_rows!(Bs_cmd_rr, Bs_applied_rr; "Rear right", 1400.0),
-    mount_motion_rows!(vs_fl, acc_s_fl; "front left"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
-    mount_motion_rows!(vs_fr, acc_s_fr; "front right"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
-    mount_motion_rows!(vs_rl, acc_s_rl; "rear left"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
-    mount_motion_rows!(vs_rr, acc_s_rr; "rear right"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
+    damper_command_rows!(0; Bs_cmd_fl, Bs_applied_fl; "Front left", 1500.0),
+    damper_command_rows!(1; Bs_cmd_fr, Bs_applied_fr; "Front right", 1500.0),
+    damper_command_rows!(2; Bs_cmd_rl, Bs_applied_rl; "Rear left", 1400.0),
+    damper_command_rows!(3; Bs_cmd_rr, Bs_applied_rr; "Rear right", 1400.0),
+    mount_motion_rows!(0; vs_fl, acc_s_fl; "front left"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
+    mount_motion_rows!(1; vs_fr, acc_s_fr; "front right"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
+    mount_motion_rows!(2; vs_rl, acc_s_rl; "rear left"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
+    mount_motion_rows!(3; vs_rr, acc_s_rr; "rear right"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
     statistics_switch_row!(),
 }
 
@@ -185,45 +186,22 @@ const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
 /// The wheels' degrees of freedom, in the order fl, fr, rl, rr.
 const WHEELS: [usize; 4] = [3, 4, 5, 6];
 
-const FRONT: [usize; 5] = [vr::Mu_f, vr::Ks_f, vr::Bs_f, vr::Kt_f, vr::Bt_f];
-const REAR: [usize; 5] = [vr::Mu_r, vr::Ks_r, vr::Bs_r, vr::Kt_r, vr::Bt_r];
+/// The corners' rows, fl, fr, rl, rr; the front corners read parameter set 0, the
+/// rear ones set 1.
+const CORNERS: [CornerRows; 4] = [
+    CornerRows::of(&TABLE, 0),
+    CornerRows::of(&TABLE, 1),
+    CornerRows::of(&TABLE, 2),
+    CornerRows::of(&TABLE, 3),
+];
 
-fn names(vrs: [usize; 5]) -> [&'static str; 5] {
-    vrs.map(|i| VARIABLES[i].name)
-}
+const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
 
-const SWITCHES: EffectSwitches = EffectSwitches {
-    tire_lift_off: vr::tire_lift_off,
-    gravity: vr::gravity,
-    two_rate_damper: vr::two_rate_damper,
-    end_stops: vr::end_stops,
-};
+const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
 
-const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound_f,
-    bump_clearance: vr::bump_clearance_f,
-    rebound_clearance: vr::rebound_clearance_f,
-    k_stop: vr::K_stop_f,
-    b_stop: vr::B_stop_f,
-    f_strut: Some(vr::F_strut_f),
-    f_wheel: None,
-};
+const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 1);
 
-const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound_r,
-    bump_clearance: vr::bump_clearance_r,
-    rebound_clearance: vr::rebound_clearance_r,
-    k_stop: vr::K_stop_r,
-    b_stop: vr::B_stop_r,
-    f_strut: Some(vr::F_strut_r),
-    f_wheel: None,
-};
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
-    switch: vr::semi_active,
-    min: vr::Bs_min,
-    max: vr::Bs_max,
-};
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
 
 impl LinearPlant for FullCar {
     fn spec() -> &'static ModelSpec {
@@ -245,9 +223,8 @@ impl LinearPlant for FullCar {
             karb_r >= 0.0,
             "the anti-roll bar stiffness must be >= 0 N.m/rad",
         )?;
-        let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
-        front.validate(names(FRONT))?;
-        rear.validate(names(REAR))?;
+        let front = Corner::read_set(values, &TABLE, 0)?;
+        let rear = Corner::read_set(values, &TABLE, 1)?;
         let corners = [front, front, rear, rear];
 
         let mut dofs = body.dofs();
@@ -260,109 +237,17 @@ impl LinearPlant for FullCar {
         let front_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &FRONT_EFFECTS)?;
         let rear_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &REAR_EFFECTS)?;
         let effects = [front_effects, front_effects, rear_effects, rear_effects];
-        let [mount_fl, mount_fr, mount_rl, mount_rr] = body.corner_mounts();
         // The centre of gravity is on the centreline: each axle's share of the body's
         // weight is split equally between its wheels.
         let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
         let [front_weight, rear_weight] = body.axle_weights(gravity);
-        let placements = [
-            Placement {
-                wheel: WHEELS[0],
-                mount: Mount::Body(mount_fl),
-                road: vr::zr_fl,
-                force: vr::Fa_fl,
-                outputs: CornerOutputs {
-                    zu: vr::zu_fl,
-                    vu: vr::vu_fl,
-                    acc_u: vr::acc_u_fl,
-                    susp_defl: vr::susp_defl_fl,
-                    tire_defl: vr::tire_defl_fl,
-                    susp_force: vr::susp_force_fl,
-                    tire_force: vr::tire_force_fl,
-                    contact: vr::contact_fl,
-                    tire_force_total: vr::tire_force_total_fl,
-                    mount_force: None,
-                    mount_motion: Some((vr::vs_fl, vr::acc_s_fl)),
-                },
-                static_load: front_weight / 2.0 + front.mu * gravity,
-                damper_command: Some(DamperCommand {
-                    input: vr::Bs_cmd_fl,
-                    applied: vr::Bs_applied_fl,
-                }),
-            },
-            Placement {
-                wheel: WHEELS[1],
-                mount: Mount::Body(mount_fr),
-                road: vr::zr_fr,
-                force: vr::Fa_fr,
-                outputs: CornerOutputs {
-                    zu: vr::zu_fr,
-                    vu: vr::vu_fr,
-                    acc_u: vr::acc_u_fr,
-                    susp_defl: vr::susp_defl_fr,
-                    tire_defl: vr::tire_defl_fr,
-                    susp_force: vr::susp_force_fr,
-                    tire_force: vr::tire_force_fr,
-                    contact: vr::contact_fr,
-                    tire_force_total: vr::tire_force_total_fr,
-                    mount_force: None,
-                    mount_motion: Some((vr::vs_fr, vr::acc_s_fr)),
-                },
-                static_load: front_weight / 2.0 + front.mu * gravity,
-                damper_command: Some(DamperCommand {
-                    input: vr::Bs_cmd_fr,
-                    applied: vr::Bs_applied_fr,
-                }),
-            },
-            Placement {
-                wheel: WHEELS[2],
-                mount: Mount::Body(mount_rl),
-                road: vr::zr_rl,
-                force: vr::Fa_rl,
-                outputs: CornerOutputs {
-                    zu: vr::zu_rl,
-                    vu: vr::vu_rl,
-                    acc_u: vr::acc_u_rl,
-                    susp_defl: vr::susp_defl_rl,
-                    tire_defl: vr::tire_defl_rl,
-                    susp_force: vr::susp_force_rl,
-                    tire_force: vr::tire_force_rl,
-                    contact: vr::contact_rl,
-                    tire_force_total: vr::tire_force_total_rl,
-                    mount_force: None,
-                    mount_motion: Some((vr::vs_rl, vr::acc_s_rl)),
-                },
-                static_load: rear_weight / 2.0 + rear.mu * gravity,
-                damper_command: Some(DamperCommand {
-                    input: vr::Bs_cmd_rl,
-                    applied: vr::Bs_applied_rl,
-                }),
-            },
-            Placement {
-                wheel: WHEELS[3],
-                mount: Mount::Body(mount_rr),
-                road: vr::zr_rr,
-                force: vr::Fa_rr,
-                outputs: CornerOutputs {
-                    zu: vr::zu_rr,
-                    vu: vr::vu_rr,
-                    acc_u: vr::acc_u_rr,
-                    susp_defl: vr::susp_defl_rr,
-                    tire_defl: vr::tire_defl_rr,
-                    susp_force: vr::susp_force_rr,
-                    tire_force: vr::tire_force_rr,
-                    contact: vr::contact_rr,
-                    tire_force_total: vr::tire_force_total_rr,
-                    mount_force: None,
-                    mount_motion: Some((vr::vs_rr, vr::acc_s_rr)),
-                },
-                static_load: rear_weight / 2.0 + rear.mu * gravity,
-                damper_command: Some(DamperCommand {
-                    input: vr::Bs_cmd_rr,
-                    applied: vr::Bs_applied_rr,
-                }),
-            },
-        ];
+        let loads = [front_weight, front_weight, rear_weight, rear_weight]
+            .map(|axle_weight| axle_weight / 2.0);
+        let mounts = body.corner_mounts();
+        let placements: [Placement; 4] = std::array::from_fn(|i| {
+            let load = loads[i] + corners[i].mu * gravity;
+            Placement::at(&CORNERS[i], WHEELS[i], Mount::Body(mounts[i].clone()), load)
+        });
         // The anti-roll bars: a torsion spring on body roll minus axle roll.
         let roll = Coordinate::dof(ROLL);
         let (tw_f, tw_r) = body.tracks();

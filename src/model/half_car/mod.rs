@@ -11,41 +11,42 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
+use super::vehicle::semi_active::{SemiActive, SemiActiveParameters};
+use super::vehicle::wiring::CornerRows;
 use super::vehicle::{
-    comfort_weighting, BodyOutputs, BodyParameters, Corner, CornerOutputs, Mount, Placement,
+    comfort_weighting, BodyOutputs, BodyParameters, Corner, Mount, Placement,
     RigidBody, HEAVE, PITCH,
 };
-use super::{Capability, ModelEntry, ModelError, ModelSpec};
+use super::{Capability, CornerParameter, CornerPart, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
     Iyy: parameter(1800.0, "kg.m2", "pitch inertia of the body about its centre of gravity"),
     a: parameter(1.2, "m", "distance from the centre of gravity forward to the front axle"),
     b: parameter(1.4, "m", "distance from the centre of gravity back to the rear axle"),
-    Mu_f: parameter(70.0, "kg", "front unsprung mass M_u (both front wheels)"),
-    Ks_f: parameter(36000.0, "N/m", "front suspension stiffness K_s (both sides)").tunable(),
-    Bs_f: parameter(3000.0, "N.s/m", "front suspension damping B_s (both sides)").tunable(),
-    Kt_f: parameter(320000.0, "N/m", "front tire stiffness K_t (both tires)").tunable(),
-    Bt_f: parameter(0.0, "N.s/m", "front tire damping B_t (both tires)").tunable(),
-    Mu_r: parameter(70.0, "kg", "rear unsprung mass M_u (both rear wheels)"),
-    Ks_r: parameter(40000.0, "N/m", "rear suspension stiffness K_s (both sides)").tunable(),
-    Bs_r: parameter(2800.0, "N.s/m", "rear suspension damping B_s (both sides)").tunable(),
-    Kt_r: parameter(320000.0, "N/m", "rear tire stiffness K_t (both tires)").tunable(),
-    Bt_r: parameter(0.0, "N.s/m", "rear tire damping B_t (both tires)").tunable(),
+    Mu_f: parameter(70.0, "kg", "front unsprung mass M_u (both front wheels)").corner_parameter(0, CornerParameter::Mu),
+    Ks_f: parameter(36000.0, "N/m", "front suspension stiffness K_s (both sides)").tunable().corner_parameter(0, CornerParameter::Ks),
+    Bs_f: parameter(3000.0, "N.s/m", "front suspension damping B_s (both sides)").tunable().corner_parameter(0, CornerParameter::Bs),
+    Kt_f: parameter(320000.0, "N/m", "front tire stiffness K_t (both tires)").tunable().corner_parameter(0, CornerParameter::Kt),
+    Bt_f: parameter(0.0, "N.s/m", "front tire damping B_t (both tires)").tunable().corner_parameter(0, CornerParameter::Bt),
+    Mu_r: parameter(70.0, "kg", "rear unsprung mass M_u (both rear wheels)").corner_parameter(1, CornerParameter::Mu),
+    Ks_r: parameter(40000.0, "N/m", "rear suspension stiffness K_s (both sides)").tunable().corner_parameter(1, CornerParameter::Ks),
+    Bs_r: parameter(2800.0, "N.s/m", "rear suspension damping B_s (both sides)").tunable().corner_parameter(1, CornerParameter::Bs),
+    Kt_r: parameter(320000.0, "N/m", "rear tire stiffness K_t (both tires)").tunable().corner_parameter(1, CornerParameter::Kt),
+    Bt_r: parameter(0.0, "N.s/m", "rear tire damping B_t (both tires)").tunable().corner_parameter(1, CornerParameter::Bt),
     x_seat: parameter(0.25, "m", "seat position ahead of the centre of gravity"),
-    zr_f: input(0.0, "m", "road displacement under the front tire"),
-    zr_r: input(0.0, "m", "road displacement under the rear tire"),
-    Fa_f: input(0.0, "N", "front actuator force; + pushes the body up and the front wheel down"),
-    Fa_r: input(0.0, "N", "rear actuator force; + pushes the body up and the rear wheel down"),
+    zr_f: input(0.0, "m", "road displacement under the front tire").corner(0, CornerPart::Road),
+    zr_r: input(0.0, "m", "road displacement under the rear tire").corner(1, CornerPart::Road),
+    Fa_f: input(0.0, "N", "front actuator force; + pushes the body up and the front wheel down").corner(0, CornerPart::Actuator),
+    Fa_r: input(0.0, "N", "rear actuator force; + pushes the body up and the rear wheel down").corner(1, CornerPart::Actuator),
     zs: output("m", "body heave at the centre of gravity"),
     pitch: output("rad", "body pitch angle, positive nose down"),
     vs: output("m/s", "body heave velocity"),
     pitch_rate: output("rad/s", "body pitch rate"),
     acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
     pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
-    corner_output_rows!(zu_f, vu_f, acc_u_f, susp_defl_f, tire_defl_f, susp_force_f, tire_force_f; "front", zr_f, Fa_f, Bs_cmd_f),
-    corner_output_rows!(zu_r, vu_r, acc_u_r, susp_defl_r, tire_defl_r, susp_force_r, tire_force_r; "rear", zr_r, Fa_r, Bs_cmd_r),
+    corner_output_rows!(0; zu_f, vu_f, acc_u_f, susp_defl_f, tire_defl_f, susp_force_f, tire_force_f; "front", zr_f, Fa_f, Bs_cmd_f),
+    corner_output_rows!(1; zu_r, vu_r, acc_u_r, susp_defl_r, tire_defl_r, susp_force_r, tire_force_r; "rear", zr_r, Fa_r, Bs_cmd_r),
     acc_seat: output("m/s2", "vertical acceleration at the seat, x_seat ahead of the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
     heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
     heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
@@ -75,21 +76,21 @@ crate::variable_table! {
     tire_lift_off: boolean_parameter(false, "the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels"),
     two_rate_damper: boolean_parameter(false, "each damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches(Capability::TwoRateDamper),
-    Bs_rebound_f: parameter(6000.0, "N.s/m", "front damping in rebound (both sides), with two_rate_damper"),
-    Bs_rebound_r: parameter(5600.0, "N.s/m", "rear damping in rebound (both sides), with two_rate_damper"),
+    Bs_rebound_f: parameter(6000.0, "N.s/m", "front damping in rebound (both sides), with two_rate_damper").corner_parameter(0, CornerParameter::BsRebound),
+    Bs_rebound_r: parameter(5600.0, "N.s/m", "rear damping in rebound (both sides), with two_rate_damper").corner_parameter(1, CornerParameter::BsRebound),
     end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances").switches(Capability::EndStops),
-    bump_clearance_f: parameter(0.05, "m", "front compression (zu_f minus the body at the front axle) from static equilibrium to the bump stop, with end_stops"),
-    rebound_clearance_f: parameter(0.05, "m", "front extension from static equilibrium to the rebound stop, with end_stops"),
-    K_stop_f: parameter(400000.0, "N/m", "stiffness of each front stop (both sides), with end_stops"),
-    B_stop_f: parameter(1000.0, "N.s/m", "damping of each front stop while it is engaged (both sides), with end_stops"),
-    bump_clearance_r: parameter(0.05, "m", "rear compression (zu_r minus the body at the rear axle) from static equilibrium to the bump stop, with end_stops"),
-    rebound_clearance_r: parameter(0.05, "m", "rear extension from static equilibrium to the rebound stop, with end_stops"),
-    K_stop_r: parameter(400000.0, "N/m", "stiffness of each rear stop (both sides), with end_stops"),
-    B_stop_r: parameter(1000.0, "N.s/m", "damping of each rear stop while it is engaged (both sides), with end_stops"),
-    F_strut_f: parameter(0.0, "N", "dry (Coulomb) friction in the front struts (both sides); 0 for none"),
-    F_strut_r: parameter(0.0, "N", "dry (Coulomb) friction in the rear struts (both sides); 0 for none"),
-    corner_contact_rows!(contact_f, tire_force_total_f; "front", tire_force_f, zr_f),
-    corner_contact_rows!(contact_r, tire_force_total_r; "rear", tire_force_r, zr_r),
+    bump_clearance_f: parameter(0.05, "m", "front compression (zu_f minus the body at the front axle) from static equilibrium to the bump stop, with end_stops").corner_parameter(0, CornerParameter::BumpClearance),
+    rebound_clearance_f: parameter(0.05, "m", "front extension from static equilibrium to the rebound stop, with end_stops").corner_parameter(0, CornerParameter::ReboundClearance),
+    K_stop_f: parameter(400000.0, "N/m", "stiffness of each front stop (both sides), with end_stops").corner_parameter(0, CornerParameter::KStop),
+    B_stop_f: parameter(1000.0, "N.s/m", "damping of each front stop while it is engaged (both sides), with end_stops").corner_parameter(0, CornerParameter::BStop),
+    bump_clearance_r: parameter(0.05, "m", "rear compression (zu_r minus the body at the rear axle) from static equilibrium to the bump stop, with end_stops").corner_parameter(1, CornerParameter::BumpClearance),
+    rebound_clearance_r: parameter(0.05, "m", "rear extension from static equilibrium to the rebound stop, with end_stops").corner_parameter(1, CornerParameter::ReboundClearance),
+    K_stop_r: parameter(400000.0, "N/m", "stiffness of each rear stop (both sides), with end_stops").corner_parameter(1, CornerParameter::KStop),
+    B_stop_r: parameter(1000.0, "N.s/m", "damping of each rear stop while it is engaged (both sides), with end_stops").corner_parameter(1, CornerParameter::BStop),
+    F_strut_f: parameter(0.0, "N", "dry (Coulomb) friction in the front struts (both sides); 0 for none").corner_parameter(0, CornerParameter::FStrut),
+    F_strut_r: parameter(0.0, "N", "dry (Coulomb) friction in the rear struts (both sides); 0 for none").corner_parameter(1, CornerParameter::FStrut),
+    corner_contact_rows!(0; contact_f, tire_force_total_f; "front", tire_force_f, zr_f),
+    corner_contact_rows!(1; contact_r, tire_force_total_r; "rear", tire_force_r, zr_r),
     comfort_filter_rows!(acc_seat_wk, "acc_seat", "seat"),
     comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
     corner_statistics_rows!(rms_tire_force_f, tire_force_f, rms_susp_defl_f, max_susp_defl_f, susp_defl_f),
@@ -97,10 +98,10 @@ crate::variable_table! {
     semi_active: boolean_parameter(false, "semi-active dampers: each one's coefficient is its command input Bs_cmd_f, Bs_cmd_r clamped to Bs_min..Bs_max and held over each step, instead of its parameter (two_rate_damper off)").switches(Capability::SemiActive),
     Bs_min: parameter(600.0, "N.s/m", "least coefficient of a semi-active damper (both sides of an axle, >= 0: it can only dissipate)").tunable(),
     Bs_max: parameter(8000.0, "N.s/m", "largest coefficient of a semi-active damper (both sides of an axle)").tunable(),
-    damper_command_rows!(Bs_cmd_f, Bs_applied_f; "Front", 3000.0),
-    damper_command_rows!(Bs_cmd_r, Bs_applied_r; "Rear", 2800.0),
-    mount_motion_rows!(vs_f, acc_s_f; "front"; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
-    mount_motion_rows!(vs_r, acc_s_r; "rear"; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
+    damper_command_rows!(0; Bs_cmd_f, Bs_applied_f; "Front", 3000.0),
+    damper_command_rows!(1; Bs_cmd_r, Bs_applied_r; "Rear", 2800.0),
+    mount_motion_rows!(0; vs_f, acc_s_f; "front"; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
+    mount_motion_rows!(1; vs_r, acc_s_r; "rear"; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
     statistics_switch_row!(),
 }
 
@@ -139,45 +140,16 @@ const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
     acc_seat_wk: vr::acc_seat_wk,
 };
 
-const FRONT: [usize; 5] = [vr::Mu_f, vr::Ks_f, vr::Bs_f, vr::Kt_f, vr::Bt_f];
-const REAR: [usize; 5] = [vr::Mu_r, vr::Ks_r, vr::Bs_r, vr::Kt_r, vr::Bt_r];
+/// The corners' rows, front and rear, each with its own parameter set.
+const CORNERS: [CornerRows; 2] = [CornerRows::of(&TABLE, 0), CornerRows::of(&TABLE, 1)];
 
-fn names(vrs: [usize; 5]) -> [&'static str; 5] {
-    vrs.map(|i| VARIABLES[i].name)
-}
+const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
 
-const SWITCHES: EffectSwitches = EffectSwitches {
-    tire_lift_off: vr::tire_lift_off,
-    gravity: vr::gravity,
-    two_rate_damper: vr::two_rate_damper,
-    end_stops: vr::end_stops,
-};
+const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
 
-const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound_f,
-    bump_clearance: vr::bump_clearance_f,
-    rebound_clearance: vr::rebound_clearance_f,
-    k_stop: vr::K_stop_f,
-    b_stop: vr::B_stop_f,
-    f_strut: Some(vr::F_strut_f),
-    f_wheel: None,
-};
+const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 1);
 
-const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound_r,
-    bump_clearance: vr::bump_clearance_r,
-    rebound_clearance: vr::rebound_clearance_r,
-    k_stop: vr::K_stop_r,
-    b_stop: vr::B_stop_r,
-    f_strut: Some(vr::F_strut_r),
-    f_wheel: None,
-};
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
-    switch: vr::semi_active,
-    min: vr::Bs_min,
-    max: vr::Bs_max,
-};
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
 
 impl LinearPlant for HalfCar {
     fn spec() -> &'static ModelSpec {
@@ -186,9 +158,8 @@ impl LinearPlant for HalfCar {
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
         let body = RigidBody::read(values, &BODY)?;
-        let (front, rear) = (Corner::read(values, FRONT), Corner::read(values, REAR));
-        front.validate(names(FRONT))?;
-        rear.validate(names(REAR))?;
+        let front = Corner::read_set(values, &TABLE, 0)?;
+        let rear = Corner::read_set(values, &TABLE, 1)?;
         let front_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &FRONT_EFFECTS)?;
         let rear_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &REAR_EFFECTS)?;
         let mut dofs = body.dofs();
@@ -196,54 +167,10 @@ impl LinearPlant for HalfCar {
         let [front_mount, rear_mount] = body.axle_mounts();
         let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
         let [front_weight, rear_weight] = body.axle_weights(gravity);
-        let front_place = Placement {
-            wheel: WHEEL_F,
-            mount: Mount::Body(front_mount),
-            road: vr::zr_f,
-            force: vr::Fa_f,
-            outputs: CornerOutputs {
-                zu: vr::zu_f,
-                vu: vr::vu_f,
-                acc_u: vr::acc_u_f,
-                susp_defl: vr::susp_defl_f,
-                tire_defl: vr::tire_defl_f,
-                susp_force: vr::susp_force_f,
-                tire_force: vr::tire_force_f,
-                contact: vr::contact_f,
-                tire_force_total: vr::tire_force_total_f,
-                mount_force: None,
-                mount_motion: Some((vr::vs_f, vr::acc_s_f)),
-            },
-            static_load: front_weight + front.mu * gravity,
-            damper_command: Some(DamperCommand {
-                input: vr::Bs_cmd_f,
-                applied: vr::Bs_applied_f,
-            }),
-        };
-        let rear_place = Placement {
-            wheel: WHEEL_R,
-            mount: Mount::Body(rear_mount),
-            road: vr::zr_r,
-            force: vr::Fa_r,
-            outputs: CornerOutputs {
-                zu: vr::zu_r,
-                vu: vr::vu_r,
-                acc_u: vr::acc_u_r,
-                susp_defl: vr::susp_defl_r,
-                tire_defl: vr::tire_defl_r,
-                susp_force: vr::susp_force_r,
-                tire_force: vr::tire_force_r,
-                contact: vr::contact_r,
-                tire_force_total: vr::tire_force_total_r,
-                mount_force: None,
-                mount_motion: Some((vr::vs_r, vr::acc_s_r)),
-            },
-            static_load: rear_weight + rear.mu * gravity,
-            damper_command: Some(DamperCommand {
-                input: vr::Bs_cmd_r,
-                applied: vr::Bs_applied_r,
-            }),
-        };
+        let front_load = front_weight + front.mu * gravity;
+        let rear_load = rear_weight + rear.mu * gravity;
+        let front_place = Placement::at(&CORNERS[0], WHEEL_F, Mount::Body(front_mount), front_load);
+        let rear_place = Placement::at(&CORNERS[1], WHEEL_R, Mount::Body(rear_mount), rear_load);
         let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
         let vehicle = Vehicle {
             spec: &SPEC,

@@ -12,34 +12,35 @@ use super::vehicle::assembly::Vehicle;
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
-use super::vehicle::{comfort_weighting, require, CornerOutputs, Mount, Placement, COMFORT};
-use super::{Capability, ModelEntry, ModelError, ModelSpec};
+use super::vehicle::semi_active::{SemiActive, SemiActiveParameters};
+use super::vehicle::wiring::CornerRows;
+use super::vehicle::{comfort_weighting, require, Mount, Placement, COMFORT};
+use super::{Capability, CornerParameter, CornerPart, ModelEntry, ModelError, ModelSpec};
 use equations::Parameters;
 
 crate::variable_table! {
     Ms: parameter(250.0, "kg", "sprung mass M_s (body corner)"),
-    Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)"),
-    Ks: parameter(16000.0, "N/m", "suspension spring stiffness K_s").tunable(),
-    Bs: parameter(1500.0, "N.s/m", "suspension damping coefficient B_s").tunable(),
-    Kt: parameter(160000.0, "N/m", "tire vertical stiffness K_t").tunable(),
-    Bt: parameter(0.0, "N.s/m", "tire damping coefficient B_t (0 in the seeds)").tunable(),
+    Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)").corner_parameter(0, CornerParameter::Mu),
+    Ks: parameter(16000.0, "N/m", "suspension spring stiffness K_s").tunable().corner_parameter(0, CornerParameter::Ks),
+    Bs: parameter(1500.0, "N.s/m", "suspension damping coefficient B_s").tunable().corner_parameter(0, CornerParameter::Bs),
+    Kt: parameter(160000.0, "N/m", "tire vertical stiffness K_t").tunable().corner_parameter(0, CornerParameter::Kt),
+    Bt: parameter(0.0, "N.s/m", "tire damping coefficient B_t (0 in the seeds)").tunable().corner_parameter(0, CornerParameter::Bt),
     zs0: parameter(0.0, "m", "initial sprung-mass displacement Z_s(t0)"),
     vs0: parameter(0.0, "m/s", "initial sprung-mass velocity Z_s'(t0)"),
     zu0: parameter(0.0, "m", "initial unsprung-mass displacement Z_u(t0)"),
     vu0: parameter(0.0, "m/s", "initial unsprung-mass velocity Z_u'(t0)"),
-    zr: input(0.0, "m", "road displacement Z_r under the tire"),
-    Fa: input(0.0, "N", "actuator force F_a between the masses; + pushes the body up and the wheel down"),
+    zr: input(0.0, "m", "road displacement Z_r under the tire").corner(0, CornerPart::Road),
+    Fa: input(0.0, "N", "actuator force F_a between the masses; + pushes the body up and the wheel down").corner(0, CornerPart::Actuator),
     zs: output("m", "sprung-mass displacement Z_s"),
-    zu: output("m", "unsprung-mass displacement Z_u"),
+    zu: output("m", "unsprung-mass displacement Z_u").corner(0, CornerPart::Zu),
     vs: output("m/s", "sprung-mass velocity Z_s'"),
-    vu: output("m/s", "unsprung-mass velocity Z_u'") <- [zr],
+    vu: output("m/s", "unsprung-mass velocity Z_u'").corner(0, CornerPart::Vu) <- [zr],
     acc_s: output("m/s2", "sprung-mass acceleration Z_s'' (ride comfort, paper 1)") <- [zr, Fa, Bs_cmd],
-    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''") <- [zr, Fa, Bs_cmd],
-    susp_defl: output("m", "suspension deflection Z_s - Z_u (rattle space)"),
-    tire_defl: output("m", "tire deflection Z_u - Z_r (road holding)") <- [zr],
-    susp_force: output("N", "suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')") <- [zr, Bs_cmd],
-    tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')") <- [zr],
+    acc_u: output("m/s2", "unsprung-mass acceleration Z_u''").corner(0, CornerPart::AccU) <- [zr, Fa, Bs_cmd],
+    susp_defl: output("m", "suspension deflection Z_s - Z_u (rattle space)").corner(0, CornerPart::SuspDefl),
+    tire_defl: output("m", "tire deflection Z_u - Z_r (road holding)").corner(0, CornerPart::TireDefl) <- [zr],
+    susp_force: output("N", "suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')").corner(0, CornerPart::SuspForce) <- [zr, Bs_cmd],
+    tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')").corner(0, CornerPart::TireForce) <- [zr],
     body_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)"),
     wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)"),
     body_damping_ratio: calculated_parameter(None, "damping ratio of the body-bounce mode (above 1 when overdamped)"),
@@ -56,16 +57,16 @@ crate::variable_table! {
     tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static loads (Ms + Mu) g on the tire and Ms g on the spring"),
     damper_effect_rows!("Z_u - Z_s", "Z_s - Z_u"),
-    F_strut: parameter(0.0, "N", "dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none"),
+    F_strut: parameter(0.0, "N", "dry (Coulomb) friction in the strut between body and wheel (seals, bushings); 0 for none").corner_parameter(0, CornerParameter::FStrut),
     F_body: parameter(0.0, "N", "dry friction of the body against the fixed frame (paper 2's rig bearings); 0 for none"),
-    F_wheel: parameter(0.0, "N", "dry friction of the wheel against the fixed frame; 0 for none"),
-    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
-    tire_force_total: output("N", "total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero") <- [zr],
+    F_wheel: parameter(0.0, "N", "dry friction of the wheel against the fixed frame; 0 for none").corner_parameter(0, CornerParameter::FWheel),
+    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)").corner(0, CornerPart::Contact),
+    tire_force_total: output("N", "total tire force on the road, the static load (Ms + Mu) g plus tire_force; with tire_lift_off never below zero").corner(0, CornerPart::TireForceTotal) <- [zr],
     comfort_filter_rows!(acc_s_wk, "acc_s", "body"),
     comfort_statistics_rows!(rms_acc_s_wk, max_acc_s_wk, acc_s_wk),
     corner_statistics_rows!(rms_tire_force, tire_force, rms_susp_defl, max_susp_defl, susp_defl),
     semi_active_rows!(),
-    damper_command_rows!(Bs_cmd, Bs_applied; "The", 1500.0),
+    damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
 }
 
@@ -100,28 +101,14 @@ pub fn parameters(values: &[f64]) -> Parameters {
 const BODY: usize = 0;
 const WHEEL: usize = 1;
 
-const SWITCHES: EffectSwitches = EffectSwitches {
-    tire_lift_off: vr::tire_lift_off,
-    gravity: vr::gravity,
-    two_rate_damper: vr::two_rate_damper,
-    end_stops: vr::end_stops,
-};
+/// The one corner's rows.
+const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
 
-const EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound,
-    bump_clearance: vr::bump_clearance,
-    rebound_clearance: vr::rebound_clearance,
-    k_stop: vr::K_stop,
-    b_stop: vr::B_stop,
-    f_strut: Some(vr::F_strut),
-    f_wheel: Some(vr::F_wheel),
-};
+const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
 
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
-    switch: vr::semi_active,
-    min: vr::Bs_min,
-    max: vr::Bs_max,
-};
+const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
+
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
 
 /// The realisation of a (validated) parameter set, starting from the physical state
 /// (zs0, vs0, zu0, vu0) = `start` under the inputs in `values`, with the effects the
@@ -137,30 +124,8 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     )?;
     let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
     let body = Coordinate::dof(BODY);
-    let placement = Placement {
-        wheel: WHEEL,
-        mount: Mount::Body(body.clone()),
-        road: vr::zr,
-        force: vr::Fa,
-        outputs: CornerOutputs {
-            zu: vr::zu,
-            vu: vr::vu,
-            acc_u: vr::acc_u,
-            susp_defl: vr::susp_defl,
-            tire_defl: vr::tire_defl,
-            susp_force: vr::susp_force,
-            tire_force: vr::tire_force,
-            contact: vr::contact,
-            tire_force_total: vr::tire_force_total,
-            mount_force: None,
-            mount_motion: None,
-        },
-        static_load: (p.ms + p.mu) * gravity,
-        damper_command: Some(DamperCommand {
-            input: vr::Bs_cmd,
-            applied: vr::Bs_applied,
-        }),
-    };
+    let static_load = (p.ms + p.mu) * gravity;
+    let placement = Placement::at(&CORNERS[0], WHEEL, Mount::Body(body.clone()), static_load);
     let body_outputs = |out: &mut MechanicalOutputs| {
         out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
         out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;

@@ -11,24 +11,25 @@ use super::vehicle::assembly::{Link, Vehicle};
 use super::vehicle::effects::{
     read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
 };
-use super::vehicle::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
+use super::vehicle::semi_active::{SemiActive, SemiActiveParameters};
+use super::vehicle::wiring::CornerRows;
 use super::vehicle::{
-    comfort_weighting, require, Corner, CornerOutputs, Mount, Placement, COMFORT,
+    comfort_weighting, require, Corner, Mount, Placement, COMFORT,
 };
-use super::{Capability, ModelEntry, ModelError, ModelSpec};
+use super::{Capability, CornerParameter, CornerPart, ModelEntry, ModelError, ModelSpec};
 
 crate::variable_table! {
     M_seat: parameter(75.0, "kg", "seat mass M_seat: the seat with its occupant"),
     K_seat: parameter(45000.0, "N/m", "seat cushion stiffness K_seat"),
     B_seat: parameter(800.0, "N.s/m", "seat cushion damping B_seat"),
     Ms: parameter(250.0, "kg", "sprung mass M_s (body corner)"),
-    Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)"),
-    Ks: parameter(16000.0, "N/m", "suspension spring stiffness K_s").tunable(),
-    Bs: parameter(1500.0, "N.s/m", "suspension damping coefficient B_s").tunable(),
-    Kt: parameter(160000.0, "N/m", "tire vertical stiffness K_t").tunable(),
-    Bt: parameter(0.0, "N.s/m", "tire damping coefficient B_t").tunable(),
-    zr: input(0.0, "m", "road displacement Z_r under the tire"),
-    Fa: input(0.0, "N", "actuator force F_a between body and wheel; + pushes the body up and the wheel down"),
+    Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)").corner_parameter(0, CornerParameter::Mu),
+    Ks: parameter(16000.0, "N/m", "suspension spring stiffness K_s").tunable().corner_parameter(0, CornerParameter::Ks),
+    Bs: parameter(1500.0, "N.s/m", "suspension damping coefficient B_s").tunable().corner_parameter(0, CornerParameter::Bs),
+    Kt: parameter(160000.0, "N/m", "tire vertical stiffness K_t").tunable().corner_parameter(0, CornerParameter::Kt),
+    Bt: parameter(0.0, "N.s/m", "tire damping coefficient B_t").tunable().corner_parameter(0, CornerParameter::Bt),
+    zr: input(0.0, "m", "road displacement Z_r under the tire").corner(0, CornerPart::Road),
+    Fa: input(0.0, "N", "actuator force F_a between body and wheel; + pushes the body up and the wheel down").corner(0, CornerPart::Actuator),
     z_seat: output("m", "seat displacement"),
     v_seat: output("m/s", "seat velocity"),
     acc_seat: output("m/s2", "seat acceleration, what the occupant feels"),
@@ -36,7 +37,7 @@ crate::variable_table! {
     zs: output("m", "sprung-mass displacement Z_s"),
     vs: output("m/s", "sprung-mass velocity Z_s'"),
     acc_s: output("m/s2", "sprung-mass acceleration Z_s''") <- [zr, Fa, Bs_cmd],
-    corner_output_rows!(zu, vu, acc_u, susp_defl, tire_defl, susp_force, tire_force; "the", zr, Fa, Bs_cmd),
+    corner_output_rows!(0; zu, vu, acc_u, susp_defl, tire_defl, susp_force, tire_force; "the", zr, Fa, Bs_cmd),
     seat_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the seat mode"),
     seat_damping_ratio: calculated_parameter(None, "damping ratio of the seat mode"),
     body_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the body-bounce mode"),
@@ -59,14 +60,14 @@ crate::variable_table! {
     tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (M_seat + Ms + Mu) g plus tire_force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static load (M_seat + Ms + Mu) g on the tire"),
     damper_effect_rows!("Z_u - Z_s", "Z_s - Z_u"),
-    F_strut: parameter(0.0, "N", "dry (Coulomb) friction in the strut between body and wheel; 0 for none"),
-    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)"),
-    tire_force_total: output("N", "total tire force on the road, the static load (M_seat + Ms + Mu) g plus tire_force; with tire_lift_off never below zero") <- [zr],
+    F_strut: parameter(0.0, "N", "dry (Coulomb) friction in the strut between body and wheel; 0 for none").corner_parameter(0, CornerParameter::FStrut),
+    contact: flag_output("1 while the tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)").corner(0, CornerPart::Contact),
+    tire_force_total: output("N", "total tire force on the road, the static load (M_seat + Ms + Mu) g plus tire_force; with tire_lift_off never below zero").corner(0, CornerPart::TireForceTotal) <- [zr],
     comfort_filter_rows!(acc_seat_wk, "acc_seat", "seat"),
     comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
     corner_statistics_rows!(rms_tire_force, tire_force, rms_susp_defl, max_susp_defl, susp_defl),
     semi_active_rows!(),
-    damper_command_rows!(Bs_cmd, Bs_applied; "The", 1500.0),
+    damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
 }
 
@@ -90,30 +91,15 @@ const BODY: usize = 0;
 const WHEEL: usize = 1;
 const SEAT: usize = 2;
 
-const CORNER: [usize; 5] = [vr::Mu, vr::Ks, vr::Bs, vr::Kt, vr::Bt];
 
-const SWITCHES: EffectSwitches = EffectSwitches {
-    tire_lift_off: vr::tire_lift_off,
-    gravity: vr::gravity,
-    two_rate_damper: vr::two_rate_damper,
-    end_stops: vr::end_stops,
-};
+/// The one corner's rows.
+const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
 
-const EFFECTS: CornerEffectParameters = CornerEffectParameters {
-    bs_rebound: vr::Bs_rebound,
-    bump_clearance: vr::bump_clearance,
-    rebound_clearance: vr::rebound_clearance,
-    k_stop: vr::K_stop,
-    b_stop: vr::B_stop,
-    f_strut: Some(vr::F_strut),
-    f_wheel: None,
-};
+const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
 
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters {
-    switch: vr::semi_active,
-    min: vr::Bs_min,
-    max: vr::Bs_max,
-};
+const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
+
+const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
 
 static MODAL: [ModalParameter; 3] = [
     ModalParameter {
@@ -160,36 +146,13 @@ impl LinearPlant for QuarterCarSeat {
             "the cushion damping must be >= 0 N.s/m",
         )?;
         require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
-        let corner = Corner::read(values, CORNER);
-        corner.validate(CORNER.map(|vr| VARIABLES[vr].name))?;
+        let corner = Corner::read_set(values, &TABLE, 0)?;
         let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
         let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
         let (body, seat) = (Coordinate::dof(BODY), Coordinate::dof(SEAT));
         let cushion = seat.minus(&body);
-        let placement = Placement {
-            wheel: WHEEL,
-            mount: Mount::Body(body.clone()),
-            road: vr::zr,
-            force: vr::Fa,
-            outputs: CornerOutputs {
-                zu: vr::zu,
-                vu: vr::vu,
-                acc_u: vr::acc_u,
-                susp_defl: vr::susp_defl,
-                tire_defl: vr::tire_defl,
-                susp_force: vr::susp_force,
-                tire_force: vr::tire_force,
-                contact: vr::contact,
-                tire_force_total: vr::tire_force_total,
-                mount_force: None,
-                mount_motion: None,
-            },
-            static_load: (m_seat + ms + corner.mu) * gravity,
-            damper_command: Some(DamperCommand {
-                input: vr::Bs_cmd,
-                applied: vr::Bs_applied,
-            }),
-        };
+        let static_load = (m_seat + ms + corner.mu) * gravity;
+        let placement = Placement::at(&CORNERS[0], WHEEL, Mount::Body(body.clone()), static_load);
         let body_outputs = |out: &mut MechanicalOutputs| {
             out.define(vr::z_seat, &[Term::Position(&seat, 1.0)])?;
             out.define(vr::v_seat, &[Term::Velocity(&seat, 1.0)])?;

@@ -12,12 +12,13 @@ pub mod assembly;
 pub mod effects;
 pub mod rows;
 pub mod semi_active;
+pub mod wiring;
 
 use super::lti::{MechanicalOutputs, Ports, Term};
 use super::mechanical::{body_point, Coordinate, Mechanism, Weighted};
 use super::piecewise::Travel;
 use super::weighting::WK;
-use super::ModelError;
+use super::{ModelError, Variable};
 
 /// Check that a parameter is finite and satisfies `ok`, naming it and the rule.
 pub fn require(name: &'static str, value: f64, ok: bool, rule: &str) -> Result<(), ModelError> {
@@ -64,6 +65,14 @@ impl Corner {
             kt: values[vrs[3]],
             bt: values[vrs[4]],
         }
+    }
+
+    /// The corner of parameter set `set` of `table`, checked.
+    pub fn read_set(values: &[f64], table: &[Variable], set: u8) -> Result<Self, ModelError> {
+        let vrs = wiring::corner_parameters(table, set);
+        let corner = Corner::read(values, vrs);
+        corner.validate(vrs.map(|vr| table[vr].name))?;
+        Ok(corner)
     }
 
     /// Refuse parameters without physical meaning, naming the parameter.
@@ -159,6 +168,19 @@ pub struct CornerOutputs {
 }
 
 impl Placement {
+    /// The corner whose rows are `rows` at the wheel degree of freedom `wheel`.
+    pub fn at(rows: &wiring::CornerRows, wheel: usize, mount: Mount, static_load: f64) -> Self {
+        Placement {
+            wheel,
+            mount,
+            road: rows.road,
+            force: rows.force,
+            outputs: rows.outputs,
+            static_load,
+            damper_command: rows.damper_command,
+        }
+    }
+
     /// The suspension's compression, the wheel minus the mount, as a [`Travel`] over
     /// the mechanism's degrees of freedom and input columns.
     pub fn compression(&self, ports: &Ports) -> Result<Travel, ModelError> {

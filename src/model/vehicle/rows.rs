@@ -88,15 +88,15 @@ macro_rules! equilibrium_switch_row {
 /// `$zr`, actuator `$fa` and damper command `$cmd`.
 #[macro_export]
 macro_rules! corner_output_rows {
-    (($zu:ident, $vu:ident, $acc_u:ident, $susp_defl:ident, $tire_defl:ident, $susp_force:ident, $tire_force:ident; $place:literal, $zr:ident, $fa:ident, $cmd:ident) [$($done:tt)*] $($rest:tt)*) => {
+    (($corner:literal; $zu:ident, $vu:ident, $acc_u:ident, $susp_defl:ident, $tire_defl:ident, $susp_force:ident, $tire_force:ident; $place:literal, $zr:ident, $fa:ident, $cmd:ident) [$($done:tt)*] $($rest:tt)*) => {
         $crate::variable_table! { @rows [$($done)*]
-            $zu: output("m", concat!($place, " unsprung-mass displacement")),
-            $vu: output("m/s", concat!($place, " unsprung-mass velocity")) <- [$zr],
-            $acc_u: output("m/s2", concat!($place, " unsprung-mass acceleration")) <- [$zr, $fa, $cmd],
-            $susp_defl: output("m", concat!($place, " suspension deflection: the body at the mount minus ", stringify!($zu))),
-            $tire_defl: output("m", concat!($place, " tire deflection ", stringify!($zu), " - ", stringify!($zr))) <- [$zr],
-            $susp_force: output("N", concat!($place, " suspension force on the body")) <- [$zr, $cmd],
-            $tire_force: output("N", concat!($place, " dynamic tire force")) <- [$zr],
+            $zu: output("m", concat!($place, " unsprung-mass displacement")).corner($corner, $crate::model::CornerPart::Zu),
+            $vu: output("m/s", concat!($place, " unsprung-mass velocity")).corner($corner, $crate::model::CornerPart::Vu) <- [$zr],
+            $acc_u: output("m/s2", concat!($place, " unsprung-mass acceleration")).corner($corner, $crate::model::CornerPart::AccU) <- [$zr, $fa, $cmd],
+            $susp_defl: output("m", concat!($place, " suspension deflection: the body at the mount minus ", stringify!($zu))).corner($corner, $crate::model::CornerPart::SuspDefl),
+            $tire_defl: output("m", concat!($place, " tire deflection ", stringify!($zu), " - ", stringify!($zr))).corner($corner, $crate::model::CornerPart::TireDefl) <- [$zr],
+            $susp_force: output("N", concat!($place, " suspension force on the body")).corner($corner, $crate::model::CornerPart::SuspForce) <- [$zr, $cmd],
+            $tire_force: output("N", concat!($place, " dynamic tire force")).corner($corner, $crate::model::CornerPart::TireForce) <- [$zr],
             $($rest)*
         }
     };
@@ -105,10 +105,10 @@ macro_rules! corner_output_rows {
 /// A corner's contact flag and total tire force (its static load plus `$tire_force`).
 #[macro_export]
 macro_rules! corner_contact_rows {
-    (($contact:ident, $total:ident; $place:literal, $tire_force:ident, $zr:ident) [$($done:tt)*] $($rest:tt)*) => {
+    (($corner:literal; $contact:ident, $total:ident; $place:literal, $tire_force:ident, $zr:ident) [$($done:tt)*] $($rest:tt)*) => {
         $crate::variable_table! { @rows [$($done)*]
-            $contact: flag_output(concat!("1 while the ", $place, " tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)")),
-            $total: output("N", concat!("total ", $place, " tire force, its static load plus ", stringify!($tire_force), "; with tire_lift_off never below zero")) <- [$zr],
+            $contact: flag_output(concat!("1 while the ", $place, " tire touches the road, 0 while the wheel flies (always 1 without tire_lift_off)")).corner($corner, $crate::model::CornerPart::Contact),
+            $total: output("N", concat!("total ", $place, " tire force, its static load plus ", stringify!($tire_force), "; with tire_lift_off never below zero")).corner($corner, $crate::model::CornerPart::TireForceTotal) <- [$zr],
             $($rest)*
         }
     };
@@ -118,10 +118,10 @@ macro_rules! corner_contact_rows {
 /// in force `$applied`.
 #[macro_export]
 macro_rules! damper_command_rows {
-    (($cmd:ident, $applied:ident; $place:literal, $start:literal) [$($done:tt)*] $($rest:tt)*) => {
+    (($corner:literal; $cmd:ident, $applied:ident; $place:literal, $start:literal) [$($done:tt)*] $($rest:tt)*) => {
         $crate::variable_table! { @rows [$($done)*]
-            $cmd: input($start, "N.s/m", concat!($place, " damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max")),
-            $applied: output("N.s/m", concat!($place, " damping coefficient in force: the parameter, or with semi_active the clamped ", stringify!($cmd))) <- [$cmd],
+            $cmd: input($start, "N.s/m", concat!($place, " damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max")).corner($corner, $crate::model::CornerPart::DamperCommand),
+            $applied: output("N.s/m", concat!($place, " damping coefficient in force: the parameter, or with semi_active the clamped ", stringify!($cmd))).corner($corner, $crate::model::CornerPart::DamperApplied) <- [$cmd],
             $($rest)*
         }
     };
@@ -131,10 +131,10 @@ macro_rules! damper_command_rows {
 /// corner controller measures), with the feedthrough of every input `$input`.
 #[macro_export]
 macro_rules! mount_motion_rows {
-    (($vs:ident, $acc:ident; $place:literal; $($input:ident),*) [$($done:tt)*] $($rest:tt)*) => {
+    (($corner:literal; $vs:ident, $acc:ident; $place:literal; $($input:ident),*) [$($done:tt)*] $($rest:tt)*) => {
         $crate::variable_table! { @rows [$($done)*]
-            $vs: output("m/s", concat!("body vertical velocity at the ", $place, " suspension mount (a corner controller's vs)")),
-            $acc: output("m/s2", concat!("body vertical acceleration at the ", $place, " suspension mount (a corner controller's acc_s)")) <- [$($input),*],
+            $vs: output("m/s", concat!("body vertical velocity at the ", $place, " suspension mount (a corner controller's vs)")).corner($corner, $crate::model::CornerPart::MountVelocity),
+            $acc: output("m/s2", concat!("body vertical acceleration at the ", $place, " suspension mount (a corner controller's acc_s)")).corner($corner, $crate::model::CornerPart::MountAcceleration) <- [$($input),*],
             $($rest)*
         }
     };
@@ -147,12 +147,12 @@ macro_rules! damper_effect_rows {
     (($compression:literal, $extension:literal) [$($done:tt)*] $($rest:tt)*) => {
         $crate::variable_table! { @rows [$($done)*]
             two_rate_damper: boolean_parameter(false, "the damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches($crate::model::Capability::TwoRateDamper),
-            Bs_rebound: parameter(3000.0, "N.s/m", "damping coefficient in rebound, with two_rate_damper"),
+            Bs_rebound: parameter(3000.0, "N.s/m", "damping coefficient in rebound, with two_rate_damper").corner_parameter(0, $crate::model::CornerParameter::BsRebound),
             end_stops: boolean_parameter(false, "elastic bump and rebound stops beyond the clearances").switches($crate::model::Capability::EndStops),
-            bump_clearance: parameter(0.05, "m", concat!("compression ", $compression, " from static equilibrium to the bump stop, with end_stops")),
-            rebound_clearance: parameter(0.05, "m", concat!("extension ", $extension, " from static equilibrium to the rebound stop, with end_stops")),
-            K_stop: parameter(200000.0, "N/m", "stiffness of each stop, with end_stops"),
-            B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops"),
+            bump_clearance: parameter(0.05, "m", concat!("compression ", $compression, " from static equilibrium to the bump stop, with end_stops")).corner_parameter(0, $crate::model::CornerParameter::BumpClearance),
+            rebound_clearance: parameter(0.05, "m", concat!("extension ", $extension, " from static equilibrium to the rebound stop, with end_stops")).corner_parameter(0, $crate::model::CornerParameter::ReboundClearance),
+            K_stop: parameter(200000.0, "N/m", "stiffness of each stop, with end_stops").corner_parameter(0, $crate::model::CornerParameter::KStop),
+            B_stop: parameter(500.0, "N.s/m", "damping of each stop while it is engaged, with end_stops").corner_parameter(0, $crate::model::CornerParameter::BStop),
             $($rest)*
         }
     };

@@ -11,7 +11,8 @@
 #![forbid(unsafe_code)]
 
 use super::require;
-use crate::model::{ModelError, ModelSpec};
+use super::wiring::switch_row;
+use crate::model::{Capability, ModelError, ModelSpec, Variable};
 
 /// Value references of a model's semi-active switch and bounds.
 pub struct SemiActiveParameters {
@@ -19,6 +20,17 @@ pub struct SemiActiveParameters {
     pub switch: usize,
     pub min: usize,
     pub max: usize,
+}
+
+impl SemiActiveParameters {
+    /// The switch of `table` and its bounds at `min` and `max`.
+    pub const fn of(table: &[Variable], min: usize, max: usize) -> Self {
+        SemiActiveParameters {
+            switch: switch_row(table, Capability::SemiActive),
+            min,
+            max,
+        }
+    }
 }
 
 /// Value references of one damper's command input and of the output that reports the
