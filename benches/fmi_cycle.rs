@@ -8,9 +8,10 @@
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::hint::black_box;
 use std::time::Instant;
-use suspension_fmu::model::quarter_car::equations::Parameters;
-use suspension_fmu::model::quarter_car::ENTRY;
-use suspension_fmu::model::{find, Causality, ModelEntry};
+use suspension_fmu::fmu::Causality;
+use suspension_fmu::models::quarter_car::equations::Parameters;
+use suspension_fmu::models::quarter_car::ENTRY;
+use suspension_fmu::models::{find, ModelEntry};
 
 type Component = *mut c_void;
 type Instantiate = unsafe extern "C" fn(
@@ -450,7 +451,7 @@ fn main() {
     );
     // The same cycle with the running statistics switched off.
     let quiet = {
-        use suspension_fmu::model::quarter_car::vr;
+        use suspension_fmu::models::quarter_car::vr;
         let c = fmu.ready_with(&[vr::statistics as c_uint], &[0]);
         fmu.cycle_cost(c, h, "the same cycle with statistics = false")
     };
@@ -601,7 +602,7 @@ fn main() {
     let (smooth, events, switches) = effects_figures(&fmu, h);
 
     println!();
-    let rows: Vec<ModelRow> = suspension_fmu::model::MODELS
+    let rows: Vec<ModelRow> = suspension_fmu::models::MODELS
         .iter()
         .map(|entry| model_row(&fmu, entry, h))
         .collect();
@@ -699,7 +700,7 @@ fn nanoseconds(value: f64) -> String {
 /// off and hits the stops (switches in a third of the steps). Returns (ns per
 /// cycle without switches, ns per step that switches, switches per such step).
 fn effects_figures(fmu: &Fmu, h: f64) -> (f64, f64, f64) {
-    use suspension_fmu::model::quarter_car::vr;
+    use suspension_fmu::models::quarter_car::vr;
     let flags: [c_uint; 3] = [
         vr::tire_lift_off as c_uint,
         vr::two_rate_damper as c_uint,

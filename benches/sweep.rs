@@ -8,7 +8,7 @@
 use std::time::Instant;
 use suspension_fmu::analysis::random_road::velocity_intensity;
 use suspension_fmu::analysis::sweep::{designs, figures, linspace, run, Axis};
-use suspension_fmu::model::find;
+use suspension_fmu::models::find;
 
 fn main() {
     let Some(entry) = find("QuarterCar") else {

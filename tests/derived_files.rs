@@ -5,7 +5,7 @@ use suspension_fmu::description::html::{
     between_markers, model_list, model_page, MODEL_LIST_MARKERS, VARIABLES_PLACEHOLDER,
 };
 use suspension_fmu::description::{fmi3, model_description};
-use suspension_fmu::model::MODELS;
+use suspension_fmu::models::MODELS;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 

@@ -1,8 +1,8 @@
 //! The layers of docs/architecture.md: dependencies point one way. Every top-level
 //! module has a row in [`LAYERS`] listing the modules it may use, so a new module, or a
-//! new arrow, fails here until its place is decided. `unsafe` lives in the ABI layers
-//! (fmi2, fmi3 and the ffi helpers they share) alone: the crate root denies it, and only
-//! those three modules are allowed it.
+//! new arrow, fails here until its place is decided. `unsafe` lives in the ABI layer
+//! (src/abi/: fmi2, fmi3 and the ffi helpers they share) alone: the crate root denies
+//! it, and only that module is allowed it.
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -12,35 +12,58 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 /// Each top-level module of src/ and the crate modules (and root macros) it may use,
 /// bottom up.
 const LAYERS: &[(&str, &[&str])] = &[
+    // The numbers: linear algebra, the matrix exponential, quadratures.
     ("numerics", &[]),
+    // Exact steps and event location over the numbers.
     ("solver", &["numerics"]),
-    ("interface", &[]),
+    // The FMU contract: variable table and roles, GUID, units, Model, ModelError.
+    ("fmu", &["variable_table"]),
+    // The engines, which know no vehicle.
+    ("plant", &["fmu", "numerics", "solver"]),
+    // The vehicle kit: corners, bodies, effects, road profiles, table fragments.
+    ("vehicle", &["fmu", "plant", "variable_table"]),
+    // One folder per FMU and the registry: the roof of the plant layers.
     (
-        "model",
+        "models",
         &[
-            "numerics",
+            "fmu",
+            "plant",
             "solver",
+            "vehicle",
             "variable_table",
             "road_variable_table",
             "model_spec",
         ],
     ),
-    ("system", &["model"]),
-    ("description", &["interface", "model", "system"]),
-    ("runtime", &["interface", "model"]),
-    ("ffi", &["model", "runtime"]),
-    ("fmi2", &["ffi", "interface", "model", "runtime"]),
-    ("fmi3", &["ffi", "interface", "model", "runtime"]),
-    ("analysis", &["model", "numerics"]),
-    ("pack", &["description", "model", "system"]),
+    // Systems of several FMUs (the SSP vehicle on its road).
+    ("systems", &["fmu", "models", "vehicle"]),
+    // The generic instance and its state machine, over any registered model.
+    ("runtime", &["fmu", "models"]),
+    // modelDescription.xml, the manifest and the model pages, from the tables.
+    ("description", &["fmu", "models", "plant", "systems"]),
+    // The .fmu and .ssp archives.
+    ("pack", &["description", "fmu", "systems"]),
+    // The C ABIs: the only unsafe code.
+    ("abi", &["fmu", "models", "runtime"]),
+    // The analyses of a linear plant: modes, responses, random road, LQR, sweeps.
+    ("analysis", &["fmu", "models", "numerics", "plant"]),
+    // The command-line tools.
     (
         "cli",
-        &["analysis", "description", "model", "pack", "system"],
+        &[
+            "analysis",
+            "description",
+            "fmu",
+            "models",
+            "pack",
+            "plant",
+            "systems",
+        ],
     ),
 ];
 
-/// The modules that may hold `unsafe`: the C ABI and its helpers.
-const ABI: [&str; 3] = ["ffi", "fmi2", "fmi3"];
+/// The modules that may hold `unsafe`: the C ABIs and their helpers, under src/abi/.
+const ABI: [&str; 1] = ["abi"];
 
 fn sources(path: &Path, found: &mut Vec<std::path::PathBuf>) {
     if path.is_dir() {

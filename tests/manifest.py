@@ -1,6 +1,6 @@
 """The generated manifest of every model (modelDescription/models.json, written by
 `suspension describe` from the registry and the variable tables; a Rust test keeps it
-current) and the checks each model folder declares (src/model/*/checks.toml). The
+current) and the checks each model folder declares (src/models/*/checks.toml). The
 generic tests take their model lists from here, so a new model needs no edit to them."""
 
 import json

@@ -2,7 +2,8 @@
 //! (no model is named here): declared direct feedthrough covers the real one for random
 //! parameter sets, and the biggest step-size change runs on a small thread stack.
 
-use suspension_fmu::model::{Causality, Model, ModelEntry, VarType, MODELS};
+use suspension_fmu::fmu::{Causality, Model, VarType};
+use suspension_fmu::models::{ModelEntry, MODELS};
 
 /// A small deterministic generator (splitmix64), uniform in [0, 1).
 struct Uniform(u64);

@@ -3,7 +3,7 @@
 //! frequency responses C (jwI - A)^-1 B + D at many frequencies.
 
 use nalgebra::{Complex, SMatrix};
-use suspension_fmu::model::quarter_car::equations::{Parameters, INPUTS, OUTPUTS, STATES};
+use suspension_fmu::models::quarter_car::equations::{Parameters, INPUTS, OUTPUTS, STATES};
 
 type C64 = Complex<f64>;
 

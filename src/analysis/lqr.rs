@@ -14,7 +14,7 @@
 
 use super::quarter_car::AnalysisError;
 use super::random_road::lyapunov;
-use crate::model::quarter_car::equations::Parameters;
+use crate::models::quarter_car::equations::Parameters;
 use crate::numerics::linear::{self, C64};
 use nalgebra::{DMatrix, DVector};
 

@@ -10,10 +10,11 @@
 
 use super::linear::{self, Rank, TransferFunction, C64};
 use super::quarter_car::{AnalysisError, Stability, GRAVITY};
-use crate::model::lti::Ports;
-use crate::model::lti::Realisation;
-use crate::model::mechanical::modes::{modes, Mode};
-use crate::model::{Causality, ModelEntry, VarType};
+use crate::fmu::{Causality, VarType};
+use crate::models::ModelEntry;
+use crate::plant::linear::Ports;
+use crate::plant::linear::Realisation;
+use crate::plant::mechanical::modes::{modes, Mode};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 

@@ -4,9 +4,9 @@
 //! static deflections under gravity.
 
 use super::linear::{self, Rank, TransferFunction, C64};
-use crate::model::mechanical::modes::modes as mechanical_modes;
-use crate::model::quarter_car;
-use crate::model::quarter_car::equations::{Parameters, StateSpace, INPUTS, OUTPUTS, STATES};
+use crate::models::quarter_car;
+use crate::models::quarter_car::equations::{Parameters, StateSpace, INPUTS, OUTPUTS, STATES};
+use crate::plant::mechanical::modes::modes as mechanical_modes;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -15,7 +15,7 @@ pub const GRAVITY: f64 = 9.80665;
 
 /// A mode of the quarter car; `participation` holds the body's and the wheel's shares
 /// of its kinetic energy (Ms |zs|^2 and Mu |zu|^2 in its eigenvectors, normalised).
-pub use crate::model::mechanical::modes::Mode;
+pub use crate::plant::mechanical::modes::Mode;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stability {
@@ -130,7 +130,7 @@ pub fn d_matrix(ss: &StateSpace) -> DMatrix<f64> {
 /// (zu), that holds the larger share of its kinetic energy.
 pub fn modes(parameters: &Parameters) -> Result<Vec<Mode>, AnalysisError> {
     let values = quarter_car::SPEC.start_values();
-    let ports = crate::model::lti::Ports::of(&quarter_car::SPEC);
+    let ports = crate::plant::linear::Ports::of(&quarter_car::SPEC);
     let (realisation, _, _) = quarter_car::realise(parameters, [0.0; 4], &values)
         .map_err(|e| AnalysisError(e.to_string()))?
         .without_weightings(&ports);

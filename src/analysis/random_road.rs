@@ -26,9 +26,9 @@
 
 #![forbid(unsafe_code)]
 
-use crate::model::lti::{Ports, Realisation};
-use crate::model::weighting::Filter;
-use crate::model::ModelSpec;
+use crate::fmu::ModelSpec;
+use crate::plant::linear::{Ports, Realisation};
+use crate::plant::weighting::Filter;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 

@@ -8,8 +8,9 @@
 #![forbid(unsafe_code)]
 
 use super::random_road::{road_tracks, statistics, statistics_in_tracks, Statistic};
-use crate::model::lti::{Ports, Realisation};
-use crate::model::{ModelSpec, Realiser};
+use crate::fmu::ModelSpec;
+use crate::plant::linear::Realiser;
+use crate::plant::linear::{Ports, Realisation};
 use rayon::prelude::*;
 
 /// One swept parameter: its value reference and its values.
@@ -42,15 +43,13 @@ pub fn linspace(low: f64, high: f64, count: usize) -> Vec<f64> {
 pub fn figures(spec: &ModelSpec) -> Vec<(String, usize)> {
     let outputs = Ports::of(spec).outputs;
     (0..spec.variables.len())
-        .filter_map(
-            |vr| match crate::model::lti::statistics::declared(spec, vr) {
-                Some((crate::model::Statistic::Rms, of)) => outputs
-                    .iter()
-                    .position(|&row| row == of)
-                    .map(|row| (spec.variables[vr].name.to_string(), row)),
-                _ => None,
-            },
-        )
+        .filter_map(|vr| match spec.statistic(vr) {
+            Some((crate::fmu::Statistic::Rms, of)) => outputs
+                .iter()
+                .position(|&row| row == of)
+                .map(|row| (spec.variables[vr].name.to_string(), row)),
+            _ => None,
+        })
         .collect()
 }
 

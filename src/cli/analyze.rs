@@ -7,10 +7,10 @@ use crate::analysis::quarter_car::{
     a_matrix, analyze as run_analysis, b_matrix, bode, c_matrix, d_matrix, log_frequencies,
     Analysis, Stability, TRANSFER_FUNCTIONS,
 };
-use crate::model::quarter_car::equations::{
+use crate::models::quarter_car::equations::{
     Parameters, INPUTS, INPUT_NAMES, OUTPUTS, OUTPUT_NAMES, STATES, STATE_NAMES,
 };
-use crate::model::{find, ModelEntry, MODELS};
+use crate::models::{find, ModelEntry, MODELS};
 use nalgebra::DMatrix;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;

@@ -5,7 +5,7 @@
 use super::analyze::number;
 use super::CliError;
 use crate::analysis::lqr::{regulator, Regulator, Weights, STATE};
-use crate::model::quarter_car::equations::Parameters;
+use crate::models::quarter_car::equations::Parameters;
 use nalgebra::DMatrix;
 use serde_json::{json, Value};
 use std::fmt::Write as _;

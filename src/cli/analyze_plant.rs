@@ -9,7 +9,8 @@ use super::CliError;
 use crate::analysis::linear::Rank;
 use crate::analysis::plant::{analyze as run_analysis, bode, split_corner, PlantAnalysis};
 use crate::analysis::quarter_car::{log_frequencies, Stability};
-use crate::model::{Causality, ModelEntry, VarType};
+use crate::fmu::{Causality, VarType};
+use crate::models::ModelEntry;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 

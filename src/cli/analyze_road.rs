@@ -9,9 +9,10 @@ use super::CliError;
 use crate::analysis::random_road::{
     class_density, road_tracks, statistics, statistics_in_tracks, velocity_intensity, Statistic, N0,
 };
-use crate::model::lti::Ports;
-use crate::model::weighting::WK;
-use crate::model::{ModelEntry, VarType};
+use crate::fmu::VarType;
+use crate::models::ModelEntry;
+use crate::plant::linear::Ports;
+use crate::plant::weighting::WK;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 

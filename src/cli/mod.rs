@@ -112,7 +112,7 @@ modes, stability, controllability, observability, transfer functions, static def
 /// The linear models the analyses take, from the registry: "QuarterCar (the default),
 /// HalfCar, ... or Body".
 fn linear_models() -> String {
-    let names: Vec<String> = crate::model::MODELS
+    let names: Vec<String> = crate::models::MODELS
         .iter()
         .filter(|entry| entry.realise.is_some())
         .map(|entry| match entry.spec.model_identifier {

@@ -6,13 +6,14 @@ use crate::description::html::{
     between_markers, markdown_table, model_list, model_page, MODEL_LIST_MARKERS,
 };
 use crate::description::{fmi3, model_description};
-use crate::model::{self, MODELS};
+use crate::models;
+use crate::models::MODELS;
 use crate::pack::ssp::write_ssp;
 use crate::pack::{
     check_library, read_binary, write_fmu, Binary, Standard, CROSS_TARGETS, LIBRARY_SUFFIX,
     PLATFORM,
 };
-use crate::system::systems;
+use crate::systems::systems;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -167,6 +168,6 @@ pub fn describe(args: &[String]) -> Result<String, CliError> {
 pub fn variables(args: &[String]) -> Result<String, CliError> {
     let name = args.first().map(String::as_str).unwrap_or("QuarterCar");
     let entry =
-        model::find(name).ok_or_else(|| CliError::usage(format!("unknown model \"{name}\"")))?;
+        models::find(name).ok_or_else(|| CliError::usage(format!("unknown model \"{name}\"")))?;
     Ok(markdown_table(entry.spec))
 }

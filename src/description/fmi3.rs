@@ -8,8 +8,8 @@ use super::{
     default_experiment, dependency_list, log_categories, start_text, structure_of,
     unit_definitions, xml_document, DescriptionError, GENERATION_TOOL,
 };
-use crate::interface::CAPABILITIES;
-use crate::model::{Initial, ModelSpec, VarType};
+use crate::fmu::CAPABILITIES;
+use crate::fmu::{Initial, ModelSpec, VarType};
 
 /// The complete FMI 3.0 modelDescription.xml of a model.
 pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
@@ -34,7 +34,7 @@ pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
         model_exchange: spec.model_exchange.then(|| xml3::ModelExchange {
             common: common(),
             // The running statistics accumulate at completed steps.
-            needs_completed_integrator_step: crate::model::lti::statistics::Running::of(spec)
+            needs_completed_integrator_step: crate::plant::linear::statistics::Running::of(spec)
                 .is_some(),
         }),
         co_simulation: xml3::CoSimulation {

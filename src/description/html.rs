@@ -3,7 +3,7 @@
 //! source, so the two never disagree.
 
 use super::format_real;
-use crate::model::{ModelSpec, Variability, Variable};
+use crate::fmu::{ModelSpec, Variability, Variable};
 use pulldown_cmark::{html, Options, Parser};
 
 /// Where the variable table goes in a model's documentation.md.
@@ -79,7 +79,7 @@ pub fn markdown_table(spec: &ModelSpec) -> String {
 /// The README's list of FMUs: one row per registered model, linking its page.
 pub fn model_list() -> String {
     let mut out = String::from("| FMU | what it is |\n|---|---|\n");
-    for entry in crate::model::MODELS {
+    for entry in crate::models::MODELS {
         let id = entry.spec.model_identifier;
         out.push_str(&format!(
             "| [{id}](docs/models/{id}.md) | {} |\n",

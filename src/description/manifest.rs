@@ -2,7 +2,9 @@
 //! tests and tools need to know of each model, generated from the registry and the
 //! variable tables so that nobody keeps a list by hand.
 
-use crate::model::{Capability, Causality, ModelEntry, Role, Statistic, Variability, MODELS};
+use crate::fmu::{Capability, Causality, Role, Statistic, Variability};
+
+use crate::models::{ModelEntry, MODELS};
 use serde_json::{json, Map, Value};
 
 /// The manifest as pretty JSON with a final newline: the models in registry order.

@@ -12,11 +12,11 @@ pub mod ssd;
 mod xml;
 mod xml3;
 
-use crate::interface::logging::{Category, LOG_ALL};
-use crate::interface::CAPABILITIES;
-use crate::model::guid;
-use crate::model::lti::structure::structure;
-use crate::model::{Causality, Initial, ModelSpec, VarType, Variable};
+use crate::fmu::guid;
+use crate::fmu::logging::{Category, LOG_ALL};
+use crate::fmu::CAPABILITIES;
+use crate::fmu::{Causality, Initial, ModelSpec, VarType, Variable};
+use crate::plant::linear::structure::structure;
 use serde::Serialize;
 use std::fmt;
 
@@ -40,7 +40,7 @@ pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
     render(spec, guid(spec)?, GENERATION_TOOL.to_string())
 }
 
-/// The interface hash of a model (see [`crate::model::guid`]).
+/// The interface hash of a model (see [`crate::fmu::guid`]).
 pub fn guid(spec: &ModelSpec) -> Result<String, DescriptionError> {
     Ok(guid::as_text(&guid::interface_guid(spec)).to_string())
 }
@@ -51,57 +51,58 @@ pub fn format_real(value: f64) -> String {
 }
 
 fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, DescriptionError> {
-    let document = xml::FmiModelDescription {
-        fmi_version: "2.0",
-        model_name: spec.model_name,
-        guid,
-        description: spec.description,
-        generation_tool: tool,
-        variable_naming_convention: "flat",
-        number_of_event_indicators: 0,
-        model_exchange: spec.model_exchange.then(|| xml::ModelExchange {
-            model_identifier: spec.model_identifier,
-            needs_execution_tool: false,
-            // The running statistics accumulate at completed steps.
-            completed_integrator_step_not_needed: crate::model::lti::statistics::Running::of(spec)
-                .is_none(),
-            can_be_instantiated_only_once_per_process: CAPABILITIES
-                .can_be_instantiated_only_once_per_process,
-            can_not_use_memory_management_functions: CAPABILITIES
-                .can_not_use_memory_management_functions,
-            can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
-            can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
-            provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
-        }),
-        co_simulation: xml::CoSimulation {
-            model_identifier: spec.model_identifier,
-            needs_execution_tool: false,
-            can_handle_variable_communication_step_size: CAPABILITIES
-                .can_handle_variable_communication_step_size,
-            can_interpolate_inputs: CAPABILITIES.can_interpolate_inputs,
-            max_output_derivative_order: CAPABILITIES.max_output_derivative_order,
-            can_run_asynchronuously: CAPABILITIES.can_run_asynchronuously,
-            can_be_instantiated_only_once_per_process: CAPABILITIES
-                .can_be_instantiated_only_once_per_process,
-            can_not_use_memory_management_functions: CAPABILITIES
-                .can_not_use_memory_management_functions,
-            can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
-            can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
-            provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
-        },
-        unit_definitions: unit_definitions(spec),
-        log_categories: log_categories(),
-        default_experiment: default_experiment(spec),
-        model_variables: xml::ModelVariables {
-            variables: spec
-                .variables
-                .iter()
-                .enumerate()
-                .map(|(vr, v)| scalar_variable(vr, v))
-                .collect(),
-        },
-        model_structure: model_structure(spec),
-    };
+    let document =
+        xml::FmiModelDescription {
+            fmi_version: "2.0",
+            model_name: spec.model_name,
+            guid,
+            description: spec.description,
+            generation_tool: tool,
+            variable_naming_convention: "flat",
+            number_of_event_indicators: 0,
+            model_exchange: spec.model_exchange.then(|| xml::ModelExchange {
+                model_identifier: spec.model_identifier,
+                needs_execution_tool: false,
+                // The running statistics accumulate at completed steps.
+                completed_integrator_step_not_needed:
+                    crate::plant::linear::statistics::Running::of(spec).is_none(),
+                can_be_instantiated_only_once_per_process: CAPABILITIES
+                    .can_be_instantiated_only_once_per_process,
+                can_not_use_memory_management_functions: CAPABILITIES
+                    .can_not_use_memory_management_functions,
+                can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
+                can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
+                provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
+            }),
+            co_simulation: xml::CoSimulation {
+                model_identifier: spec.model_identifier,
+                needs_execution_tool: false,
+                can_handle_variable_communication_step_size: CAPABILITIES
+                    .can_handle_variable_communication_step_size,
+                can_interpolate_inputs: CAPABILITIES.can_interpolate_inputs,
+                max_output_derivative_order: CAPABILITIES.max_output_derivative_order,
+                can_run_asynchronuously: CAPABILITIES.can_run_asynchronuously,
+                can_be_instantiated_only_once_per_process: CAPABILITIES
+                    .can_be_instantiated_only_once_per_process,
+                can_not_use_memory_management_functions: CAPABILITIES
+                    .can_not_use_memory_management_functions,
+                can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
+                can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
+                provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
+            },
+            unit_definitions: unit_definitions(spec),
+            log_categories: log_categories(),
+            default_experiment: default_experiment(spec),
+            model_variables: xml::ModelVariables {
+                variables: spec
+                    .variables
+                    .iter()
+                    .enumerate()
+                    .map(|(vr, v)| scalar_variable(vr, v))
+                    .collect(),
+            },
+            model_structure: model_structure(spec),
+        };
     xml_document(&document)
 }
 
@@ -215,7 +216,7 @@ struct Structure {
 fn structure_of(spec: &ModelSpec) -> Structure {
     // A linear plant's outputs and derivatives depend on the states its matrices say;
     // without a realisation a derivative depends on all knowns (no attribute).
-    let structure = crate::model::find(spec.model_identifier)
+    let structure = crate::models::find(spec.model_identifier)
         .and_then(|entry| entry.realise)
         .and_then(|realise| structure(spec, realise));
     let states_of = |vr: usize| -> Vec<usize> {
@@ -301,7 +302,7 @@ fn model_structure(spec: &ModelSpec) -> xml::ModelStructure {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::quarter_car::SPEC;
+    use crate::models::quarter_car::SPEC;
 
     #[test]
     fn guid_is_stable_and_follows_the_interface() {
@@ -322,7 +323,7 @@ mod tests {
     /// one of them in any row changes the GUID.
     #[test]
     fn guid_changes_with_every_interface_attribute() {
-        use crate::model::{Capability, Role, Variability};
+        use crate::fmu::{Capability, Role, Variability};
         type Edit = fn(&mut Variable);
         let edits: [(&str, Edit); 9] = [
             ("name", |v| v.name = "renamed"),
@@ -401,7 +402,7 @@ mod tests {
             .iter()
             .position(|v| v.causality == Causality::Output && v.depends_on_inputs.is_empty())
             .expect("an output without feedthrough");
-        variables[output].depends_on_inputs = &[crate::model::quarter_car::vr::Fa];
+        variables[output].depends_on_inputs = &[crate::models::quarter_car::vr::Fa];
         let leaked: &'static [Variable] = Box::leak(variables.into_boxed_slice());
         let changed = ModelSpec {
             variables: leaked,

@@ -3,8 +3,8 @@
 //! default experiment with the fixed step libcosim reads from its OSP annotation.
 
 use super::{xml_document, DescriptionError};
-use crate::model::{Causality, VarType};
-use crate::system::{Component, System};
+use crate::fmu::{Causality, VarType};
+use crate::systems::{Component, System};
 use serde::Serialize;
 
 const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";

@@ -8,7 +8,7 @@
 pub mod ssp;
 
 use crate::description::{fmi3, html::documentation_page, model_description};
-use crate::model::ModelSpec;
+use crate::fmu::ModelSpec;
 use std::fmt;
 use std::fs::{self, File};
 use std::io::{self, Write};

@@ -3,7 +3,7 @@
 
 use super::{io_error, write_zip, Entry, PackError};
 use crate::description::ssd::{fmu_resource, system_structure};
-use crate::system::System;
+use crate::systems::System;
 use std::collections::BTreeSet;
 use std::fs;
 use std::path::{Path, PathBuf};

@@ -5,8 +5,9 @@
 use super::fmu_state::Snapshot;
 use super::state::{InstanceState, StateMask};
 use super::{Abi, FunctionName, LogSink, NoLog, Status};
-use crate::interface::logging::{Category, CategoryFilter};
-use crate::model::{Access, Causality, Model, ModelEntry, ModelError, VarType, Variable};
+use crate::fmu::logging::{Category, CategoryFilter};
+use crate::fmu::{Access, Causality, Model, ModelError, VarType, Variable};
+use crate::models::ModelEntry;
 use std::fmt::Display;
 
 /// Set at creation and cleared at free: a cheap check that a handle is an instance.
@@ -84,7 +85,7 @@ impl Instance {
             outputs_current: false,
             statistics_current: false,
             statistic_outputs: (0..entry.spec.variables.len())
-                .map(|vr| crate::model::lti::statistics::declared(entry.spec, vr).is_some())
+                .map(|vr| entry.spec.statistic(vr).is_some())
                 .collect(),
             slopes_active: false,
             owned_states: Vec::new(),
@@ -95,7 +96,7 @@ impl Instance {
         self.state
     }
 
-    pub fn spec(&self) -> &'static crate::model::ModelSpec {
+    pub fn spec(&self) -> &'static crate::fmu::ModelSpec {
         self.entry.spec
     }
 
@@ -1114,7 +1115,7 @@ impl Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::quarter_car::{vr, ENTRY};
+    use crate::models::quarter_car::{vr, ENTRY};
 
     fn instance() -> Instance {
         Instance::new(

@@ -8,7 +8,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod state;
 
-use crate::interface::logging::Category;
+use crate::fmu::logging::Category;
 use std::fmt;
 
 /// The status both standards return (fmi2Status and fmi3Status have the same values
