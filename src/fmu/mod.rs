@@ -12,6 +12,7 @@ pub mod units;
 pub mod variable;
 
 pub use capabilities::{Capabilities, CAPABILITIES};
+pub use variable::row_named;
 pub use variable::{
     access_table, Access, Capability, Causality, CornerParameter, CornerPart, DefaultExperiment,
     Initial, ModelSpec, Role, Statistic, UnitDef, VarType, Variability, Variable,

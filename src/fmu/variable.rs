@@ -266,17 +266,8 @@ impl Variable {
         description: &'static str,
     ) -> Self {
         Variable {
-            name,
             var_type: VarType::Integer,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            start: Some(start as f64),
-            unit: None,
-            description,
-            depends_on_inputs: &[],
-            derivative_of: None,
-            role: Role::Plain,
+            ..Self::real_parameter(name, start as f64, None, description)
         }
     }
 
@@ -287,17 +278,8 @@ impl Variable {
         description: &'static str,
     ) -> Self {
         Variable {
-            name,
             var_type: VarType::Boolean,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            start: Some(if start { 1.0 } else { 0.0 }),
-            unit: None,
-            description,
-            depends_on_inputs: &[],
-            derivative_of: None,
-            role: Role::Plain,
+            ..Self::real_parameter(name, if start { 1.0 } else { 0.0 }, None, description)
         }
     }
 
@@ -318,17 +300,10 @@ impl Variable {
         description: &'static str,
     ) -> Self {
         Variable {
-            name,
-            var_type: VarType::Real,
             causality: Causality::Input,
-            variability: Variability::Continuous,
             initial: None,
             start: Some(start),
-            unit: Some(unit),
-            description,
-            depends_on_inputs: &[],
-            derivative_of: None,
-            role: Role::Plain,
+            ..Variable::output(name, unit, description)
         }
     }
 
@@ -375,17 +350,8 @@ impl Variable {
     /// initialization from the parameters and set by the integrator afterwards.
     pub const fn state(name: &'static str, unit: &'static str, description: &'static str) -> Self {
         Variable {
-            name,
-            var_type: VarType::Real,
             causality: Causality::Local,
-            variability: Variability::Continuous,
-            initial: Some(Initial::Calculated),
-            start: None,
-            unit: Some(unit),
-            description,
-            depends_on_inputs: &[],
-            derivative_of: None,
-            role: Role::Plain,
+            ..Variable::output(name, unit, description)
         }
     }
 
@@ -477,17 +443,10 @@ impl Variable {
         description: &'static str,
     ) -> Self {
         Variable {
-            name,
-            var_type: VarType::Real,
             causality: Causality::CalculatedParameter,
             variability: Variability::Fixed,
-            initial: Some(Initial::Calculated),
-            start: None,
             unit,
-            description,
-            depends_on_inputs: &[],
-            derivative_of: None,
-            role: Role::Plain,
+            ..Variable::output(name, "", description)
         }
     }
 
@@ -583,6 +542,26 @@ impl Access {
     pub fn tunable_parameter(self) -> bool {
         self.0 & Self::TUNABLE_PARAMETER != 0
     }
+}
+
+/// The row of `table` named `name`, at compile time (the kit wires a model's body by
+/// the names its tables share).
+pub const fn row_named(table: &[Variable], name: &str) -> Option<usize> {
+    let mut i = 0;
+    while i < table.len() {
+        let (a, b) = (table[i].name.as_bytes(), name.as_bytes());
+        let mut same = a.len() == b.len();
+        let mut k = 0;
+        while same && k < a.len() {
+            same = a[k] == b[k];
+            k += 1;
+        }
+        if same {
+            return Some(i);
+        }
+        i += 1;
+    }
+    None
 }
 
 /// The access bytes of a whole table, at compile time.

@@ -17,6 +17,7 @@ pub mod wiring;
 
 use crate::fmu::{ModelError, Variable};
 use crate::plant::linear::{MechanicalOutputs, Ports, Term};
+use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::{body_point, Coordinate, Mechanism, Weighted};
 use crate::plant::piecewise::Travel;
 use crate::plant::weighting::WK;
@@ -382,6 +383,27 @@ impl RigidBody {
             dofs.push(("roll", "roll_rate", ixx));
         }
         dofs
+    }
+
+    /// The body's motions for the modal figures: heave, pitch (and roll).
+    pub fn motions(&self) -> Vec<Motion> {
+        let mut motions = vec![
+            Motion {
+                name: "heave",
+                coordinate: Coordinate::dof(HEAVE),
+            },
+            Motion {
+                name: "pitch",
+                coordinate: Coordinate::dof(PITCH),
+            },
+        ];
+        if self.roll.is_some() {
+            motions.push(Motion {
+                name: "roll",
+                coordinate: Coordinate::dof(ROLL),
+            });
+        }
+        motions
     }
 
     /// The rotations among [`RigidBody::dofs`].

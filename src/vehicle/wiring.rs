@@ -8,29 +8,47 @@
 
 use super::effects::{CornerEffectParameters, EffectSwitches};
 use super::semi_active::DamperCommand;
-use super::CornerOutputs;
-use crate::fmu::{Capability, CornerParameter, CornerPart, Role, Variable};
+use super::{BodyOutputs, BodyParameters, CornerOutputs, RollParameters};
+use crate::fmu::{row_named, Capability, CornerParameter, CornerPart, Role, Variable};
 
-/// The row of `part` of corner `corner`, if the table has one.
-pub const fn corner_row(table: &[Variable], corner: u8, part: CornerPart) -> Option<usize> {
+/// Whether two roles are the same (`PartialEq` is not const).
+const fn same(a: Role, b: Role) -> bool {
+    match (a, b) {
+        (Role::Corner(c, p), Role::Corner(d, q)) => c == d && p as u8 == q as u8,
+        (Role::CornerParameter(c, p), Role::CornerParameter(d, q)) => c == d && p as u8 == q as u8,
+        (Role::Switch(c), Role::Switch(d)) => c as u8 == d as u8,
+        _ => false,
+    }
+}
+
+/// The first row of `table` with this role.
+const fn find(table: &[Variable], role: Role) -> Option<usize> {
     let mut i = 0;
     while i < table.len() {
-        if let Role::Corner(c, p) = table[i].role {
-            if c == corner && p as u8 == part as u8 {
-                return Some(i);
-            }
+        if same(table[i].role, role) {
+            return Some(i);
         }
         i += 1;
     }
     None
 }
 
-/// The row of `part` of corner `corner`; a table without it does not compile.
-const fn required_row(table: &[Variable], corner: u8, part: CornerPart) -> usize {
-    match corner_row(table, corner, part) {
+/// The row with this role; a table without it does not compile (the lookups run in
+/// constants).
+const fn required(table: &[Variable], role: Role) -> usize {
+    match find(table, role) {
         Some(row) => row,
-        None => panic!("a corner row is missing from the variable table"),
+        None => panic!("a row a corner or a capability needs is missing from the variable table"),
     }
+}
+
+/// The row of `part` of corner `corner`, if the table has one.
+pub const fn corner_row(table: &[Variable], corner: u8, part: CornerPart) -> Option<usize> {
+    find(table, Role::Corner(corner, part))
+}
+
+const fn required_row(table: &[Variable], corner: u8, part: CornerPart) -> usize {
+    required(table, Role::Corner(corner, part))
 }
 
 /// The row of `parameter` in corner parameter set `set`, if the table has one.
@@ -39,38 +57,16 @@ pub const fn parameter_row(
     set: u8,
     parameter: CornerParameter,
 ) -> Option<usize> {
-    let mut i = 0;
-    while i < table.len() {
-        if let Role::CornerParameter(s, p) = table[i].role {
-            if s == set && p as u8 == parameter as u8 {
-                return Some(i);
-            }
-        }
-        i += 1;
-    }
-    None
+    find(table, Role::CornerParameter(set, parameter))
 }
 
 const fn required_parameter(table: &[Variable], set: u8, parameter: CornerParameter) -> usize {
-    match parameter_row(table, set, parameter) {
-        Some(row) => row,
-        None => panic!("a corner parameter is missing from the variable table"),
-    }
+    required(table, Role::CornerParameter(set, parameter))
 }
 
-/// The Boolean parameter that switches `capability`; a table without it does not
-/// compile.
+/// The Boolean parameter that switches `capability`.
 pub const fn switch_row(table: &[Variable], capability: Capability) -> usize {
-    let mut i = 0;
-    while i < table.len() {
-        if let Role::Switch(c) = table[i].role {
-            if c as u8 == capability as u8 {
-                return i;
-            }
-        }
-        i += 1;
-    }
-    panic!("a capability's switch is missing from the variable table")
+    required(table, Role::Switch(capability))
 }
 
 /// The rows of one corner: its inputs, its outputs and its damper command.
@@ -159,6 +155,63 @@ impl EffectSwitches {
             gravity,
             two_rate_damper: switch_row(table, Capability::TwoRateDamper),
             end_stops: switch_row(table, Capability::EndStops),
+        }
+    }
+}
+
+/// The row named `name`; a table without it does not compile.
+const fn named(table: &[Variable], name: &str) -> usize {
+    match row_named(table, name) {
+        Some(row) => row,
+        None => panic!("a row the rigid body needs is missing from the variable table"),
+    }
+}
+
+impl BodyParameters {
+    /// The body of a table that names its parameters as HalfCar and FullCar do (Ms,
+    /// Iyy, a, b, x_seat; with roll also Ixx, tw_f, tw_r, y_seat).
+    pub const fn of(table: &[Variable]) -> Self {
+        let roll = match row_named(table, "Ixx") {
+            Some(ixx) => Some(RollParameters {
+                ixx,
+                tw_f: named(table, "tw_f"),
+                tw_r: named(table, "tw_r"),
+                y_seat: named(table, "y_seat"),
+            }),
+            None => None,
+        };
+        BodyParameters {
+            ms: named(table, "Ms"),
+            iyy: named(table, "Iyy"),
+            a: named(table, "a"),
+            b: named(table, "b"),
+            x_seat: named(table, "x_seat"),
+            roll,
+        }
+    }
+}
+
+impl BodyOutputs {
+    /// The body's outputs of a table that names them as HalfCar and FullCar do.
+    pub const fn of(table: &[Variable]) -> Self {
+        let roll = match row_named(table, "roll") {
+            Some(roll) => Some([roll, named(table, "roll_rate"), named(table, "roll_acc")]),
+            None => None,
+        };
+        BodyOutputs {
+            heave: [
+                named(table, "zs"),
+                named(table, "vs"),
+                named(table, "acc_s"),
+            ],
+            pitch: [
+                named(table, "pitch"),
+                named(table, "pitch_rate"),
+                named(table, "pitch_acc"),
+            ],
+            roll,
+            acc_seat: named(table, "acc_seat"),
+            acc_seat_wk: named(table, "acc_seat_wk"),
         }
     }
 }

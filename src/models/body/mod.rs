@@ -5,10 +5,9 @@
 //! mount at (x, y) moves by z - x pitch + y roll.
 
 use crate::plant::linear::{LinearPlant, MechanicalOutputs, Ports, Realisation, Term};
-use crate::plant::mechanical::modes::Motion;
-use crate::plant::mechanical::{Coordinate, Mechanism};
+use crate::plant::mechanical::Mechanism;
 use crate::vehicle::{
-    comfort_weighting, BodyOutputs, BodyParameters, RigidBody, RollParameters, HEAVE, PITCH, ROLL,
+    comfort_weighting, BodyOutputs, BodyParameters, RigidBody,
 };
 use super::ModelEntry;
 use crate::fmu::{ModelError, ModelSpec};
@@ -77,27 +76,9 @@ pub static ENTRY: ModelEntry = ModelEntry::linear::<Body>(&SPEC);
 /// The body as a linear plant.
 pub struct Body;
 
-const BODY: BodyParameters = BodyParameters {
-    ms: vr::Ms,
-    iyy: vr::Iyy,
-    a: vr::a,
-    b: vr::b,
-    x_seat: vr::x_seat,
-    roll: Some(RollParameters {
-        ixx: vr::Ixx,
-        tw_f: vr::tw_f,
-        tw_r: vr::tw_r,
-        y_seat: vr::y_seat,
-    }),
-};
+const BODY: BodyParameters = BodyParameters::of(&TABLE);
 
-const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
-    heave: [vr::zs, vr::vs, vr::acc_s],
-    pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
-    roll: Some([vr::roll, vr::roll_rate, vr::roll_acc]),
-    acc_seat: vr::acc_seat,
-    acc_seat_wk: vr::acc_seat_wk,
-};
+const BODY_OUTPUTS: BodyOutputs = BodyOutputs::of(&TABLE);
 
 impl LinearPlant for Body {
     fn spec() -> &'static ModelSpec {
@@ -128,20 +109,7 @@ impl LinearPlant for Body {
             out.define(v, &[Velocity(mount, 1.0)])?;
         }
         body.define_outputs(&mut out, &BODY_OUTPUTS)?;
-        let motions = vec![
-            Motion {
-                name: "heave",
-                coordinate: Coordinate::dof(HEAVE),
-            },
-            Motion {
-                name: "pitch",
-                coordinate: Coordinate::dof(PITCH),
-            },
-            Motion {
-                name: "roll",
-                coordinate: Coordinate::dof(ROLL),
-            },
-        ];
+        let motions = body.motions();
         out.finish(&[], &[], values, motions)
     }
 }

@@ -15,7 +15,7 @@ use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{
     comfort_weighting, require, BodyOutputs, BodyParameters, Corner, Mount, Placement,
-    RigidBody, RollParameters, HEAVE, PITCH, ROLL,
+    RigidBody, ROLL,
 };
 use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
 use super::ModelEntry;
@@ -162,27 +162,9 @@ pub static ENTRY: ModelEntry = ModelEntry::linear::<FullCar>(&SPEC);
 /// The full car as a linear plant.
 pub struct FullCar;
 
-const BODY: BodyParameters = BodyParameters {
-    ms: vr::Ms,
-    iyy: vr::Iyy,
-    a: vr::a,
-    b: vr::b,
-    x_seat: vr::x_seat,
-    roll: Some(RollParameters {
-        ixx: vr::Ixx,
-        tw_f: vr::tw_f,
-        tw_r: vr::tw_r,
-        y_seat: vr::y_seat,
-    }),
-};
+const BODY: BodyParameters = BodyParameters::of(&TABLE);
 
-const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
-    heave: [vr::zs, vr::vs, vr::acc_s],
-    pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
-    roll: Some([vr::roll, vr::roll_rate, vr::roll_acc]),
-    acc_seat: vr::acc_seat,
-    acc_seat_wk: vr::acc_seat_wk,
-};
+const BODY_OUTPUTS: BodyOutputs = BodyOutputs::of(&TABLE);
 
 /// The wheels' degrees of freedom, in the order fl, fr, rl, rr.
 const WHEELS: [usize; 4] = [3, 4, 5, 6];
@@ -282,36 +264,16 @@ impl LinearPlant for FullCar {
         let pair = |left: usize, right: usize, sign: f64| {
             Coordinate(vec![(left, 0.5), (right, 0.5 * sign)])
         };
-        let motions = vec![
-            Motion {
-                name: "heave",
-                coordinate: Coordinate::dof(HEAVE),
-            },
-            Motion {
-                name: "pitch",
-                coordinate: Coordinate::dof(PITCH),
-            },
-            Motion {
-                name: "roll",
-                coordinate: roll,
-            },
-            Motion {
-                name: "wheel_hop_f",
-                coordinate: pair(WHEELS[0], WHEELS[1], 1.0),
-            },
-            Motion {
-                name: "axle_roll_f",
-                coordinate: pair(WHEELS[0], WHEELS[1], -1.0),
-            },
-            Motion {
-                name: "wheel_hop_r",
-                coordinate: pair(WHEELS[2], WHEELS[3], 1.0),
-            },
-            Motion {
-                name: "axle_roll_r",
-                coordinate: pair(WHEELS[2], WHEELS[3], -1.0),
-            },
-        ];
+        let mut motions = body.motions();
+        motions.extend(
+            [
+                ("wheel_hop_f", pair(WHEELS[0], WHEELS[1], 1.0)),
+                ("axle_roll_f", pair(WHEELS[0], WHEELS[1], -1.0)),
+                ("wheel_hop_r", pair(WHEELS[2], WHEELS[3], 1.0)),
+                ("axle_roll_r", pair(WHEELS[2], WHEELS[3], -1.0)),
+            ]
+            .map(|(name, coordinate)| Motion { name, coordinate }),
+        );
         vehicle.realise(&[], &[], values, motions)
     }
 

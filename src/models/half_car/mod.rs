@@ -15,7 +15,7 @@ use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, Corner, Mount, Placement,
-    RigidBody, HEAVE, PITCH,
+    RigidBody,
 };
 use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
 use super::ModelEntry;
@@ -124,22 +124,9 @@ pub struct HalfCar;
 const WHEEL_F: usize = 2;
 const WHEEL_R: usize = 3;
 
-const BODY: BodyParameters = BodyParameters {
-    ms: vr::Ms,
-    iyy: vr::Iyy,
-    a: vr::a,
-    b: vr::b,
-    x_seat: vr::x_seat,
-    roll: None,
-};
+const BODY: BodyParameters = BodyParameters::of(&TABLE);
 
-const BODY_OUTPUTS: BodyOutputs = BodyOutputs {
-    heave: [vr::zs, vr::vs, vr::acc_s],
-    pitch: [vr::pitch, vr::pitch_rate, vr::pitch_acc],
-    roll: None,
-    acc_seat: vr::acc_seat,
-    acc_seat_wk: vr::acc_seat_wk,
-};
+const BODY_OUTPUTS: BodyOutputs = BodyOutputs::of(&TABLE);
 
 /// The corners' rows, front and rear, each with its own parameter set.
 const CORNERS: [CornerRows; 2] = [CornerRows::of(&TABLE, 0), CornerRows::of(&TABLE, 1)];
@@ -187,24 +174,14 @@ impl LinearPlant for HalfCar {
             semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
             body_outputs: &body_outputs,
         };
-        let motions = vec![
-            Motion {
-                name: "heave",
-                coordinate: Coordinate::dof(HEAVE),
-            },
-            Motion {
-                name: "pitch",
-                coordinate: Coordinate::dof(PITCH),
-            },
-            Motion {
-                name: "wheel_hop_f",
-                coordinate: Coordinate::dof(WHEEL_F),
-            },
-            Motion {
-                name: "wheel_hop_r",
-                coordinate: Coordinate::dof(WHEEL_R),
-            },
-        ];
+        let mut motions = body.motions();
+        motions.extend(
+            [
+                ("wheel_hop_f", Coordinate::dof(WHEEL_F)),
+                ("wheel_hop_r", Coordinate::dof(WHEEL_R)),
+            ]
+            .map(|(name, coordinate)| Motion { name, coordinate }),
+        );
         vehicle.realise(&[], &[], values, motions)
     }
 
