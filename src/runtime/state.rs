@@ -80,16 +80,28 @@ use InstanceState::*;
 
 impl StateMask {
     /// Every state but fatal.
-    pub const LIVE: StateMask = mask(&[
+    pub const LIVE: StateMask = mask(&InstanceState::ALL).without(&[Fatal]);
+    /// Setting values: FMI 2.0 and 3.0 allow it in the same states (which variables
+    /// may be set in each is the variable's business).
+    pub const SET_VALUES: StateMask = mask(&[
         Instantiated,
         InitializationMode,
         StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
         EventMode,
         ContinuousTimeMode,
     ]);
+    /// Model Exchange, alike in both standards: get the continuous states and the
+    /// event indicators.
+    pub const GET_STATES: StateMask = Self::LIVE.without(&[Instantiated, StepComplete, StepFailed]);
+    /// Model Exchange, alike in both standards: get the nominal values of the states.
+    pub const GET_NOMINALS: StateMask =
+        Self::LIVE.without(&[InitializationMode, StepComplete, StepFailed]);
+
+    /// The same set without these states.
+    pub const fn without(self, states: &[InstanceState]) -> StateMask {
+        StateMask(self.0 & !mask(states).0)
+    }
+
     /// Whether the mask belongs to a function of one interface only: it allows one of
     /// that interface's own modes and none of the other's.
     #[inline(always)]

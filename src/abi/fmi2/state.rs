@@ -13,24 +13,7 @@ impl StateMask {
     pub const EXIT_INITIALIZATION_MODE: StateMask = mask(&[InitializationMode]);
     pub const TERMINATE: StateMask =
         mask(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode]);
-    pub const GET_VALUES: StateMask = mask(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// Which variables may be set in event and continuous-time mode is the variable's
-    /// business (inputs in both, tunable parameters in event mode).
-    pub const SET_VALUES: StateMask = mask(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
+    pub const GET_VALUES: StateMask = StateMask::LIVE.without(&[Instantiated]);
     pub const FMU_STATE: StateMask = Self::SET_DEBUG_LOGGING;
     pub const GET_DIRECTIONAL_DERIVATIVE: StateMask = Self::GET_VALUES;
     pub const SET_REAL_INPUT_DERIVATIVES: StateMask =
@@ -50,23 +33,8 @@ impl StateMask {
     pub const COMPLETED_INTEGRATOR_STEP: StateMask = mask(&[ContinuousTimeMode]);
     pub const SET_TIME: StateMask = mask(&[EventMode, ContinuousTimeMode]);
     pub const SET_CONTINUOUS_STATES: StateMask = mask(&[ContinuousTimeMode]);
-    /// fmi2GetContinuousStates and fmi2GetEventIndicators.
-    pub const GET_STATES: StateMask = mask(&[
-        InitializationMode,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ]);
     pub const GET_DERIVATIVES: StateMask =
         mask(&[EventMode, ContinuousTimeMode, Terminated, Error]);
-    pub const GET_NOMINALS: StateMask = mask(&[
-        Instantiated,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ]);
 }
 
 #[cfg(test)]

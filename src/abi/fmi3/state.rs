@@ -9,36 +9,15 @@ pub const RESET: StateMask = StateMask::LIVE;
 pub const ENTER_INITIALIZATION_MODE: StateMask = mask(&[Instantiated]);
 pub const EXIT_INITIALIZATION_MODE: StateMask = mask(&[InitializationMode]);
 pub const TERMINATE: StateMask = mask(&[StepComplete, EventMode, ContinuousTimeMode]);
-pub const GET_VALUES: StateMask = mask(&[
-    InitializationMode,
-    StepComplete,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
-/// Which variables may be set in each state is the variable's business.
-pub const SET_VALUES: StateMask = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    EventMode,
-    ContinuousTimeMode,
-]);
+pub const GET_VALUES: StateMask = StateMask::LIVE.without(&[Instantiated, StepFailed]);
+pub const SET_VALUES: StateMask = StateMask::SET_VALUES;
 pub const FMU_STATE: StateMask = StateMask::LIVE;
 pub const DERIVATIVES_OF_UNKNOWNS: StateMask = GET_VALUES;
 pub const GET_OUTPUT_DERIVATIVES: StateMask = mask(&[StepComplete, Terminated, Error]);
 pub const DO_STEP: StateMask = mask(&[StepComplete]);
 /// fmi3GetNumberOfContinuousStates and fmi3GetNumberOfEventIndicators: Model Exchange
 /// functions whose answers do not depend on the state.
-pub const INQUIRY: StateMask = mask(&[
-    Instantiated,
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
+pub const INQUIRY: StateMask = StateMask::LIVE.without(&[StepComplete, StepFailed]);
 /// Functions this FMU exports but does not offer: the guard lets them through in every
 /// live state so that the refusal names the reason, not the state.
 pub const NEVER_OFFERED: StateMask = StateMask::LIVE;
@@ -50,21 +29,9 @@ pub const COMPLETED_INTEGRATOR_STEP: StateMask = mask(&[ContinuousTimeMode]);
 pub const SET_TIME: StateMask = mask(&[EventMode, ContinuousTimeMode]);
 pub const SET_CONTINUOUS_STATES: StateMask = mask(&[ContinuousTimeMode]);
 /// fmi3GetContinuousStates and fmi3GetEventIndicators.
-pub const GET_STATES: StateMask = mask(&[
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
+pub const GET_STATES: StateMask = StateMask::GET_STATES;
 pub const GET_DERIVATIVES: StateMask = mask(&[EventMode, ContinuousTimeMode, Terminated, Error]);
-pub const GET_NOMINALS: StateMask = mask(&[
-    Instantiated,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
+pub const GET_NOMINALS: StateMask = StateMask::GET_NOMINALS;
 
 /// Every state, for fmi3FreeInstance.
 pub const FREE_INSTANCE: StateMask = mask(&InstanceState::ALL);
