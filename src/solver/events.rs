@@ -291,29 +291,20 @@ pub fn step<S: Switched>(
     limits: &EventLimits,
 ) -> Result<StepReport, EventError> {
     let ramped = slope.iter().any(|&v| v != 0.0);
-    let mut report = StepReport::default();
     let mut elapsed = 0.0;
     let sub = limits.sub_steps.max(1);
-    // The modes entered at the current instant, and the touched guards of the current
-    // mode that stay put because switching would go back to one of them.
-    let mut instant = Instant::default();
+    // The events so far, and the modes entered at the current instant with the
+    // touched guards of the current mode that stay put because switching would go back
+    // to one of them.
+    let mut events = Events::default();
     while h - elapsed > limits.time_tolerance * 0.5
-        || report.event_times.is_empty() && elapsed == 0.0
+        || events.report.event_times.is_empty() && elapsed == 0.0
     {
         let current = system.mode(*mode)?;
         let u_start = input_at(u0, slope, elapsed);
         let (mut armed, immediate) = arm(current, x, &u_start, slope);
         if let Some(guard) = immediate {
-            switch(
-                system,
-                mode,
-                guard,
-                x,
-                &u_start,
-                elapsed,
-                (&mut report, &mut instant),
-                limits,
-            )?;
+            events.switch(system, mode, guard, x, &u_start, elapsed, limits)?;
             continue;
         }
         let remaining = h - elapsed;
@@ -360,7 +351,7 @@ pub fn step<S: Switched>(
                     .enumerate()
                     .position(|(index, guard)| {
                         !armed[index]
-                            && !instant.staying.contains(&index)
+                            && !events.instant.staying.contains(&index)
                             && guard.value(&next, &u_next, slope) < 0.0
                     });
                 if let Some(guard) = falling {
@@ -396,20 +387,11 @@ pub fn step<S: Switched>(
                 let u_start = input_at(u0, slope, elapsed);
                 let mut scratch = x.to_vec();
                 let next = system.next_mode(*mode, guard, &mut scratch, &u_start);
-                if instant.entered(elapsed, *mode).contains(&next) {
-                    instant.staying.push(guard);
+                if events.instant.entered(elapsed, *mode).contains(&next) {
+                    events.instant.staying.push(guard);
                     continue;
                 }
-                switch(
-                    system,
-                    mode,
-                    guard,
-                    x,
-                    &u_start,
-                    elapsed,
-                    (&mut report, &mut instant),
-                    limits,
-                )?;
+                events.switch(system, mode, guard, x, &u_start, elapsed, limits)?;
             }
             Some((guard, s, time, start)) => {
                 let u_s = input_at(u0, slope, s);
@@ -424,20 +406,11 @@ pub fn step<S: Switched>(
                 x.copy_from_slice(&landed);
                 elapsed = s + time;
                 let u_event = input_at(u0, slope, elapsed);
-                switch(
-                    system,
-                    mode,
-                    guard,
-                    x,
-                    &u_event,
-                    elapsed,
-                    (&mut report, &mut instant),
-                    limits,
-                )?;
+                events.switch(system, mode, guard, x, &u_event, elapsed, limits)?;
             }
         }
     }
-    Ok(report)
+    Ok(events.report)
 }
 
 /// The modes entered at one instant of a step, against chattering there.
@@ -468,28 +441,39 @@ impl Instant {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn switch(
-    system: &mut impl Switched,
-    mode: &mut usize,
-    guard: usize,
-    x: &mut [f64],
-    u: &[f64],
-    time: f64,
-    (report, instant): (&mut StepReport, &mut Instant),
-    limits: &EventLimits,
-) -> Result<(), EventError> {
-    instant.entered(time, *mode);
-    report.event_times.push(time);
-    if report.event_times.len() > limits.max_events {
-        return Err(EventError::TooManyEvents {
-            events: report.event_times.len(),
-            time,
-        });
+/// The events of one step so far, and what happened at the current instant.
+#[derive(Default)]
+struct Events {
+    report: StepReport,
+    instant: Instant,
+}
+
+impl Events {
+    /// Leave `mode` by `guard` at `time` (x and u: the state and inputs there),
+    /// counting the event against the bound.
+    #[allow(clippy::too_many_arguments)]
+    fn switch(
+        &mut self,
+        system: &mut impl Switched,
+        mode: &mut usize,
+        guard: usize,
+        x: &mut [f64],
+        u: &[f64],
+        time: f64,
+        limits: &EventLimits,
+    ) -> Result<(), EventError> {
+        self.instant.entered(time, *mode);
+        self.report.event_times.push(time);
+        if self.report.event_times.len() > limits.max_events {
+            return Err(EventError::TooManyEvents {
+                events: self.report.event_times.len(),
+                time,
+            });
+        }
+        *mode = system.next_mode(*mode, guard, x, u);
+        self.instant.enter(time, *mode);
+        Ok(())
     }
-    *mode = system.next_mode(*mode, guard, x, u);
-    instant.enter(time, *mode);
-    Ok(())
 }
 
 #[cfg(test)]

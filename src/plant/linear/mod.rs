@@ -22,6 +22,7 @@ use crate::plant::mechanical::modes::{modes, Motion};
 use crate::plant::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
 use crate::solver::StepCache;
 use nalgebra::DMatrix;
+use statistics::Stretch;
 use std::marker::PhantomData;
 
 /// Realises a linear plant for the parameters in a value array (the analyses and
@@ -546,10 +547,15 @@ impl Statistics {
         } = self;
         let ends = (&ends.0, &ends.1);
         let systems = &mut |_| Ok((system.clone(), rows.clone()));
+        let stretch = Stretch {
+            key: 0,
+            ends,
+            duration: h,
+        };
         if recurring {
-            running.add(0, ends, h, systems)
+            running.add(stretch, systems)
         } else {
-            running.add_piece(0, ends, h, systems)
+            running.add_piece(stretch, systems)
         }
     }
 }
@@ -934,17 +940,12 @@ impl<P: LinearPlant> Model for Linear<P> {
                     // A whole step in one mode: `add` leaves nothing changed on error by
                     // itself (what it folded stays folded).
                     [piece] if piece.duration == h => {
-                        s.running
-                            .add(piece.mode, (&piece.w, &piece.end), h, systems)?;
+                        s.running.add(piece.stretch(), systems)?;
                     }
                     _ => {
                         let before = s.running.accumulators();
                         for piece in &pieces {
-                            let ends = (&piece.w, &piece.end);
-                            if let Err(e) =
-                                s.running
-                                    .add_piece(piece.mode, ends, piece.duration, systems)
-                            {
+                            if let Err(e) = s.running.add_piece(piece.stretch(), systems) {
                                 s.running.set_accumulators(before);
                                 return Err(e);
                             }

@@ -25,6 +25,23 @@ pub fn kept(spec: &ModelSpec, values: &[f64]) -> bool {
         .is_none_or(|&on| on != 0.0)
 }
 
+/// A stretch of the run on the system of `key`: the augmented states w0 and w1 at
+/// its ends, and its length.
+#[derive(Debug, Clone, Copy)]
+pub struct Stretch<'a> {
+    pub key: usize,
+    pub ends: (&'a DVector<f64>, &'a DVector<f64>),
+    pub duration: f64,
+}
+
+impl Stretch<'_> {
+    /// The stretch, if it lasts (a length that is not finite and positive adds
+    /// nothing).
+    fn lasting(self) -> Option<Self> {
+        (self.duration.is_finite() && self.duration > 0.0).then_some(self)
+    }
+}
+
 /// One output the statistics are about.
 #[derive(Debug, Clone)]
 struct Source {
@@ -170,13 +187,12 @@ impl Running {
 
     /// The running peaks raised by a stretch from w0 to w1 in mode `key`, into
     /// `self.found`; the peaks themselves stay as they were.
-    fn peaks(
-        &mut self,
-        key: usize,
-        ends: (&DVector<f64>, &DVector<f64>),
-        duration: f64,
-        systems: Systems,
-    ) -> Result<(), ModelError> {
+    fn peaks(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
+        let Stretch {
+            key,
+            ends,
+            duration,
+        } = stretch;
         self.found.clone_from(&self.peak);
         if !self.wanted.iter().any(|&w| w) {
             return Ok(());
@@ -219,21 +235,20 @@ impl Running {
     /// length; a new length is integrated at once by its Taylor series and remembered,
     /// so a run that changes its step every step never forms Van Loan's integrals.
     /// Nothing changes on error.
-    pub fn add(
-        &mut self,
-        key: usize,
-        ends: (&DVector<f64>, &DVector<f64>),
-        duration: f64,
-        systems: Systems,
-    ) -> Result<(), ModelError> {
-        if !(duration.is_finite() && duration > 0.0) {
+    pub fn add(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
+        let Some(Stretch {
+            key,
+            ends,
+            duration,
+        }) = stretch.lasting()
+        else {
             return Ok(());
-        }
+        };
         let bits = duration.to_bits();
         if let Some(slot) = self.form_slot(key, bits) {
             // Its integrals are at hand: add the step's share now, through the forms'
             // factors, so that reading the statistics every step folds nothing.
-            self.peaks(key, ends, duration, systems)?;
+            self.peaks(stretch, systems)?;
             let (integrals, w0) = (&self.forms[slot].2, ends.0.as_slice());
             for (k, found) in self.found_integrals.iter_mut().enumerate() {
                 *found = integrals.integral_factored(k, w0);
@@ -252,9 +267,9 @@ impl Running {
         let matches = |p: &Pending| p.key == key && p.duration.to_bits() == bits;
         let Some(slot) = self.pending.iter().position(matches) else {
             self.remember(key, duration, systems)?;
-            return self.add_piece(key, ends, duration, systems);
+            return self.add_piece(stretch, systems);
         };
-        self.peaks(key, ends, duration, systems)?;
+        self.peaks(stretch, systems)?;
         let w0 = ends.0;
         let outer = &mut self.pending[slot].outer;
         if outer.nrows() != w0.len() {
@@ -284,17 +299,16 @@ impl Running {
 
     /// A stretch whose length is not seen again (an event's, an integrator's step):
     /// integrated at once, by one exponential for all sources. Nothing changes on error.
-    pub fn add_piece(
-        &mut self,
-        key: usize,
-        ends: (&DVector<f64>, &DVector<f64>),
-        duration: f64,
-        systems: Systems,
-    ) -> Result<(), ModelError> {
-        if !(duration.is_finite() && duration > 0.0) {
+    pub fn add_piece(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
+        let Some(Stretch {
+            key,
+            ends,
+            duration,
+        }) = stretch.lasting()
+        else {
             return Ok(());
-        }
-        self.peaks(key, ends, duration, systems)?;
+        };
+        self.peaks(stretch, systems)?;
         let slot = self.mode_rows(key, systems)?;
         let r = &self.modes[slot];
         let start = ends.0.component_div(&r.scale);

@@ -380,6 +380,17 @@ pub struct Piece {
     pub duration: f64,
 }
 
+impl Piece {
+    /// The stretch the statistics add.
+    pub fn stretch(&self) -> super::statistics::Stretch<'_> {
+        super::statistics::Stretch {
+            key: self.mode,
+            ends: (&self.w, &self.end),
+            duration: self.duration,
+        }
+    }
+}
+
 /// The piecewise plant, noting the stretches a step travels (consecutive sub-steps in
 /// one mode joined into one).
 struct Recorder<'a> {
