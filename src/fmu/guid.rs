@@ -97,7 +97,7 @@ impl Fnv {
             Role::Switch(capability) => self.byte(3).text(capability.label()),
             // The wiring of a corner is inside the plant: an importer sees the same
             // interface as for a plain row, so the GUID hashes it as one.
-            Role::Corner(..) | Role::CornerParameter(..) => self.byte(0),
+            Role::Corner(..) | Role::CornerParameter(..) | Role::Modal(..) => self.byte(0),
         }
     }
 }

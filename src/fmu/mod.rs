@@ -15,7 +15,7 @@ pub use capabilities::{Capabilities, CAPABILITIES};
 pub use variable::row_named;
 pub use variable::{
     access_table, Access, Capability, Causality, CornerParameter, CornerPart, DefaultExperiment,
-    Initial, ModelSpec, Role, Statistic, UnitDef, VarType, Variability, Variable,
+    Initial, ModalFigure, ModelSpec, Role, Statistic, UnitDef, VarType, Variability, Variable,
 };
 
 use std::fmt;

@@ -124,6 +124,8 @@ pub enum Role {
     Statistic(Statistic, usize),
     /// The Boolean parameter that turns a capability on or off.
     Switch(Capability),
+    /// A calculated parameter that reports a figure of the mode of this motion.
+    Modal(&'static str, ModalFigure),
     /// A row of the suspension corner with this index (its inputs and outputs).
     Corner(u8, CornerPart),
     /// A parameter of the corner parameter set with this index (an axle's corners
@@ -174,6 +176,15 @@ pub enum CornerParameter {
     BStop,
     FStrut,
     FWheel,
+}
+
+/// What a modal calculated parameter reports about its mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModalFigure {
+    /// The undamped natural frequency [Hz].
+    Frequency,
+    /// The damping ratio.
+    DampingRatio,
 }
 
 /// What a running-statistic output reports about its source output.
@@ -416,6 +427,14 @@ impl Variable {
     pub const fn corner_parameter(self, set: u8, parameter: CornerParameter) -> Self {
         Variable {
             role: Role::CornerParameter(set, parameter),
+            ..self
+        }
+    }
+
+    /// The same calculated parameter as `figure` of the mode of `motion`.
+    pub const fn modal(self, motion: &'static str, figure: ModalFigure) -> Self {
+        Variable {
+            role: Role::Modal(motion, figure),
             ..self
         }
     }

@@ -34,6 +34,34 @@ macro_rules! comfort_filter_rows {
     };
 }
 
+/// A plant's continuous states, then their time derivatives `der(x)`: each entry is
+/// the state's row, its derivative's row, the two units and the state's description.
+#[macro_export]
+macro_rules! state_rows {
+    (($($state:ident, $der:ident, $unit:literal, $der_unit:literal, $description:literal);* $(;)?) [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            $($state: state($unit, $description),)*
+            $($der: derivative(vr::$state, $der_unit, concat!("time derivative of ", stringify!($state))).named(concat!("der(", stringify!($state), ")")),)*
+            $($rest)*
+        }
+    };
+}
+
+/// The modal figures of the motions `$motion`: each entry is the motion's name, the
+/// rows of its frequency and damping ratio, and what the descriptions call its mode.
+#[macro_export]
+macro_rules! modal_rows {
+    (($($motion:literal, $frequency:ident, $damping_ratio:ident, $mode:literal);* $(;)?) [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            $(
+                $frequency: calculated_parameter(Some("Hz"), concat!("undamped natural frequency of ", $mode)).modal($motion, $crate::fmu::ModalFigure::Frequency),
+                $damping_ratio: calculated_parameter(None, concat!("damping ratio of ", $mode)).modal($motion, $crate::fmu::ModalFigure::DampingRatio),
+            )*
+            $($rest)*
+        }
+    };
+}
+
 /// The RMS `$rms` and the peak `$max` of the comfort figure `$of`.
 #[macro_export]
 macro_rules! comfort_statistics_rows {

@@ -44,18 +44,14 @@ crate::variable_table! {
     pitch_acc: output("rad/s2", "body pitch acceleration") <- [F_fl, F_fr, F_rl, F_rr],
     roll_acc: output("rad/s2", "body roll acceleration") <- [F_fl, F_fr, F_rl, F_rr],
     acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [F_fl, F_fr, F_rl, F_rr],
-    x_zs: state("m", "state: the body heave zs"),
-    x_vs: state("m/s", "state: the body heave velocity vs"),
-    x_pitch: state("rad", "state: the body pitch angle"),
-    x_pitch_rate: state("rad/s", "state: the pitch rate"),
-    x_roll: state("rad", "state: the body roll angle"),
-    x_roll_rate: state("rad/s", "state: the roll rate"),
-    der_x_zs: derivative(vr::x_zs, "m/s", "time derivative of x_zs").named("der(x_zs)"),
-    der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
-    der_x_pitch: derivative(vr::x_pitch, "rad/s", "time derivative of x_pitch").named("der(x_pitch)"),
-    der_x_pitch_rate: derivative(vr::x_pitch_rate, "rad/s2", "time derivative of x_pitch_rate").named("der(x_pitch_rate)"),
-    der_x_roll: derivative(vr::x_roll, "rad/s", "time derivative of x_roll").named("der(x_roll)"),
-    der_x_roll_rate: derivative(vr::x_roll_rate, "rad/s2", "time derivative of x_roll_rate").named("der(x_roll_rate)"),
+    state_rows!(
+        x_zs, der_x_zs, "m", "m/s", "state: the body heave zs";
+        x_vs, der_x_vs, "m/s", "m/s2", "state: the body heave velocity vs";
+        x_pitch, der_x_pitch, "rad", "rad/s", "state: the body pitch angle";
+        x_pitch_rate, der_x_pitch_rate, "rad/s", "rad/s2", "state: the pitch rate";
+        x_roll, der_x_roll, "rad", "rad/s", "state: the body roll angle";
+        x_roll_rate, der_x_roll_rate, "rad/s", "rad/s2", "state: the roll rate";
+    ),
     comfort_filter_rows!(acc_seat_wk, "acc_seat", "seat"),
     comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
     statistics_switch_row!(),

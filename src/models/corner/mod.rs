@@ -36,10 +36,10 @@ crate::variable_table! {
     susp_force: output("N", "suspension force on the body without F_a: K_s (Z_u - z_mount) + B_s (Z_u' - v_mount)").corner(0, CornerPart::SuspForce) <- [z_mount, v_mount, zr, Bs_cmd],
     tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')").corner(0, CornerPart::TireForce) <- [zr],
     equilibrium_switch_row!("at zero"),
-    x_zu: state("m", "state: unsprung-mass displacement zu"),
-    x_vu: state("m/s", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)"),
-    der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
-    der_x_vu: derivative(vr::x_vu, "m/s2", "time derivative of x_vu").named("der(x_vu)"),
+    state_rows!(
+        x_zu, der_x_zu, "m", "m/s", "state: unsprung-mass displacement zu";
+        x_vu, der_x_vu, "m/s", "m/s2", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)";
+    ),
     tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load body_load + Mu g plus tire_force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g, for the wheel's own weight Mu g on the tire"),
     body_load: parameter(2452.5, "N", "the static force the mount carries: the corner's share of the body's weight (Ms g for a quarter car's body); the tire's static load is body_load + Mu g"),

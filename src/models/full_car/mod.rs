@@ -4,7 +4,7 @@
 //! roll positive right side down; a body point at (x, y) moves by z - x pitch + y roll.
 //! Corners fl, fr, rl, rr: front at x = a, rear at x = -b, left at y = +tw/2.
 
-use crate::plant::linear::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation};
+use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::{Link, Vehicle};
@@ -64,49 +64,32 @@ crate::variable_table! {
     corner_output_rows!(2; zu_rl, vu_rl, acc_u_rl, susp_defl_rl, tire_defl_rl, susp_force_rl, tire_force_rl; "rear left", zr_rl, Fa_rl, Bs_cmd_rl),
     corner_output_rows!(3; zu_rr, vu_rr, acc_u_rr, susp_defl_rr, tire_defl_rr, susp_force_rr, tire_force_rr; "rear right", zr_rr, Fa_rr, Bs_cmd_rr),
     acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
-    heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
-    heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
-    pitch_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the pitch mode"),
-    pitch_damping_ratio: calculated_parameter(None, "damping ratio of the pitch mode"),
-    roll_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the roll mode"),
-    roll_damping_ratio: calculated_parameter(None, "damping ratio of the roll mode"),
-    wheel_hop_f_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the front wheel hop (both front wheels together) mode"),
-    wheel_hop_f_damping_ratio: calculated_parameter(None, "damping ratio of the front wheel hop (both front wheels together) mode"),
-    axle_roll_f_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the front axle roll (front wheels against each other) mode"),
-    axle_roll_f_damping_ratio: calculated_parameter(None, "damping ratio of the front axle roll (front wheels against each other) mode"),
-    wheel_hop_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the rear wheel hop (both rear wheels together) mode"),
-    wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear wheel hop (both rear wheels together) mode"),
-    axle_roll_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the rear axle roll (rear wheels against each other) mode"),
-    axle_roll_r_damping_ratio: calculated_parameter(None, "damping ratio of the rear axle roll (rear wheels against each other) mode"),
+    modal_rows!(
+        "heave", heave_freq_hz, heave_damping_ratio, "the heave mode";
+        "pitch", pitch_freq_hz, pitch_damping_ratio, "the pitch mode";
+        "roll", roll_freq_hz, roll_damping_ratio, "the roll mode";
+        "wheel_hop_f", wheel_hop_f_freq_hz, wheel_hop_f_damping_ratio, "the front wheel hop (both front wheels together) mode";
+        "axle_roll_f", axle_roll_f_freq_hz, axle_roll_f_damping_ratio, "the front axle roll (front wheels against each other) mode";
+        "wheel_hop_r", wheel_hop_r_freq_hz, wheel_hop_r_damping_ratio, "the rear wheel hop (both rear wheels together) mode";
+        "axle_roll_r", axle_roll_r_freq_hz, axle_roll_r_damping_ratio, "the rear axle roll (rear wheels against each other) mode";
+    ),
     equilibrium_switch_row!("the initial state"),
-    x_zs: state("m", "state: the body heave zs"),
-    x_vs: state("m/s", "state: the body heave velocity vs"),
-    x_pitch: state("rad", "state: the body pitch angle"),
-    x_pitch_rate: state("rad/s", "state: the pitch rate"),
-    x_roll: state("rad", "state: the body roll angle"),
-    x_roll_rate: state("rad/s", "state: the roll rate"),
-    x_zu_fl: state("m", "state: front left wheel displacement zu_fl"),
-    x_vu_fl: state("m/s", "state: vu_fl less the share beta u of the inputs its dampers feed through (vu_fl itself when they are zero)"),
-    x_zu_fr: state("m", "state: front right wheel displacement zu_fr"),
-    x_vu_fr: state("m/s", "state: vu_fr less the share beta u of the inputs its dampers feed through (vu_fr itself when they are zero)"),
-    x_zu_rl: state("m", "state: rear left wheel displacement zu_rl"),
-    x_vu_rl: state("m/s", "state: vu_rl less the share beta u of the inputs its dampers feed through (vu_rl itself when they are zero)"),
-    x_zu_rr: state("m", "state: rear right wheel displacement zu_rr"),
-    x_vu_rr: state("m/s", "state: vu_rr less the share beta u of the inputs its dampers feed through (vu_rr itself when they are zero)"),
-    der_x_zs: derivative(vr::x_zs, "m/s", "time derivative of x_zs").named("der(x_zs)"),
-    der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
-    der_x_pitch: derivative(vr::x_pitch, "rad/s", "time derivative of x_pitch").named("der(x_pitch)"),
-    der_x_pitch_rate: derivative(vr::x_pitch_rate, "rad/s2", "time derivative of x_pitch_rate").named("der(x_pitch_rate)"),
-    der_x_roll: derivative(vr::x_roll, "rad/s", "time derivative of x_roll").named("der(x_roll)"),
-    der_x_roll_rate: derivative(vr::x_roll_rate, "rad/s2", "time derivative of x_roll_rate").named("der(x_roll_rate)"),
-    der_x_zu_fl: derivative(vr::x_zu_fl, "m/s", "time derivative of x_zu_fl").named("der(x_zu_fl)"),
-    der_x_vu_fl: derivative(vr::x_vu_fl, "m/s2", "time derivative of x_vu_fl").named("der(x_vu_fl)"),
-    der_x_zu_fr: derivative(vr::x_zu_fr, "m/s", "time derivative of x_zu_fr").named("der(x_zu_fr)"),
-    der_x_vu_fr: derivative(vr::x_vu_fr, "m/s2", "time derivative of x_vu_fr").named("der(x_vu_fr)"),
-    der_x_zu_rl: derivative(vr::x_zu_rl, "m/s", "time derivative of x_zu_rl").named("der(x_zu_rl)"),
-    der_x_vu_rl: derivative(vr::x_vu_rl, "m/s2", "time derivative of x_vu_rl").named("der(x_vu_rl)"),
-    der_x_zu_rr: derivative(vr::x_zu_rr, "m/s", "time derivative of x_zu_rr").named("der(x_zu_rr)"),
-    der_x_vu_rr: derivative(vr::x_vu_rr, "m/s2", "time derivative of x_vu_rr").named("der(x_vu_rr)"),
+    state_rows!(
+        x_zs, der_x_zs, "m", "m/s", "state: the body heave zs";
+        x_vs, der_x_vs, "m/s", "m/s2", "state: the body heave velocity vs";
+        x_pitch, der_x_pitch, "rad", "rad/s", "state: the body pitch angle";
+        x_pitch_rate, der_x_pitch_rate, "rad/s", "rad/s2", "state: the pitch rate";
+        x_roll, der_x_roll, "rad", "rad/s", "state: the body roll angle";
+        x_roll_rate, der_x_roll_rate, "rad/s", "rad/s2", "state: the roll rate";
+        x_zu_fl, der_x_zu_fl, "m", "m/s", "state: front left wheel displacement zu_fl";
+        x_vu_fl, der_x_vu_fl, "m/s", "m/s2", "state: vu_fl less the share beta u of the inputs its dampers feed through (vu_fl itself when they are zero)";
+        x_zu_fr, der_x_zu_fr, "m", "m/s", "state: front right wheel displacement zu_fr";
+        x_vu_fr, der_x_vu_fr, "m/s", "m/s2", "state: vu_fr less the share beta u of the inputs its dampers feed through (vu_fr itself when they are zero)";
+        x_zu_rl, der_x_zu_rl, "m", "m/s", "state: rear left wheel displacement zu_rl";
+        x_vu_rl, der_x_vu_rl, "m/s", "m/s2", "state: vu_rl less the share beta u of the inputs its dampers feed through (vu_rl itself when they are zero)";
+        x_zu_rr, der_x_zu_rr, "m", "m/s", "state: rear right wheel displacement zu_rr";
+        x_vu_rr, der_x_vu_rr, "m/s", "m/s2", "state: vu_rr less the share beta u of the inputs its dampers feed through (vu_rr itself when they are zero)";
+    ),
     tire_lift_off: boolean_parameter(false, "the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels"),
     two_rate_damper: boolean_parameter(false, "each damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches(Capability::TwoRateDamper),
@@ -277,45 +260,5 @@ impl LinearPlant for FullCar {
         vehicle.realise(&[], &[], values, motions)
     }
 
-    fn modal_parameters() -> &'static [ModalParameter] {
-        &MODAL
-    }
 }
 
-static MODAL: [ModalParameter; 7] = [
-    ModalParameter {
-        motion: "heave",
-        frequency: vr::heave_freq_hz,
-        damping_ratio: vr::heave_damping_ratio,
-    },
-    ModalParameter {
-        motion: "pitch",
-        frequency: vr::pitch_freq_hz,
-        damping_ratio: vr::pitch_damping_ratio,
-    },
-    ModalParameter {
-        motion: "roll",
-        frequency: vr::roll_freq_hz,
-        damping_ratio: vr::roll_damping_ratio,
-    },
-    ModalParameter {
-        motion: "wheel_hop_f",
-        frequency: vr::wheel_hop_f_freq_hz,
-        damping_ratio: vr::wheel_hop_f_damping_ratio,
-    },
-    ModalParameter {
-        motion: "axle_roll_f",
-        frequency: vr::axle_roll_f_freq_hz,
-        damping_ratio: vr::axle_roll_f_damping_ratio,
-    },
-    ModalParameter {
-        motion: "wheel_hop_r",
-        frequency: vr::wheel_hop_r_freq_hz,
-        damping_ratio: vr::wheel_hop_r_damping_ratio,
-    },
-    ModalParameter {
-        motion: "axle_roll_r",
-        frequency: vr::axle_roll_r_freq_hz,
-        damping_ratio: vr::axle_roll_r_damping_ratio,
-    },
-];

@@ -4,7 +4,7 @@
 //! z up, pitch positive nose down; the front axle at x = a, the rear at x = -b, so the
 //! body at the front axle is zs - a pitch and at the rear zs + b pitch.
 
-use crate::plant::linear::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation};
+use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::Vehicle;
@@ -49,31 +49,23 @@ crate::variable_table! {
     corner_output_rows!(0; zu_f, vu_f, acc_u_f, susp_defl_f, tire_defl_f, susp_force_f, tire_force_f; "front", zr_f, Fa_f, Bs_cmd_f),
     corner_output_rows!(1; zu_r, vu_r, acc_u_r, susp_defl_r, tire_defl_r, susp_force_r, tire_force_r; "rear", zr_r, Fa_r, Bs_cmd_r),
     acc_seat: output("m/s2", "vertical acceleration at the seat, x_seat ahead of the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
-    heave_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the heave mode"),
-    heave_damping_ratio: calculated_parameter(None, "damping ratio of the heave mode"),
-    pitch_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the pitch mode"),
-    pitch_damping_ratio: calculated_parameter(None, "damping ratio of the pitch mode"),
-    wheel_hop_f_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of front wheel hop"),
-    wheel_hop_f_damping_ratio: calculated_parameter(None, "damping ratio of front wheel hop"),
-    wheel_hop_r_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of rear wheel hop"),
-    wheel_hop_r_damping_ratio: calculated_parameter(None, "damping ratio of rear wheel hop"),
+    modal_rows!(
+        "heave", heave_freq_hz, heave_damping_ratio, "the heave mode";
+        "pitch", pitch_freq_hz, pitch_damping_ratio, "the pitch mode";
+        "wheel_hop_f", wheel_hop_f_freq_hz, wheel_hop_f_damping_ratio, "front wheel hop";
+        "wheel_hop_r", wheel_hop_r_freq_hz, wheel_hop_r_damping_ratio, "rear wheel hop";
+    ),
     equilibrium_switch_row!("the initial state"),
-    x_zs: state("m", "state: the body heave zs"),
-    x_vs: state("m/s", "state: the body heave velocity vs"),
-    x_pitch: state("rad", "state: the body pitch angle"),
-    x_pitch_rate: state("rad/s", "state: the pitch rate"),
-    x_zu_f: state("m", "state: front wheel displacement zu_f"),
-    x_vu_f: state("m/s", "state: vu_f less the share beta u of the inputs its dampers feed through (vu_f itself when they are zero)"),
-    x_zu_r: state("m", "state: rear wheel displacement zu_r"),
-    x_vu_r: state("m/s", "state: vu_r less the share beta u of the inputs its dampers feed through (vu_r itself when they are zero)"),
-    der_x_zs: derivative(vr::x_zs, "m/s", "time derivative of x_zs").named("der(x_zs)"),
-    der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
-    der_x_pitch: derivative(vr::x_pitch, "rad/s", "time derivative of x_pitch").named("der(x_pitch)"),
-    der_x_pitch_rate: derivative(vr::x_pitch_rate, "rad/s2", "time derivative of x_pitch_rate").named("der(x_pitch_rate)"),
-    der_x_zu_f: derivative(vr::x_zu_f, "m/s", "time derivative of x_zu_f").named("der(x_zu_f)"),
-    der_x_vu_f: derivative(vr::x_vu_f, "m/s2", "time derivative of x_vu_f").named("der(x_vu_f)"),
-    der_x_zu_r: derivative(vr::x_zu_r, "m/s", "time derivative of x_zu_r").named("der(x_zu_r)"),
-    der_x_vu_r: derivative(vr::x_vu_r, "m/s2", "time derivative of x_vu_r").named("der(x_vu_r)"),
+    state_rows!(
+        x_zs, der_x_zs, "m", "m/s", "state: the body heave zs";
+        x_vs, der_x_vs, "m/s", "m/s2", "state: the body heave velocity vs";
+        x_pitch, der_x_pitch, "rad", "rad/s", "state: the body pitch angle";
+        x_pitch_rate, der_x_pitch_rate, "rad/s", "rad/s2", "state: the pitch rate";
+        x_zu_f, der_x_zu_f, "m", "m/s", "state: front wheel displacement zu_f";
+        x_vu_f, der_x_vu_f, "m/s", "m/s2", "state: vu_f less the share beta u of the inputs its dampers feed through (vu_f itself when they are zero)";
+        x_zu_r, der_x_zu_r, "m", "m/s", "state: rear wheel displacement zu_r";
+        x_vu_r, der_x_vu_r, "m/s", "m/s2", "state: vu_r less the share beta u of the inputs its dampers feed through (vu_r itself when they are zero)";
+    ),
     tire_lift_off: boolean_parameter(false, "the tires can push but not pull: a wheel leaves the road when its tire's total force, its static load plus its dynamic force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static tire loads come from the gravity equilibrium of body and wheels"),
     two_rate_damper: boolean_parameter(false, "each damper has rate Bs in compression and Bs_rebound in rebound (extension)").switches(Capability::TwoRateDamper),
@@ -185,30 +177,5 @@ impl LinearPlant for HalfCar {
         vehicle.realise(&[], &[], values, motions)
     }
 
-    fn modal_parameters() -> &'static [ModalParameter] {
-        &MODAL
-    }
 }
 
-static MODAL: [ModalParameter; 4] = [
-    ModalParameter {
-        motion: "heave",
-        frequency: vr::heave_freq_hz,
-        damping_ratio: vr::heave_damping_ratio,
-    },
-    ModalParameter {
-        motion: "pitch",
-        frequency: vr::pitch_freq_hz,
-        damping_ratio: vr::pitch_damping_ratio,
-    },
-    ModalParameter {
-        motion: "wheel_hop_f",
-        frequency: vr::wheel_hop_f_freq_hz,
-        damping_ratio: vr::wheel_hop_f_damping_ratio,
-    },
-    ModalParameter {
-        motion: "wheel_hop_r",
-        frequency: vr::wheel_hop_r_freq_hz,
-        damping_ratio: vr::wheel_hop_r_damping_ratio,
-    },
-];

@@ -5,7 +5,7 @@
 
 pub mod equations;
 
-use crate::plant::linear::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation, Term};
+use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::Vehicle;
@@ -15,7 +15,7 @@ use crate::vehicle::effects::{
 use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{comfort_weighting, require, Mount, Placement, COMFORT};
-use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
+use crate::fmu::{Capability, CornerParameter, CornerPart, ModalFigure, ModelError, ModelSpec};
 use super::ModelEntry;
 use equations::Parameters;
 
@@ -42,19 +42,17 @@ crate::variable_table! {
     tire_defl: output("m", "tire deflection Z_u - Z_r (road holding)").corner(0, CornerPart::TireDefl) <- [zr],
     susp_force: output("N", "suspension force on the body K_s (Z_u - Z_s) + B_s (Z_u' - Z_s')").corner(0, CornerPart::SuspForce) <- [zr, Bs_cmd],
     tire_force: output("N", "dynamic tire force K_t (Z_r - Z_u) + B_t (Z_r' - Z_u')").corner(0, CornerPart::TireForce) <- [zr],
-    body_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)"),
-    wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)"),
-    body_damping_ratio: calculated_parameter(None, "damping ratio of the body-bounce mode (above 1 when overdamped)"),
-    wheel_damping_ratio: calculated_parameter(None, "damping ratio of the wheel-hop mode (above 1 when overdamped)"),
+    body_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the body-bounce mode, sqrt(l1 l2)/(2 pi)").modal("body", ModalFigure::Frequency),
+    wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode, sqrt(l1 l2)/(2 pi)").modal("wheel", ModalFigure::Frequency),
+    body_damping_ratio: calculated_parameter(None, "damping ratio of the body-bounce mode (above 1 when overdamped)").modal("body", ModalFigure::DampingRatio),
+    wheel_damping_ratio: calculated_parameter(None, "damping ratio of the wheel-hop mode (above 1 when overdamped)").modal("wheel", ModalFigure::DampingRatio),
     equilibrium_switch_row!("the initial state"),
-    x_zs: state("m", "state: sprung-mass displacement zs"),
-    x_vs: state("m/s", "state: the sprung-mass velocity vs"),
-    x_zu: state("m", "state: unsprung-mass displacement zu"),
-    x_vu: state("m/s", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)"),
-    der_x_zs: derivative(vr::x_zs, "m/s", "time derivative of x_zs").named("der(x_zs)"),
-    der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
-    der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
-    der_x_vu: derivative(vr::x_vu, "m/s2", "time derivative of x_vu").named("der(x_vu)"),
+    state_rows!(
+        x_zs, der_x_zs, "m", "m/s", "state: sprung-mass displacement zs";
+        x_vs, der_x_vs, "m/s", "m/s2", "state: the sprung-mass velocity vs";
+        x_zu, der_x_zu, "m", "m/s", "state: unsprung-mass displacement zu";
+        x_vu, der_x_vu, "m/s", "m/s2", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)";
+    ),
     tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (Ms + Mu) g plus tire_force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static loads (Ms + Mu) g on the tire and Ms g on the spring"),
     damper_effect_rows!("Z_u - Z_s", "Z_s - Z_u"),
@@ -158,18 +156,6 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     vehicle.realise(&[zs0, zu0], &[vs0, vu0], values, motions)
 }
 
-static MODAL: [ModalParameter; 2] = [
-    ModalParameter {
-        motion: "body",
-        frequency: vr::body_freq_hz,
-        damping_ratio: vr::body_damping_ratio,
-    },
-    ModalParameter {
-        motion: "wheel",
-        frequency: vr::wheel_freq_hz,
-        damping_ratio: vr::wheel_damping_ratio,
-    },
-];
 
 impl LinearPlant for QuarterCar {
     fn spec() -> &'static ModelSpec {
@@ -195,9 +181,6 @@ impl LinearPlant for QuarterCar {
         realise(&p, start, values)
     }
 
-    fn modal_parameters() -> &'static [ModalParameter] {
-        &MODAL
-    }
 }
 
 #[cfg(test)]

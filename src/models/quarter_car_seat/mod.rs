@@ -4,7 +4,7 @@
 //! Wk-weighted seat acceleration. Owns the table and the seat's place in the mechanism;
 //! the corner, its effects and the stepping are the kit's.
 
-use crate::plant::linear::{LinearPlant, MechanicalOutputs, ModalParameter, Realisation, Term};
+use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::{Link, Vehicle};
@@ -39,25 +39,20 @@ crate::variable_table! {
     vs: output("m/s", "sprung-mass velocity Z_s'"),
     acc_s: output("m/s2", "sprung-mass acceleration Z_s''") <- [zr, Fa, Bs_cmd],
     corner_output_rows!(0; zu, vu, acc_u, susp_defl, tire_defl, susp_force, tire_force; "the", zr, Fa, Bs_cmd),
-    seat_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the seat mode"),
-    seat_damping_ratio: calculated_parameter(None, "damping ratio of the seat mode"),
-    body_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the body-bounce mode"),
-    body_damping_ratio: calculated_parameter(None, "damping ratio of the body-bounce mode"),
-    wheel_freq_hz: calculated_parameter(Some("Hz"), "undamped natural frequency of the wheel-hop mode"),
-    wheel_damping_ratio: calculated_parameter(None, "damping ratio of the wheel-hop mode"),
+    modal_rows!(
+        "seat", seat_freq_hz, seat_damping_ratio, "the seat mode";
+        "body", body_freq_hz, body_damping_ratio, "the body-bounce mode";
+        "wheel", wheel_freq_hz, wheel_damping_ratio, "the wheel-hop mode";
+    ),
     equilibrium_switch_row!("at zero"),
-    x_zs: state("m", "state: sprung-mass displacement zs"),
-    x_vs: state("m/s", "state: the sprung-mass velocity vs"),
-    x_zu: state("m", "state: unsprung-mass displacement zu"),
-    x_vu: state("m/s", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)"),
-    x_z_seat: state("m", "state: seat displacement z_seat"),
-    x_v_seat: state("m/s", "state: seat velocity v_seat"),
-    der_x_zs: derivative(vr::x_zs, "m/s", "time derivative of x_zs").named("der(x_zs)"),
-    der_x_vs: derivative(vr::x_vs, "m/s2", "time derivative of x_vs").named("der(x_vs)"),
-    der_x_zu: derivative(vr::x_zu, "m/s", "time derivative of x_zu").named("der(x_zu)"),
-    der_x_vu: derivative(vr::x_vu, "m/s2", "time derivative of x_vu").named("der(x_vu)"),
-    der_x_z_seat: derivative(vr::x_z_seat, "m/s", "time derivative of x_z_seat").named("der(x_z_seat)"),
-    der_x_v_seat: derivative(vr::x_v_seat, "m/s2", "time derivative of x_v_seat").named("der(x_v_seat)"),
+    state_rows!(
+        x_zs, der_x_zs, "m", "m/s", "state: sprung-mass displacement zs";
+        x_vs, der_x_vs, "m/s", "m/s2", "state: the sprung-mass velocity vs";
+        x_zu, der_x_zu, "m", "m/s", "state: unsprung-mass displacement zu";
+        x_vu, der_x_vu, "m/s", "m/s2", "state: vu less the share beta u of the inputs its dampers feed through (vu itself when they are zero)";
+        x_z_seat, der_x_z_seat, "m", "m/s", "state: seat displacement z_seat";
+        x_v_seat, der_x_v_seat, "m/s", "m/s2", "state: seat velocity v_seat";
+    ),
     tire_lift_off: boolean_parameter(false, "the tire can push but not pull: the wheel leaves the road when the tire's total force, the static load (M_seat + Ms + Mu) g plus tire_force, would pull, and lands when it comes back down").switches(Capability::TireLiftOff),
     gravity: parameter(9.81, "m/s2", "gravitational acceleration g: the static load (M_seat + Ms + Mu) g on the tire"),
     damper_effect_rows!("Z_u - Z_s", "Z_s - Z_u"),
@@ -102,23 +97,6 @@ const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
 
 const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
 
-static MODAL: [ModalParameter; 3] = [
-    ModalParameter {
-        motion: "seat",
-        frequency: vr::seat_freq_hz,
-        damping_ratio: vr::seat_damping_ratio,
-    },
-    ModalParameter {
-        motion: "body",
-        frequency: vr::body_freq_hz,
-        damping_ratio: vr::body_damping_ratio,
-    },
-    ModalParameter {
-        motion: "wheel",
-        frequency: vr::wheel_freq_hz,
-        damping_ratio: vr::wheel_damping_ratio,
-    },
-];
 
 impl LinearPlant for QuarterCarSeat {
     fn spec() -> &'static ModelSpec {
@@ -193,7 +171,4 @@ impl LinearPlant for QuarterCarSeat {
         vehicle.realise(&[], &[], values, motions)
     }
 
-    fn modal_parameters() -> &'static [ModalParameter] {
-        &MODAL
-    }
 }

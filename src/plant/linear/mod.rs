@@ -16,7 +16,8 @@ pub mod structure;
 pub mod switched;
 
 use crate::fmu::{
-    check_saved_finite, saved_flag, Capability, Causality, Model, ModelError, ModelSpec,
+    check_saved_finite, saved_flag, Capability, Causality, ModalFigure, Model, ModelError,
+    ModelSpec, Role,
 };
 use crate::plant::mechanical::modes::{modes, Motion};
 use crate::plant::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
@@ -119,16 +120,6 @@ pub struct Mechanics {
     pub beta: DMatrix<f64>,
 }
 
-/// A calculated parameter pair that takes a mode's figures: the mode of `motion`.
-#[derive(Debug, Clone, Copy)]
-pub struct ModalParameter {
-    pub motion: &'static str,
-    /// Value reference of its undamped natural frequency [Hz].
-    pub frequency: usize,
-    /// Value reference of its damping ratio.
-    pub damping_ratio: usize,
-}
-
 /// What a linear plant supplies.
 pub trait LinearPlant: Send + 'static {
     /// The variable table and the rest of the static description.
@@ -136,11 +127,6 @@ pub trait LinearPlant: Send + 'static {
 
     /// Check the parameters in `values` (naming the culprit) and realise the plant.
     fn realise(values: &[f64]) -> Result<Realisation, ModelError>;
-
-    /// The calculated parameters that hold modal figures.
-    fn modal_parameters() -> &'static [ModalParameter] {
-        &[]
-    }
 }
 
 /// The value references of a table's inputs and its linear outputs (not the running
@@ -789,8 +775,16 @@ impl<P: LinearPlant> Linear<P> {
 
     /// The modal figures into the calculated parameters.
     fn write_modes(realisation: &Realisation, values: &mut [f64]) -> Result<(), ModelError> {
-        let wanted = P::modal_parameters();
-        if wanted.is_empty() {
+        let wanted = P::spec()
+            .variables
+            .iter()
+            .enumerate()
+            .filter_map(|(vr, v)| match v.role {
+                Role::Modal(motion, figure) => Some((vr, motion, figure)),
+                _ => None,
+            });
+        let mut wanted = wanted.peekable();
+        if wanted.peek().is_none() {
             return Ok(());
         }
         let Some(mechanics) = &realisation.mechanics else {
@@ -798,13 +792,15 @@ impl<P: LinearPlant> Linear<P> {
         };
         let found = modes(&realisation.a, &mechanics.masses, &mechanics.motions)
             .map_err(|e| ModelError::new(format!("cannot compute the modes: {e}")))?;
-        for parameter in wanted {
+        for (vr, motion, figure) in wanted {
             let mode = found
                 .iter()
-                .find(|m| m.name == parameter.motion)
-                .ok_or_else(|| ModelError::new(format!("no mode of {}", parameter.motion)))?;
-            values[parameter.frequency] = mode.natural_frequency_hz;
-            values[parameter.damping_ratio] = mode.damping_ratio;
+                .find(|m| m.name == motion)
+                .ok_or_else(|| ModelError::new(format!("no mode of {motion}")))?;
+            values[vr] = match figure {
+                ModalFigure::Frequency => mode.natural_frequency_hz,
+                ModalFigure::DampingRatio => mode.damping_ratio,
+            };
         }
         Ok(())
     }
