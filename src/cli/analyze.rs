@@ -374,6 +374,31 @@ fn to_json(a: &Analysis) -> Value {
     })
 }
 
+/// The eigenvalues, one a line.
+pub(super) fn eigenvalue_text(out: &mut String, eigenvalues: &[C64]) {
+    let _ = writeln!(out, "eigenvalues:");
+    for l in eigenvalues {
+        let _ = writeln!(out, "  {:>12.6} {:+12.6} j", l.re, l.im);
+    }
+}
+
+/// The stability verdict and the largest real part of an eigenvalue.
+pub(super) fn stability_text(out: &mut String, stability: &Stability, largest_real_part: f64) {
+    let _ = writeln!(
+        out,
+        "\nstability: {} (largest real part {largest_real_part:.6})",
+        stability.describe()
+    );
+}
+
+/// The heading of a controllability or observability section.
+pub(super) fn rank_heading(out: &mut String, title: &str) {
+    let _ = writeln!(
+        out,
+        "\n{title} (rank of the scaled Krylov matrix, tolerance max(m,n) eps s_max):"
+    );
+}
+
 pub(super) fn matrix_text(
     out: &mut String,
     title: &str,
@@ -464,10 +489,7 @@ fn report(a: &Analysis) -> String {
             &INPUT_NAMES,
         );
     }
-    let _ = writeln!(out, "eigenvalues:");
-    for l in &a.eigenvalues {
-        let _ = writeln!(out, "  {:>12.6} {:+12.6} j", l.re, l.im);
-    }
+    eigenvalue_text(&mut out, &a.eigenvalues);
     let _ = writeln!(
         out,
         "\nmodes:\n  {:<12} {:>16} {:>15} {:>13} {:>14}",
@@ -489,20 +511,12 @@ fn report(a: &Analysis) -> String {
             }
         );
     }
-    let _ = writeln!(
-        out,
-        "\nstability: {} (largest real part {:.6})",
-        a.stability.describe(),
-        a.largest_real_part
-    );
+    stability_text(&mut out, &a.stability, a.largest_real_part);
     for (title, set, what) in [
         ("controllability from", &a.controllability, "controllable"),
         ("observability from", &a.observability, "observable"),
     ] {
-        let _ = writeln!(
-            out,
-            "\n{title} (rank of the scaled Krylov matrix, tolerance max(m,n) eps s_max):"
-        );
+        rank_heading(&mut out, title);
         for (name, r) in set.iter() {
             let verdict = if r.rank == STATES {
                 what.to_string()

@@ -3,7 +3,8 @@
 //! the same JSON keys.
 
 use super::analyze::{
-    complex_pair, finish, matrix_text, number, parse_options, polynomial, rows, Options, Sci,
+    complex_pair, eigenvalue_text, finish, matrix_text, number, parse_options, polynomial,
+    rank_heading, rows, stability_text, Options, Sci,
 };
 use super::CliError;
 use crate::analysis::linear::Rank;
@@ -169,10 +170,7 @@ fn report(a: &PlantAnalysis) -> String {
     if r.e.iter().any(|v| *v != 0.0) {
         let _ = writeln!(out, "(C, D and E in --json: {} outputs)\n", a.outputs.len());
     }
-    let _ = writeln!(out, "eigenvalues:");
-    for l in &a.eigenvalues {
-        let _ = writeln!(out, "  {:>12.6} {:+12.6} j", l.re, l.im);
-    }
+    eigenvalue_text(&mut out, &a.eigenvalues);
     let _ = writeln!(
         out,
         "\nmodes (named by the motion with the largest share of the kinetic energy):\n  {:<14} {:>16} {:>15} {:>13} {:>8}",
@@ -197,20 +195,12 @@ fn report(a: &PlantAnalysis) -> String {
             }
         );
     }
-    let _ = writeln!(
-        out,
-        "\nstability: {} (largest real part {:.6})",
-        a.stability.describe(),
-        a.largest_real_part
-    );
+    stability_text(&mut out, &a.stability, a.largest_real_part);
     for (title, set, what) in [
         ("controllability from", &a.controllability, "controllable"),
         ("observability from", &a.observability, "observable"),
     ] {
-        let _ = writeln!(
-            out,
-            "\n{title} (rank of the scaled Krylov matrix, tolerance max(m,n) eps s_max):"
-        );
+        rank_heading(&mut out, title);
         for (name, rank) in set {
             let verdict = if rank.rank == n {
                 what.to_string()

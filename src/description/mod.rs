@@ -321,46 +321,33 @@ mod tests {
 
     /// Every attribute that reaches the XML is part of the interface: changing any
     /// one of them in any row changes the GUID.
+    /// `b` where `value` is `a`, else `a`: a value that surely differs from `value`.
+    fn other<T: PartialEq>(value: T, a: T, b: T) -> T {
+        if value == a {
+            b
+        } else {
+            a
+        }
+    }
+
     #[test]
     fn guid_changes_with_every_interface_attribute() {
         use crate::fmu::{Capability, Role, Variability};
         type Edit = fn(&mut Variable);
         let edits: [(&str, Edit); 9] = [
             ("name", |v| v.name = "renamed"),
-            ("unit", |v| {
-                v.unit = if v.unit == Some("m") {
-                    Some("N")
-                } else {
-                    Some("m")
-                }
-            }),
+            ("unit", |v| v.unit = other(v.unit, Some("m"), Some("N"))),
             ("type", |v| {
-                v.var_type = if v.var_type == VarType::Real {
-                    VarType::Integer
-                } else {
-                    VarType::Real
-                }
+                v.var_type = other(v.var_type, VarType::Real, VarType::Integer)
             }),
             ("causality", |v| {
-                v.causality = if v.causality == Causality::Local {
-                    Causality::Input
-                } else {
-                    Causality::Local
-                }
+                v.causality = other(v.causality, Causality::Local, Causality::Input)
             }),
             ("variability", |v| {
-                v.variability = if v.variability == Variability::Tunable {
-                    Variability::Fixed
-                } else {
-                    Variability::Tunable
-                }
+                v.variability = other(v.variability, Variability::Tunable, Variability::Fixed)
             }),
             ("initial", |v| {
-                v.initial = if v.initial == Some(Initial::Approx) {
-                    None
-                } else {
-                    Some(Initial::Approx)
-                }
+                v.initial = other(v.initial, Some(Initial::Approx), None)
             }),
             // A Boolean true goes to false: 2 would still be written "true".
             ("start", |v| {

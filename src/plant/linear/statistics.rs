@@ -236,14 +236,10 @@ impl Running {
     /// so a run that changes its step every step never forms Van Loan's integrals.
     /// Nothing changes on error.
     pub fn add(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
-        let Some(Stretch {
-            key,
-            ends,
-            duration,
-        }) = stretch.lasting()
-        else {
+        let Some(stretch) = stretch.lasting() else {
             return Ok(());
         };
+        let (key, ends, duration) = (stretch.key, stretch.ends, stretch.duration);
         let bits = duration.to_bits();
         if let Some(slot) = self.form_slot(key, bits) {
             // Its integrals are at hand: add the step's share now, through the forms'
@@ -300,14 +296,10 @@ impl Running {
     /// A stretch whose length is not seen again (an event's, an integrator's step):
     /// integrated at once, by one exponential for all sources. Nothing changes on error.
     pub fn add_piece(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
-        let Some(Stretch {
-            key,
-            ends,
-            duration,
-        }) = stretch.lasting()
-        else {
+        let Some(stretch) = stretch.lasting() else {
             return Ok(());
         };
+        let (key, ends, duration) = (stretch.key, stretch.ends, stretch.duration);
         self.peaks(stretch, systems)?;
         let slot = self.mode_rows(key, systems)?;
         let r = &self.modes[slot];
