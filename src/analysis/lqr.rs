@@ -105,12 +105,19 @@ pub fn regulator(p: &Parameters, w: &Weights) -> Result<Regulator, AnalysisError
     q[(2, 2)] += w.tire;
     let n = &c * d;
     let r = d * d + w.force;
-    let (p_solution, k, iterations) = newton_kleinman(&a, &b, &q, &n, r)?;
+    let problem = Problem {
+        a: &a,
+        b: &b,
+        q: &q,
+        n: &n,
+        r,
+    };
+    let (p_solution, k, iterations) = newton_kleinman(&problem)?;
     let closed = &a - &b * k.transpose();
     let closed_loop = linear::eigenvalues(&closed)
         .ok_or_else(|| AnalysisError("the closed loop's eigenvalues did not converge".into()))?;
     let gains = [k[0], k[1], k[2], k[3]];
-    let residual = riccati_residual(&a, &b, &q, &n, r, &p_solution);
+    let residual = riccati_residual(&problem, &p_solution);
     Ok(Regulator {
         a,
         b,
@@ -126,15 +133,19 @@ pub fn regulator(p: &Parameters, w: &Weights) -> Result<Regulator, AnalysisError
     })
 }
 
-/// A'P + PA - (PB + N) R^-1 (B'P + N') + Q, relative to the size of its terms.
-fn riccati_residual(
-    a: &DMatrix<f64>,
-    b: &DVector<f64>,
-    q: &DMatrix<f64>,
-    n: &DVector<f64>,
+/// The regulator problem: x' = A x + B Fa at the cost x' Q x + 2 x' N Fa + R Fa^2.
+#[derive(Clone, Copy)]
+struct Problem<'a> {
+    a: &'a DMatrix<f64>,
+    b: &'a DVector<f64>,
+    q: &'a DMatrix<f64>,
+    n: &'a DVector<f64>,
     r: f64,
-    p: &DMatrix<f64>,
-) -> f64 {
+}
+
+/// A'P + PA - (PB + N) R^-1 (B'P + N') + Q, relative to the size of its terms.
+fn riccati_residual(problem: &Problem, p: &DMatrix<f64>) -> f64 {
+    let Problem { a, b, q, n, r } = *problem;
     let pb_n = p * b + n;
     let lyapunov_part = a.transpose() * p + p * a;
     let res = &lyapunov_part - &pb_n * pb_n.transpose() / r + q;
@@ -145,12 +156,9 @@ fn riccati_residual(
 /// Solve the Riccati equation from K = 0: each step, P of the closed loop A - B K
 /// with the cost Q - N K - K'N' + K' R K, then K = R^-1 (B'P + N').
 fn newton_kleinman(
-    a: &DMatrix<f64>,
-    b: &DVector<f64>,
-    q: &DMatrix<f64>,
-    n: &DVector<f64>,
-    r: f64,
+    problem: &Problem,
 ) -> Result<(DMatrix<f64>, DVector<f64>, usize), AnalysisError> {
+    let Problem { a, b, q, n, r } = *problem;
     let size = a.nrows();
     let mut k = DVector::zeros(size);
     let mut previous: Option<DMatrix<f64>> = None;

@@ -20,6 +20,16 @@ pub use variable::{
 
 use std::fmt;
 
+/// A directional derivative asked of a model: of the unknowns (outputs or state
+/// derivatives) with respect to the knowns (inputs or continuous states) along
+/// `seed`, one entry per known; value references the FMI layer has checked.
+#[derive(Debug, Clone, Copy)]
+pub struct Directional<'a> {
+    pub unknowns: &'a [usize],
+    pub knowns: &'a [usize],
+    pub seed: &'a [f64],
+}
+
 /// Why a model refused a request; `variable` names the culprit when there is one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelError {
@@ -143,16 +153,13 @@ pub trait Model: Send {
     }
 
     /// Directional derivative: `out[i]` = sum over j of d unknown_i / d known_j times
-    /// `seed[j]`, for unknowns that are outputs or state derivatives and knowns that are
-    /// inputs or continuous states (value references the FMI layer has checked).
+    /// `seed[j]` ([`Directional`]).
     fn directional_derivative(
         &self,
-        unknowns: &[usize],
-        knowns: &[usize],
-        seed: &[f64],
+        asked: Directional,
         out: &mut [f64],
     ) -> Result<(), ModelError> {
-        let _ = (unknowns, knowns, seed, out);
+        let _ = (asked, out);
         Err(ModelError::new(
             "this model gives no directional derivatives",
         ))

@@ -6,7 +6,7 @@ use super::fmu_state::Snapshot;
 use super::state::{InstanceState, StateMask};
 use super::{Abi, FunctionName, LogSink, NoLog, Status};
 use crate::fmu::logging::{Category, CategoryFilter};
-use crate::fmu::{Access, Causality, Model, ModelError, VarType, Variable};
+use crate::fmu::{Access, Causality, Directional, Model, ModelError, VarType, Variable};
 use crate::models::ModelEntry;
 use std::fmt::Display;
 
@@ -701,10 +701,12 @@ impl Instance {
         }
         let unknowns: Vec<usize> = unknowns.iter().map(|&vr| vr as usize).collect();
         let knowns: Vec<usize> = knowns.iter().map(|&vr| vr as usize).collect();
-        match self
-            .model
-            .directional_derivative(&unknowns, &knowns, seed, out)
-        {
+        let asked = Directional {
+            unknowns: &unknowns,
+            knowns: &knowns,
+            seed,
+        };
+        match self.model.directional_derivative(asked, out) {
             Ok(()) => Status::Ok,
             Err(error) => self.fail_model(function, error),
         }
@@ -732,12 +734,12 @@ impl Instance {
         let unknowns: Vec<usize> = unknowns.iter().map(|&vr| vr as usize).collect();
         let mut column = vec![0.0; unknowns.len()];
         for (slot, &known) in out.iter_mut().zip(knowns) {
-            let result = self.model.directional_derivative(
-                &unknowns,
-                &[known as usize],
-                &[1.0],
-                &mut column,
-            );
+            let asked = Directional {
+                unknowns: &unknowns,
+                knowns: &[known as usize],
+                seed: &[1.0],
+            };
+            let result = self.model.directional_derivative(asked, &mut column);
             if let Err(error) = result {
                 return self.fail_model(function, error);
             }

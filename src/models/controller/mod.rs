@@ -18,7 +18,7 @@ pub mod laws;
 
 use super::{boxed, ModelEntry};
 
-use crate::fmu::{check_saved_finite, saved_flag, Model, ModelError};
+use crate::fmu::{check_saved_finite, saved_flag, Directional, Model, ModelError};
 use laws::{command, Command, Gains, Law, Measured};
 
 crate::variable_table! {
@@ -261,13 +261,7 @@ impl Model for Controller {
     }
 
     /// No output depends on an input or a state at the same instant.
-    fn directional_derivative(
-        &self,
-        _unknowns: &[usize],
-        _knowns: &[usize],
-        _seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), ModelError> {
+    fn directional_derivative(&self, _: Directional, out: &mut [f64]) -> Result<(), ModelError> {
         out.fill(0.0);
         Ok(())
     }

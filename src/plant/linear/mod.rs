@@ -16,8 +16,8 @@ pub mod structure;
 pub mod switched;
 
 use crate::fmu::{
-    check_saved_finite, saved_flag, Capability, Causality, ModalFigure, Model, ModelError,
-    ModelSpec, Role,
+    check_saved_finite, saved_flag, Capability, Causality, Directional, ModalFigure, Model,
+    ModelError, ModelSpec, Role,
 };
 use crate::plant::mechanical::modes::{modes, Motion};
 use crate::plant::mechanical::{Coordinate, FirstOrder, Mechanism, OutputRow};
@@ -1227,11 +1227,14 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn directional_derivative(
         &self,
-        unknowns: &[usize],
-        knowns: &[usize],
-        seed: &[f64],
+        asked: Directional,
         out: &mut [f64],
     ) -> Result<(), ModelError> {
+        let Directional {
+            unknowns,
+            knowns,
+            seed,
+        } = asked;
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
         if let Some(&known) = knowns.iter().find(|k| prepared.scheduling.contains(k)) {
             let name = P::spec().variables.get(known).map_or("?", |v| v.name);

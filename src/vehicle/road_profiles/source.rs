@@ -5,7 +5,7 @@
 use std::marker::PhantomData;
 
 use super::profiles::Profile;
-use crate::fmu::{check_saved_finite, saved_flag, Model, ModelError};
+use crate::fmu::{check_saved_finite, saved_flag, Directional, Model, ModelError};
 
 /// One output pair: track `track` read `delay` seconds in the past, written at the
 /// value references `zr` and `zr_dot`.
@@ -112,13 +112,7 @@ impl<L: RoadLayout> Model for ProfileSource<L> {
     }
 
     /// A road has no inputs and no states: nothing its outputs could depend on.
-    fn directional_derivative(
-        &self,
-        _unknowns: &[usize],
-        _knowns: &[usize],
-        _seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), ModelError> {
+    fn directional_derivative(&self, _: Directional, out: &mut [f64]) -> Result<(), ModelError> {
         out.fill(0.0);
         Ok(())
     }
