@@ -154,12 +154,8 @@ pub trait Model: Send {
 
     /// Directional derivative: `out[i]` = sum over j of d unknown_i / d known_j times
     /// `seed[j]` ([`Directional`]).
-    fn directional_derivative(
-        &self,
-        asked: Directional,
-        out: &mut [f64],
-    ) -> Result<(), ModelError> {
-        let _ = (asked, out);
+    fn directional_derivative(&self, ask: Directional, out: &mut [f64]) -> Result<(), ModelError> {
+        let _ = (ask, out);
         Err(ModelError::new(
             "this model gives no directional derivatives",
         ))

@@ -235,7 +235,7 @@ impl Corner {
         at: &Placement,
         parts: &CornerElements,
     ) -> Result<(), ModelError> {
-        use Term::*;
+        use crate::plant::linear::TermOf::*;
         let load = at.static_load;
         let wheel = Coordinate::dof(at.wheel);
         let compression = match &at.mount {

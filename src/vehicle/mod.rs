@@ -456,7 +456,7 @@ impl RigidBody {
         out: &mut MechanicalOutputs,
         vrs: &BodyOutputs,
     ) -> Result<(), ModelError> {
-        use Term::*;
+        use crate::plant::linear::TermOf::*;
         let mut motions = vec![(HEAVE, vrs.heave), (PITCH, vrs.pitch)];
         if let Some(roll) = vrs.roll {
             motions.push((ROLL, roll));

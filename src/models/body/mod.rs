@@ -4,7 +4,7 @@
 //! forward, y left, z up, pitch positive nose down, roll positive right side down; the
 //! mount at (x, y) moves by z - x pitch + y roll.
 
-use crate::plant::linear::{LinearPlant, MechanicalOutputs, Ports, Realisation, Term};
+use crate::plant::linear::{LinearPlant, MechanicalOutputs, Ports, Realisation};
 use crate::plant::mechanical::Mechanism;
 use crate::vehicle::{
     comfort_weighting, BodyOutputs, BodyParameters, RigidBody,
@@ -93,7 +93,7 @@ impl LinearPlant for Body {
         mechanism.force(&mounts[2], ports.input(vr::F_rl)?);
         mechanism.force(&mounts[3], ports.input(vr::F_rr)?);
         let mut out = MechanicalOutputs::new(&mechanism, ports)?;
-        use Term::*;
+        use crate::plant::linear::TermOf::*;
         let mount_outputs = [
             (vr::z_mount_fl, vr::v_mount_fl),
             (vr::z_mount_fr, vr::v_mount_fr),

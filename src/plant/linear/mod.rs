@@ -178,14 +178,17 @@ impl Ports {
     }
 }
 
-/// A term of an output written as a physical quantity.
-pub enum Term<'a> {
+/// A term of an output written as a physical quantity, over a coordinate held as `C`
+/// (borrowed while a model defines its outputs, owned where a switched plant keeps
+/// them for every mode).
+#[derive(Debug, Clone, PartialEq)]
+pub enum TermOf<C> {
     /// factor times the coordinate's displacement.
-    Position(&'a Coordinate, f64),
+    Position(C, f64),
     /// factor times the coordinate's velocity.
-    Velocity(&'a Coordinate, f64),
+    Velocity(C, f64),
     /// factor times the coordinate's acceleration.
-    Acceleration(&'a Coordinate, f64),
+    Acceleration(C, f64),
     /// factor times the input with this value reference.
     Input(usize, f64),
     /// factor times the rate of the input with this value reference.
@@ -200,32 +203,25 @@ pub enum Term<'a> {
     Weighted(usize, f64),
 }
 
+/// A term as a model writes it.
+pub type Term<'a> = TermOf<&'a Coordinate>;
+
 /// A [`Term`] kept for evaluation in every mode of a switched plant.
-#[derive(Debug, Clone, PartialEq)]
-pub enum OwnedTerm {
-    Position(Coordinate, f64),
-    Velocity(Coordinate, f64),
-    Acceleration(Coordinate, f64),
-    Input(usize, f64),
-    InputRate(usize, f64),
-    Constant(f64),
-    ElementForce(usize, f64),
-    InState(usize, usize, f64),
-    Weighted(usize, f64),
-}
+pub type OwnedTerm = TermOf<Coordinate>;
 
 impl OwnedTerm {
     fn of(term: &Term) -> Self {
+        use TermOf::*;
         match *term {
-            Term::Position(g, f) => OwnedTerm::Position(g.clone(), f),
-            Term::Velocity(g, f) => OwnedTerm::Velocity(g.clone(), f),
-            Term::Acceleration(g, f) => OwnedTerm::Acceleration(g.clone(), f),
-            Term::Input(vr, f) => OwnedTerm::Input(vr, f),
-            Term::InputRate(vr, f) => OwnedTerm::InputRate(vr, f),
-            Term::Constant(f) => OwnedTerm::Constant(f),
-            Term::ElementForce(e, f) => OwnedTerm::ElementForce(e, f),
-            Term::InState(e, state, f) => OwnedTerm::InState(e, state, f),
-            Term::Weighted(w, f) => OwnedTerm::Weighted(w, f),
+            Position(g, f) => Position(g.clone(), f),
+            Velocity(g, f) => Velocity(g.clone(), f),
+            Acceleration(g, f) => Acceleration(g.clone(), f),
+            Input(vr, f) => Input(vr, f),
+            InputRate(vr, f) => InputRate(vr, f),
+            Constant(f) => Constant(f),
+            ElementForce(e, f) => ElementForce(e, f),
+            InState(e, state, f) => InState(e, state, f),
+            Weighted(w, f) => Weighted(w, f),
         }
     }
 }
@@ -1225,16 +1221,12 @@ impl<P: LinearPlant> Model for Linear<P> {
         Ok(())
     }
 
-    fn directional_derivative(
-        &self,
-        asked: Directional,
-        out: &mut [f64],
-    ) -> Result<(), ModelError> {
+    fn directional_derivative(&self, ask: Directional, out: &mut [f64]) -> Result<(), ModelError> {
         let Directional {
             unknowns,
             knowns,
             seed,
-        } = asked;
+        } = ask;
         let prepared = self.prepared.as_ref().ok_or_else(not_initialized)?;
         if let Some(&known) = knowns.iter().find(|k| prepared.scheduling.contains(k)) {
             let name = P::spec().variables.get(known).map_or("?", |v| v.name);
