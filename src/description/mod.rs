@@ -51,6 +51,19 @@ pub fn format_real(value: f64) -> String {
 }
 
 fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, DescriptionError> {
+    let identity = || xml::Identity {
+        model_identifier: spec.model_identifier,
+        needs_execution_tool: false,
+    };
+    let shared = || xml::SharedCapabilities {
+        can_be_instantiated_only_once_per_process: CAPABILITIES
+            .can_be_instantiated_only_once_per_process,
+        can_not_use_memory_management_functions: CAPABILITIES
+            .can_not_use_memory_management_functions,
+        can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
+        can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
+        provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
+    };
     let document =
         xml::FmiModelDescription {
             fmi_version: "2.0",
@@ -61,34 +74,20 @@ fn render(spec: &ModelSpec, guid: String, tool: String) -> Result<String, Descri
             variable_naming_convention: "flat",
             number_of_event_indicators: 0,
             model_exchange: spec.model_exchange.then(|| xml::ModelExchange {
-                model_identifier: spec.model_identifier,
-                needs_execution_tool: false,
+                identity: identity(),
                 // The running statistics accumulate at completed steps.
                 completed_integrator_step_not_needed:
                     crate::plant::linear::statistics::Running::of(spec).is_none(),
-                can_be_instantiated_only_once_per_process: CAPABILITIES
-                    .can_be_instantiated_only_once_per_process,
-                can_not_use_memory_management_functions: CAPABILITIES
-                    .can_not_use_memory_management_functions,
-                can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
-                can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
-                provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
+                shared: shared(),
             }),
             co_simulation: xml::CoSimulation {
-                model_identifier: spec.model_identifier,
-                needs_execution_tool: false,
+                identity: identity(),
                 can_handle_variable_communication_step_size: CAPABILITIES
                     .can_handle_variable_communication_step_size,
                 can_interpolate_inputs: CAPABILITIES.can_interpolate_inputs,
                 max_output_derivative_order: CAPABILITIES.max_output_derivative_order,
                 can_run_asynchronuously: CAPABILITIES.can_run_asynchronuously,
-                can_be_instantiated_only_once_per_process: CAPABILITIES
-                    .can_be_instantiated_only_once_per_process,
-                can_not_use_memory_management_functions: CAPABILITIES
-                    .can_not_use_memory_management_functions,
-                can_get_and_set_fmu_state: CAPABILITIES.can_get_and_set_fmu_state,
-                can_serialize_fmu_state: CAPABILITIES.can_serialize_fmu_state,
-                provides_directional_derivative: CAPABILITIES.provides_directional_derivative,
+                shared: shared(),
             },
             unit_definitions: unit_definitions(spec),
             log_categories: log_categories(),

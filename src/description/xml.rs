@@ -36,14 +36,18 @@ pub struct FmiModelDescription {
     pub model_structure: ModelStructure,
 }
 
+/// The attributes that open both interfaces' elements.
 #[derive(Serialize)]
-pub struct ModelExchange {
+pub struct Identity {
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: &'static str,
     #[serde(rename = "@needsExecutionTool")]
     pub needs_execution_tool: bool,
-    #[serde(rename = "@completedIntegratorStepNotNeeded")]
-    pub completed_integrator_step_not_needed: bool,
+}
+
+/// The capability attributes that close both interfaces' elements.
+#[derive(Serialize)]
+pub struct SharedCapabilities {
     #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
     pub can_be_instantiated_only_once_per_process: bool,
     #[serde(rename = "@canNotUseMemoryManagementFunctions")]
@@ -57,11 +61,19 @@ pub struct ModelExchange {
 }
 
 #[derive(Serialize)]
+pub struct ModelExchange {
+    #[serde(flatten)]
+    pub identity: Identity,
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    pub completed_integrator_step_not_needed: bool,
+    #[serde(flatten)]
+    pub shared: SharedCapabilities,
+}
+
+#[derive(Serialize)]
 pub struct CoSimulation {
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: &'static str,
-    #[serde(rename = "@needsExecutionTool")]
-    pub needs_execution_tool: bool,
+    #[serde(flatten)]
+    pub identity: Identity,
     #[serde(rename = "@canHandleVariableCommunicationStepSize")]
     pub can_handle_variable_communication_step_size: bool,
     #[serde(rename = "@canInterpolateInputs")]
@@ -70,16 +82,8 @@ pub struct CoSimulation {
     pub max_output_derivative_order: u32,
     #[serde(rename = "@canRunAsynchronuously")]
     pub can_run_asynchronuously: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    pub can_be_instantiated_only_once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    pub can_not_use_memory_management_functions: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    pub can_get_and_set_fmu_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    pub can_serialize_fmu_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    pub provides_directional_derivative: bool,
+    #[serde(flatten)]
+    pub shared: SharedCapabilities,
 }
 
 #[derive(Serialize)]
