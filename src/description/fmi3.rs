@@ -5,11 +5,11 @@
 
 use super::xml3::{self, Attributes, Dependencies, StructureElement as Unknown};
 use super::{
-    default_experiment, dependency_list, log_categories, start_text, structure_of,
-    unit_definitions, xml_document, DescriptionError, GENERATION_TOOL,
+    declared, default_experiment, dependency_list, log_categories, start_text, structure_of,
+    unit_definitions, xml, xml_document, DescriptionError, GENERATION_TOOL,
 };
 use crate::fmu::CAPABILITIES;
-use crate::fmu::{Initial, ModelSpec, VarType};
+use crate::fmu::{ModelSpec, VarType};
 
 /// The complete FMI 3.0 modelDescription.xml of a model.
 pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
@@ -61,24 +61,21 @@ pub fn model_description(spec: &ModelSpec) -> Result<String, DescriptionError> {
 /// The independent variable `time`, then the table's variables as typed elements.
 fn variables(spec: &ModelSpec) -> Vec<xml3::Variable> {
     let time = xml3::Variable::Float64(Attributes {
-        name: "time",
-        value_reference: spec.time_value_reference(),
-        description: "simulation time, the independent variable",
-        causality: "independent",
-        variability: "continuous",
-        initial: None,
+        declared: xml::Declared {
+            name: "time",
+            value_reference: spec.time_value_reference(),
+            description: "simulation time, the independent variable",
+            causality: "independent",
+            variability: "continuous",
+            initial: None,
+        },
         unit: None,
         start: None,
         derivative: None,
     });
     let table = spec.variables.iter().enumerate().map(|(vr, v)| {
         let attributes = Attributes {
-            name: v.name,
-            value_reference: vr as u32,
-            description: v.description,
-            causality: v.causality.xml_name(),
-            variability: v.variability.xml_name(),
-            initial: v.initial.map(Initial::xml_name),
+            declared: declared(vr, v),
             unit: v.unit,
             start: start_text(v),
             derivative: v.derivative_of,

@@ -175,17 +175,24 @@ fn scalar_variable(vr: usize, v: &Variable) -> xml::ScalarVariable {
         derivative: v.derivative_of.map(|state| state + 1),
     };
     xml::ScalarVariable {
+        declared: declared(vr, v),
+        type_element: match v.var_type {
+            VarType::Real => xml::TypeElement::Real(attributes),
+            VarType::Integer => xml::TypeElement::Integer(attributes),
+            VarType::Boolean => xml::TypeElement::Boolean(attributes),
+        },
+    }
+}
+
+/// The attributes that declare variable `vr`, the same in both standards.
+fn declared(vr: usize, v: &Variable) -> xml::Declared {
+    xml::Declared {
         name: v.name,
         value_reference: vr as u32,
         description: v.description,
         causality: v.causality.xml_name(),
         variability: v.variability.xml_name(),
         initial: v.initial.map(Initial::xml_name),
-        type_element: match v.var_type {
-            VarType::Real => xml::TypeElement::Real(attributes),
-            VarType::Integer => xml::TypeElement::Integer(attributes),
-            VarType::Boolean => xml::TypeElement::Boolean(attributes),
-        },
     }
 }
 

@@ -142,8 +142,9 @@ pub struct ModelVariables {
     pub variables: Vec<ScalarVariable>,
 }
 
+/// The attributes that declare a variable, the same in FMI 2.0 and 3.0.
 #[derive(Serialize)]
-pub struct ScalarVariable {
+pub struct Declared {
     #[serde(rename = "@name")]
     pub name: &'static str,
     #[serde(rename = "@valueReference")]
@@ -156,6 +157,12 @@ pub struct ScalarVariable {
     pub variability: &'static str,
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
     pub initial: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+pub struct ScalarVariable {
+    #[serde(flatten)]
+    pub declared: Declared,
     #[serde(rename = "$value")]
     pub type_element: TypeElement,
 }

@@ -3,7 +3,7 @@
 //! written as in FMI 2.0 (`xml`); variables are typed elements and the model structure
 //! names value references, not indices.
 
-use super::xml::{DefaultExperiment, LogCategories, UnitDefinitions};
+use super::xml::{Declared, DefaultExperiment, LogCategories, UnitDefinitions};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -94,18 +94,8 @@ pub enum Variable {
 
 #[derive(Serialize)]
 pub struct Attributes {
-    #[serde(rename = "@name")]
-    pub name: &'static str,
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    #[serde(rename = "@description")]
-    pub description: &'static str,
-    #[serde(rename = "@causality")]
-    pub causality: &'static str,
-    #[serde(rename = "@variability")]
-    pub variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    pub initial: Option<&'static str>,
+    #[serde(flatten)]
+    pub declared: Declared,
     #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
     pub unit: Option<&'static str>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
