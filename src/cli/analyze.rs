@@ -391,12 +391,32 @@ pub(super) fn stability_text(out: &mut String, stability: &Stability, largest_re
     );
 }
 
-/// The heading of a controllability or observability section.
-pub(super) fn rank_heading(out: &mut String, title: &str) {
-    let _ = writeln!(
-        out,
-        "\n{title} (rank of the scaled Krylov matrix, tolerance max(m,n) eps s_max):"
-    );
+/// The controllability and observability sections of `n` states: a heading each,
+/// then a line per input or output set, written by `line` from its name, its rank and
+/// the verdict.
+pub(super) fn rank_sections<N: std::fmt::Display>(
+    out: &mut String,
+    [controllability, observability]: [&Vec<(N, Rank)>; 2],
+    n: usize,
+    line: impl Fn(&mut String, &N, &Rank, &str),
+) {
+    for (title, set, what) in [
+        ("controllability from", controllability, "controllable"),
+        ("observability from", observability, "observable"),
+    ] {
+        let _ = writeln!(
+            out,
+            "\n{title} (rank of the scaled Krylov matrix, tolerance max(m,n) eps s_max):"
+        );
+        for (name, rank) in set {
+            let verdict = if rank.rank == n {
+                what.to_string()
+            } else {
+                format!("not {what}")
+            };
+            line(out, name, rank, &verdict);
+        }
+    }
 }
 
 pub(super) fn matrix_text(
@@ -512,30 +532,20 @@ fn report(a: &Analysis) -> String {
         );
     }
     stability_text(&mut out, &a.stability, a.largest_real_part);
-    for (title, set, what) in [
-        ("controllability from", &a.controllability, "controllable"),
-        ("observability from", &a.observability, "observable"),
-    ] {
-        rank_heading(&mut out, title);
-        for (name, r) in set.iter() {
-            let verdict = if r.rank == STATES {
-                what.to_string()
-            } else {
-                format!("not {what}")
-            };
-            let sv: Vec<String> = r
-                .singular_values
-                .iter()
-                .map(|s| format!("{s:.3e}"))
-                .collect();
-            let _ = writeln!(
-                out,
-                "  {name:<12} rank {}/{STATES}  {verdict:<17} singular values {}",
-                r.rank,
-                sv.join(" ")
-            );
-        }
-    }
+    let sets = [&a.controllability, &a.observability];
+    rank_sections(&mut out, sets, STATES, |out, name, r, verdict| {
+        let sv: Vec<String> = r
+            .singular_values
+            .iter()
+            .map(|s| format!("{s:.3e}"))
+            .collect();
+        let _ = writeln!(
+            out,
+            "  {name:<12} rank {}/{STATES}  {verdict:<17} singular values {}",
+            r.rank,
+            sv.join(" ")
+        );
+    });
     let _ = writeln!(
         out,
         "\ntransfer functions (num / den, den monic) and DC gains:"

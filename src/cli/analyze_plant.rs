@@ -4,7 +4,7 @@
 
 use super::analyze::{
     complex_pair, eigenvalue_text, finish, matrix_text, number, parse_options, polynomial,
-    rank_heading, rows, stability_text, Options, Sci,
+    rank_sections, rows, stability_text, Options, Sci,
 };
 use super::CliError;
 use crate::analysis::linear::Rank;
@@ -196,20 +196,10 @@ fn report(a: &PlantAnalysis) -> String {
         );
     }
     stability_text(&mut out, &a.stability, a.largest_real_part);
-    for (title, set, what) in [
-        ("controllability from", &a.controllability, "controllable"),
-        ("observability from", &a.observability, "observable"),
-    ] {
-        rank_heading(&mut out, title);
-        for (name, rank) in set {
-            let verdict = if rank.rank == n {
-                what.to_string()
-            } else {
-                format!("not {what}")
-            };
-            let _ = writeln!(out, "  {name:<40} rank {:>2}/{n}  {verdict}", rank.rank);
-        }
-    }
+    let sets = [&a.controllability, &a.observability];
+    rank_sections(&mut out, sets, n, |out, name, rank, verdict| {
+        let _ = writeln!(out, "  {name:<40} rank {:>2}/{n}  {verdict}", rank.rank);
+    });
     let _ = writeln!(
         out,
         "\ntransfer functions (num / den, den monic) and DC gains:"

@@ -480,6 +480,16 @@ impl Events {
 mod tests {
     use super::*;
 
+    /// One step of `h` of a system whose one input, gravity's unit, is held at 1.
+    fn gravity_step(
+        system: &mut impl Switched,
+        mode: &mut usize,
+        x: &mut [f64],
+        h: f64,
+    ) -> StepReport {
+        step(system, mode, x, &[1.0], &[0.0], h, &DEFAULT_LIMITS).expect("step")
+    }
+
     /// A mass dropped on an elastic floor: free flight y'' = -g above it, a spring
     /// y'' = -g - w^2 y below it. Mode 0 flies (guard y >= 0), mode 1 touches (-y >= 0).
     struct Floor(Vec<Mode>, bool);
@@ -544,16 +554,7 @@ mod tests {
         let mut times = Vec::new();
         let mut t = 0.0;
         for _ in 0..40 {
-            let report = step(
-                &mut modes,
-                &mut mode,
-                &mut x,
-                &[1.0],
-                &[0.0],
-                h,
-                &DEFAULT_LIMITS,
-            )
-            .expect("step");
+            let report = gravity_step(&mut modes, &mut mode, &mut x, h);
             times.extend(report.event_times.iter().map(|s| t + s));
             t += h;
         }
@@ -571,16 +572,7 @@ mod tests {
         let apex = 4.0 * impact + 2.0 * contact;
         let mut x_apex = vec![height, 0.0];
         let mut m = 0;
-        let report = step(
-            &mut floor(),
-            &mut m,
-            &mut x_apex,
-            &[1.0],
-            &[0.0],
-            apex,
-            &DEFAULT_LIMITS,
-        )
-        .expect("step");
+        let report = gravity_step(&mut floor(), &mut m, &mut x_apex, apex);
         assert_eq!(report.event_times.len(), 4);
         assert!(
             (x_apex[0] - height).abs() < 1e-11 && x_apex[1].abs() < 1e-10,
@@ -592,16 +584,7 @@ mod tests {
     fn a_step_without_crossings_equals_the_sampled_linear_step() {
         let mut modes = floor();
         let (mut mode, mut x) = (0, vec![10.0, 0.0]);
-        let report = step(
-            &mut modes,
-            &mut mode,
-            &mut x,
-            &[1.0],
-            &[0.0],
-            0.1,
-            &DEFAULT_LIMITS,
-        )
-        .expect("step");
+        let report = gravity_step(&mut modes, &mut mode, &mut x, 0.1);
         assert!(report.event_times.is_empty());
         assert!((x[0] - (10.0 - 0.5 * G * 0.01)).abs() < 1e-13 && (x[1] + G * 0.1).abs() < 1e-13);
     }

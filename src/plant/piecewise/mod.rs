@@ -798,7 +798,19 @@ impl Switched for Piecewise {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solver::events::{step, DEFAULT_LIMITS};
+    use crate::solver::events::{step, StepReport, DEFAULT_LIMITS};
+
+    /// One step of `h` with the inputs `u` held, under the default limits.
+    fn held_step(
+        plant: &mut Piecewise,
+        mode: &mut usize,
+        x: &mut [f64],
+        u: &[f64],
+        h: f64,
+    ) -> StepReport {
+        let slope = vec![0.0; u.len()];
+        step(plant, mode, x, u, &slope, h, &DEFAULT_LIMITS).expect("step")
+    }
 
     const MS: f64 = 250.0;
     const MU: f64 = 35.0;
@@ -898,16 +910,7 @@ mod tests {
         let mut landed = false;
         let mut worst: f64 = 0.0;
         for k in 1..=steps {
-            let report = step(
-                &mut plant,
-                &mut mode,
-                &mut x,
-                &u,
-                &[0.0; 3],
-                h,
-                &DEFAULT_LIMITS,
-            )
-            .expect("step");
+            let report = held_step(&mut plant, &mut mode, &mut x, &u, h);
             events += report.event_times.len();
             landed |= plant.states_of(mode)[0] == GROUND;
             let want = expected[k * (h / dt).round() as usize];
@@ -952,16 +955,7 @@ mod tests {
         let mut seen = [false; 3];
         let mut worst: f64 = 0.0;
         for k in 1..=steps {
-            step(
-                &mut plant,
-                &mut mode,
-                &mut x,
-                &u,
-                &[0.0; 3],
-                h,
-                &DEFAULT_LIMITS,
-            )
-            .expect("step");
+            held_step(&mut plant, &mut mode, &mut x, &u, h);
             seen[plant.states_of(mode)[2]] = true;
             let want = expected[k * (h / dt).round() as usize];
             for (got, want) in x.iter().zip(want) {
@@ -1000,16 +994,7 @@ mod tests {
         let (h, steps) = (0.01, 200);
         let mut times = Vec::new();
         for n in 0..steps {
-            let report = step(
-                &mut plant,
-                &mut mode,
-                &mut x,
-                &u,
-                &[0.0],
-                h,
-                &DEFAULT_LIMITS,
-            )
-            .expect("step");
+            let report = held_step(&mut plant, &mut mode, &mut x, &u, h);
             times.extend(report.event_times.iter().map(|s| n as f64 * h + s));
         }
         // Turning points 0.5, -0.36, 0.22, -0.08, -0.06: it sticks at the fourth.
@@ -1052,16 +1037,7 @@ mod tests {
         let omega = (KT / (MS + MU)).sqrt();
         let h = 1e-3;
         for n in 1..=500 {
-            let report = step(
-                &mut plant,
-                &mut mode,
-                &mut x,
-                &u,
-                &[0.0; 3],
-                h,
-                &DEFAULT_LIMITS,
-            )
-            .expect("step");
+            let report = held_step(&mut plant, &mut mode, &mut x, &u, h);
             assert!(report.event_times.is_empty());
             let t = n as f64 * h;
             let z = a * (1.0 - (omega * t).cos());
