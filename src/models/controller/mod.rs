@@ -196,12 +196,7 @@ impl Model for Controller {
     }
 
     /// Held outputs: their derivatives are zero between samples.
-    fn output_derivatives(
-        &self,
-        _values: &[f64],
-        _slopes: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), ModelError> {
+    fn output_derivatives(&self, _: &[f64], _: &[f64], out: &mut [f64]) -> Result<(), ModelError> {
         self.running.as_ref().ok_or_else(not_initialized)?;
         out[vr::Bs_cmd] = 0.0;
         out[vr::Fa] = 0.0;

@@ -80,12 +80,7 @@ impl<L: RoadLayout> Model for ProfileSource<L> {
         }
     }
 
-    fn output_derivatives(
-        &self,
-        _values: &[f64],
-        _slopes: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), ModelError> {
+    fn output_derivatives(&self, _: &[f64], _: &[f64], out: &mut [f64]) -> Result<(), ModelError> {
         let tracks = self
             .tracks
             .as_ref()
