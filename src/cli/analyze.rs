@@ -28,6 +28,17 @@ pub(super) struct Options {
     pub(super) points: usize,
 }
 
+impl Options {
+    /// The Bode CSV `csv` writes over the options' frequencies, when --bode asks for it.
+    pub(super) fn bode_csv(
+        &self,
+        csv: impl FnOnce(&[f64]) -> Result<String, CliError>,
+    ) -> Result<Option<String>, CliError> {
+        let frequencies = || log_frequencies(self.fmin, self.fmax, self.points);
+        self.bode.as_ref().map(|_| csv(&frequencies())).transpose()
+    }
+}
+
 /// Parse `--param NAME=VALUE` (handed to `param`), `--json` and the Bode options,
 /// checking them all before any work starts.
 pub(super) fn parse_options(
@@ -238,13 +249,7 @@ pub fn analyze(args: &[String]) -> Result<String, CliError> {
     }
     let (parameters, options) = parse(&rest)?;
     let analysis = run_analysis(&parameters).map_err(|e| CliError::usage(e.to_string()))?;
-    let csv = match &options.bode {
-        Some(_) => {
-            let frequencies = log_frequencies(options.fmin, options.fmax, options.points);
-            Some(bode_csv(&parameters, &frequencies)?)
-        }
-        None => None,
-    };
+    let csv = options.bode_csv(|frequencies| bode_csv(&parameters, frequencies))?;
     finish(&options, || report(&analysis), || to_json(&analysis), csv)
 }
 

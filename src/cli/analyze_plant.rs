@@ -9,7 +9,7 @@ use super::analyze::{
 use super::CliError;
 use crate::analysis::linear::Rank;
 use crate::analysis::plant::{analyze as run_analysis, bode, split_corner, PlantAnalysis};
-use crate::analysis::quarter_car::{log_frequencies, Stability};
+use crate::analysis::quarter_car::Stability;
 use crate::fmu::{Causality, VarType};
 use crate::models::ModelEntry;
 use serde_json::{json, Map, Value};
@@ -47,13 +47,7 @@ pub fn analyze(entry: &'static ModelEntry, args: &[String]) -> Result<String, Cl
     let (values, options) = parse(entry, args)?;
     let analysis =
         run_analysis(entry, &values).map_err(|e| CliError::usage(format!("--param {e}")))?;
-    let csv = match &options.bode {
-        Some(_) => {
-            let frequencies = log_frequencies(options.fmin, options.fmax, options.points);
-            Some(bode_csv(&analysis, &frequencies)?)
-        }
-        None => None,
-    };
+    let csv = options.bode_csv(|frequencies| bode_csv(&analysis, frequencies))?;
     finish(&options, || report(&analysis), || to_json(&analysis), csv)
 }
 
