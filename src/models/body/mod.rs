@@ -4,13 +4,11 @@
 //! forward, y left, z up, pitch positive nose down, roll positive right side down; the
 //! mount at (x, y) moves by z - x pitch + y roll.
 
-use crate::plant::linear::{LinearPlant, MechanicalOutputs, Ports, Realisation};
-use crate::plant::mechanical::Mechanism;
-use crate::vehicle::{
-    comfort_weighting, BodyOutputs, BodyParameters, RigidBody,
-};
 use super::ModelEntry;
 use crate::fmu::{ModelError, ModelSpec};
+use crate::plant::linear::{LinearPlant, MechanicalOutputs, Ports, Realisation};
+use crate::plant::mechanical::Mechanism;
+use crate::vehicle::{comfort_weighting, BodyOutputs, BodyParameters, RigidBody};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -56,7 +54,6 @@ crate::variable_table! {
     comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
     statistics_switch_row!(),
 }
-
 
 crate::model_spec! {
     "Body",

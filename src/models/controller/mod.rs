@@ -43,7 +43,6 @@ crate::variable_table! {
     Fa: discrete_output("N", "actuator force for the plant's Fa, + pushes the body up (0 before the first sample and for the semi-active laws)"),
 }
 
-
 crate::model_spec! {
     "Controller",
     "sampled semi-active and active suspension controller for one corner: \

@@ -4,6 +4,8 @@
 //! spring Ks, damper Bs and actuator force Fa. Gives back F_mount, the force of the
 //! suspension on the body.
 
+use super::ModelEntry;
+use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
 use crate::plant::linear::{LinearPlant, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
@@ -14,8 +16,6 @@ use crate::vehicle::effects::{
 use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{require, Corner as CornerParameters, Mount, Placement};
-use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
-use super::ModelEntry;
 
 crate::variable_table! {
     Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)").corner_parameter(0, CornerParameter::Mu),
@@ -51,7 +51,6 @@ crate::variable_table! {
     damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
 }
-
 
 crate::model_spec! {
     "Corner",

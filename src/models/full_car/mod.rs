@@ -4,6 +4,8 @@
 //! roll positive right side down; a body point at (x, y) moves by z - x pitch + y roll.
 //! Corners fl, fr, rl, rr: front at x = a, rear at x = -b, left at y = +tw/2.
 
+use super::ModelEntry;
+use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
 use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
@@ -14,11 +16,9 @@ use crate::vehicle::effects::{
 use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{
-    comfort_weighting, require, BodyOutputs, BodyParameters, Corner, Mount, Placement,
-    RigidBody, ROLL,
+    comfort_weighting, require, BodyOutputs, BodyParameters, Corner, Mount, Placement, RigidBody,
+    ROLL,
 };
-use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
-use super::ModelEntry;
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -129,7 +129,6 @@ crate::variable_table! {
     mount_motion_rows!(3; vs_rr, acc_s_rr; "rear right"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
     statistics_switch_row!(),
 }
-
 
 crate::model_spec! {
     "FullCar",
@@ -259,6 +258,4 @@ impl LinearPlant for FullCar {
         );
         vehicle.realise(&[], &[], values, motions)
     }
-
 }
-

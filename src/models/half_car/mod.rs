@@ -4,6 +4,8 @@
 //! z up, pitch positive nose down; the front axle at x = a, the rear at x = -b, so the
 //! body at the front axle is zs - a pitch and at the rear zs + b pitch.
 
+use super::ModelEntry;
+use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
 use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
@@ -14,11 +16,8 @@ use crate::vehicle::effects::{
 use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{
-    comfort_weighting, BodyOutputs, BodyParameters, Corner, Mount, Placement,
-    RigidBody,
+    comfort_weighting, BodyOutputs, BodyParameters, Corner, Mount, Placement, RigidBody,
 };
-use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
-use super::ModelEntry;
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -98,7 +97,6 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-
 crate::model_spec! {
     "HalfCar",
     "4-DOF half car (pitch plane): body heave and pitch, front and rear \
@@ -176,6 +174,4 @@ impl LinearPlant for HalfCar {
         );
         vehicle.realise(&[], &[], values, motions)
     }
-
 }
-

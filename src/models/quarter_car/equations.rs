@@ -10,8 +10,8 @@
 //! holds with u = (zr, Fa), and a jump of zr between steps moves vu by Bt/Mu times
 //! the jump, the impulse the tire damper passes. With Bt = 0 (the seeds), w = vu.
 
-use crate::vehicle::{require, Corner};
 use crate::fmu::ModelError;
+use crate::vehicle::{require, Corner};
 use nalgebra::{SMatrix, SVector};
 
 /// Number of states: zs, vs, zu, w = vu - (Bt/Mu) zr.

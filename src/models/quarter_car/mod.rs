@@ -5,6 +5,8 @@
 
 pub mod equations;
 
+use super::ModelEntry;
+use crate::fmu::{Capability, CornerParameter, CornerPart, ModalFigure, ModelError, ModelSpec};
 use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
@@ -15,8 +17,6 @@ use crate::vehicle::effects::{
 use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
 use crate::vehicle::{comfort_weighting, require, Mount, Placement, COMFORT};
-use crate::fmu::{Capability, CornerParameter, CornerPart, ModalFigure, ModelError, ModelSpec};
-use super::ModelEntry;
 use equations::Parameters;
 
 crate::variable_table! {
@@ -68,7 +68,6 @@ crate::variable_table! {
     damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
 }
-
 
 crate::model_spec! {
     "QuarterCar",
@@ -156,7 +155,6 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     vehicle.realise(&[zs0, zu0], &[vs0, vu0], values, motions)
 }
 
-
 impl LinearPlant for QuarterCar {
     fn spec() -> &'static ModelSpec {
         &SPEC
@@ -180,7 +178,6 @@ impl LinearPlant for QuarterCar {
         }
         realise(&p, start, values)
     }
-
 }
 
 #[cfg(test)]

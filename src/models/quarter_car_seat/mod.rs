@@ -4,6 +4,8 @@
 //! Wk-weighted seat acceleration. Owns the table and the seat's place in the mechanism;
 //! the corner, its effects and the stepping are the kit's.
 
+use super::ModelEntry;
+use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
 use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
@@ -13,11 +15,7 @@ use crate::vehicle::effects::{
 };
 use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
 use crate::vehicle::wiring::CornerRows;
-use crate::vehicle::{
-    comfort_weighting, require, Corner, Mount, Placement, COMFORT,
-};
-use crate::fmu::{Capability, CornerParameter, CornerPart, ModelError, ModelSpec};
-use super::ModelEntry;
+use crate::vehicle::{comfort_weighting, require, Corner, Mount, Placement, COMFORT};
 
 crate::variable_table! {
     M_seat: parameter(75.0, "kg", "seat mass M_seat: the seat with its occupant"),
@@ -67,7 +65,6 @@ crate::variable_table! {
     statistics_switch_row!(),
 }
 
-
 crate::model_spec! {
     "QuarterCarSeat",
     "3-DOF quarter car with a seat (seat mass M_seat on cushion K_seat, B_seat; \
@@ -87,7 +84,6 @@ const BODY: usize = 0;
 const WHEEL: usize = 1;
 const SEAT: usize = 2;
 
-
 /// The one corner's rows.
 const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
 
@@ -96,7 +92,6 @@ const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
 const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
 
 const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
-
 
 impl LinearPlant for QuarterCarSeat {
     fn spec() -> &'static ModelSpec {
@@ -170,5 +165,4 @@ impl LinearPlant for QuarterCarSeat {
         .into();
         vehicle.realise(&[], &[], values, motions)
     }
-
 }

@@ -3,9 +3,9 @@
 //! pulse train, a bump, a sine, a sine sweep, or an ISO 8608 random road. Owns the
 //! variable table; the profiles, their checks and the model live in `roads`.
 
-use crate::vehicle::road_profiles::{read_profile, ProfileSource, RoadLayout, Tap, Tracks};
 use super::{boxed, ModelEntry};
 use crate::fmu::ModelError;
+use crate::vehicle::road_profiles::{read_profile, ProfileSource, RoadLayout, Tap, Tracks};
 
 crate::road_variable_table! {
     speed: "vehicle speed (bump and ISO 8608 road)",
@@ -13,7 +13,6 @@ crate::road_variable_table! {
     zr: output("m", "road displacement Z_r under the tire"),
     zr_dot: output("m/s", "road velocity Z_r' (exact derivative of the profile)"),
 }
-
 
 crate::model_spec! {
     "Road",

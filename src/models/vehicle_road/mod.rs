@@ -4,10 +4,10 @@
 //! buffer, no interpolation). The left track carries the chosen profile; the right one
 //! is the same, an independent ISO 8608 track from its own seed, or flat.
 
-use crate::vehicle::road_profiles::parameters::{checked, ISO_RANDOM};
-use crate::vehicle::road_profiles::{read_profile, ProfileSource, RoadLayout, Tap, Tracks};
 use super::{boxed, ModelEntry};
 use crate::fmu::ModelError;
+use crate::vehicle::road_profiles::parameters::{checked, ISO_RANDOM};
+use crate::vehicle::road_profiles::{read_profile, ProfileSource, RoadLayout, Tap, Tracks};
 
 /// Codes of the `right_track` parameter.
 pub const SAME_AS_LEFT: i32 = 1;
@@ -29,7 +29,6 @@ crate::road_variable_table! {
     zr_dot_rl: output("m/s", "road velocity under the rear left tire (exact derivative of zr_rl)"),
     zr_dot_rr: output("m/s", "road velocity under the rear right tire (exact derivative of zr_rr)"),
 }
-
 
 crate::model_spec! {
     "VehicleRoad",
