@@ -67,7 +67,28 @@ pub struct Vehicle<'a> {
     pub body_outputs: BodyOutputsFn<'a>,
 }
 
-impl Vehicle<'_> {
+impl<'a> Vehicle<'a> {
+    /// A vehicle of these degrees of freedom, without rotations, corners, links,
+    /// frame friction or weightings yet.
+    pub fn new(
+        spec: &'static ModelSpec,
+        dofs: Vec<(&'static str, &'static str, f64)>,
+        semi_active: Option<SemiActive>,
+        body_outputs: BodyOutputsFn<'a>,
+    ) -> Self {
+        Vehicle {
+            spec,
+            dofs,
+            rotations: &[],
+            corners: Vec::new(),
+            links: Vec::new(),
+            frame_friction: Vec::new(),
+            weighted: Vec::new(),
+            semi_active,
+            body_outputs,
+        }
+    }
+
     fn ports(&self) -> Ports {
         Ports::of(self.spec)
     }

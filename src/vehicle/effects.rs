@@ -13,6 +13,7 @@ use crate::plant::mechanical::{Coordinate, Mechanism};
 use crate::plant::piecewise::{Element, GROUND};
 
 /// Value references of the switches every model with corners shares.
+#[derive(Debug, Clone, Copy)]
 pub struct EffectSwitches {
     pub tire_lift_off: usize,
     pub gravity: usize,
@@ -21,6 +22,7 @@ pub struct EffectSwitches {
 }
 
 /// Value references of one corner's effect parameters (an axle's, in the car models).
+#[derive(Debug, Clone, Copy)]
 pub struct CornerEffectParameters {
     pub bs_rebound: usize,
     pub bump_clearance: usize,

@@ -155,6 +155,38 @@ macro_rules! damper_command_rows {
     };
 }
 
+/// The rigid body's motions at its centre of gravity (zs, pitch and, with roll, roll;
+/// then their rates and accelerations), the accelerations fed through by every input
+/// `$input`. [`crate::vehicle::BodyOutputs::of`] finds them by these names.
+#[macro_export]
+macro_rules! body_motion_rows {
+    ((pitch; $($input:ident),*) [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            zs: output("m", "body heave at the centre of gravity"),
+            pitch: output("rad", "body pitch angle, positive nose down"),
+            vs: output("m/s", "body heave velocity"),
+            pitch_rate: output("rad/s", "body pitch rate"),
+            acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [$($input),*],
+            pitch_acc: output("rad/s2", "body pitch acceleration") <- [$($input),*],
+            $($rest)*
+        }
+    };
+    ((pitch, roll; $($input:ident),*) [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            zs: output("m", "body heave at the centre of gravity"),
+            pitch: output("rad", "body pitch angle, positive nose down"),
+            roll: output("rad", "body roll angle, positive right side down"),
+            vs: output("m/s", "body heave velocity"),
+            pitch_rate: output("rad/s", "body pitch rate"),
+            roll_rate: output("rad/s", "body roll rate"),
+            acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [$($input),*],
+            pitch_acc: output("rad/s2", "body pitch acceleration") <- [$($input),*],
+            roll_acc: output("rad/s2", "body roll acceleration") <- [$($input),*],
+            $($rest)*
+        }
+    };
+}
+
 /// The body's vertical velocity `$vs` and acceleration `$acc` at a corner's mount (what a
 /// corner controller measures), with the feedthrough of every input `$input`.
 #[macro_export]

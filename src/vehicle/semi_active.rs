@@ -15,6 +15,7 @@ use super::wiring::switch_row;
 use crate::fmu::{Capability, ModelError, ModelSpec, Variable};
 
 /// Value references of a model's semi-active switch and bounds.
+#[derive(Debug, Clone, Copy)]
 pub struct SemiActiveParameters {
     /// The Boolean parameter that puts the dampers under command.
     pub switch: usize,

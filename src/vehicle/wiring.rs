@@ -2,14 +2,17 @@
 //! which outputs report it and which parameters it reads, found in the variable
 //! table at compile time. Owns the lookups, so that a model names a corner by its
 //! index instead of listing a dozen value references; a row a corner needs and the
-//! table lacks stops the build.
+//! table lacks stops the build. [`VehicleRows`] gathers what a vehicle model reads and
+//! reads it in one place.
 
 #![forbid(unsafe_code)]
 
-use super::effects::{CornerEffectParameters, EffectSwitches};
-use super::semi_active::DamperCommand;
-use super::{BodyOutputs, BodyParameters, CornerOutputs, RollParameters};
-use crate::fmu::{row_named, Capability, CornerParameter, CornerPart, Role, Variable};
+use super::effects::{read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches};
+use super::semi_active::{DamperCommand, SemiActive, SemiActiveParameters};
+use super::{BodyOutputs, BodyParameters, Corner, CornerOutputs, RollParameters};
+use crate::fmu::{
+    row_named, Capability, CornerParameter, CornerPart, ModelError, ModelSpec, Role, Variable,
+};
 
 /// Whether two roles are the same (`PartialEq` is not const).
 const fn same(a: Role, b: Role) -> bool {
@@ -163,7 +166,7 @@ impl EffectSwitches {
 const fn named(table: &[Variable], name: &str) -> usize {
     match row_named(table, name) {
         Some(row) => row,
-        None => panic!("a row the rigid body needs is missing from the variable table"),
+        None => panic!("a row the rigid body or the kit needs is missing from the variable table"),
     }
 }
 
@@ -213,5 +216,90 @@ impl BodyOutputs {
             acc_seat: named(table, "acc_seat"),
             acc_seat_wk: named(table, "acc_seat_wk"),
         }
+    }
+}
+
+/// What the kit reads from a vehicle model's table, found at compile time: its
+/// `CORNERS` corners' rows, the Mu, Ks, Bs, Kt, Bt and effect parameters of its `SETS`
+/// corner parameter sets (FullCar's four corners read two), the effect switches with
+/// gravity, and the semi-active bounds Bs_min, Bs_max.
+#[derive(Debug, Clone, Copy)]
+pub struct VehicleRows<const CORNERS: usize, const SETS: usize> {
+    pub corners: [CornerRows; CORNERS],
+    pub sets: [[usize; 5]; SETS],
+    pub effects: [CornerEffectParameters; SETS],
+    pub switches: EffectSwitches,
+    pub semi_active: SemiActiveParameters,
+}
+
+/// A vehicle's switched effects and semi-active bounds, read and checked.
+#[derive(Debug, Clone, Copy)]
+pub struct VehicleEffects<const SETS: usize> {
+    /// Each corner parameter set's effects.
+    pub sets: [CornerEffects; SETS],
+    /// g [m/s2].
+    pub gravity: f64,
+    pub semi_active: Option<SemiActive>,
+}
+
+impl<const CORNERS: usize, const SETS: usize> VehicleRows<CORNERS, SETS> {
+    /// The rows of `table`.
+    pub const fn of(table: &[Variable]) -> Self {
+        let mut corners = [CornerRows::of(table, 0); CORNERS];
+        let mut i = 1;
+        while i < CORNERS {
+            corners[i] = CornerRows::of(table, i as u8);
+            i += 1;
+        }
+        let mut sets = [corner_parameters(table, 0); SETS];
+        let mut effects = [CornerEffectParameters::of(table, 0); SETS];
+        let mut set = 1;
+        while set < SETS {
+            sets[set] = corner_parameters(table, set as u8);
+            effects[set] = CornerEffectParameters::of(table, set as u8);
+            set += 1;
+        }
+        VehicleRows {
+            corners,
+            sets,
+            effects,
+            switches: EffectSwitches::of(table, named(table, "gravity")),
+            semi_active: SemiActiveParameters::of(
+                table,
+                named(table, "Bs_min"),
+                named(table, "Bs_max"),
+            ),
+        }
+    }
+
+    /// Each parameter set's corner, checked, naming a parameter that is not physical.
+    pub fn read_corners(
+        &self,
+        spec: &ModelSpec,
+        values: &[f64],
+    ) -> Result<[Corner; SETS], ModelError> {
+        let mut corners = [Corner::read(values, self.sets[0]); SETS];
+        for (corner, vrs) in corners.iter_mut().zip(self.sets) {
+            *corner = Corner::read(values, vrs);
+            corner.validate(vrs.map(|vr| spec.variables[vr].name))?;
+        }
+        Ok(corners)
+    }
+
+    /// The effects each set switches on, gravity and the semi-active bounds, checked.
+    pub fn read_effects(
+        &self,
+        spec: &ModelSpec,
+        values: &[f64],
+    ) -> Result<VehicleEffects<SETS>, ModelError> {
+        let mut sets = [CornerEffects::default(); SETS];
+        for (effects, at) in sets.iter_mut().zip(&self.effects) {
+            *effects = CornerEffects::read(spec, values, &self.switches, at)?;
+        }
+        Ok(VehicleEffects {
+            sets,
+            gravity: read_gravity(spec, values, &self.switches)?,
+            semi_active: SemiActive::read(spec, values, &self.semi_active)?,
+        })
     }
 }

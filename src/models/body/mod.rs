@@ -32,15 +32,7 @@ crate::variable_table! {
     v_mount_rl: output("m/s", "velocity of the body at the rear left mount"),
     z_mount_rr: output("m", "displacement of the body at the rear right mount"),
     v_mount_rr: output("m/s", "velocity of the body at the rear right mount"),
-    zs: output("m", "body heave at the centre of gravity"),
-    pitch: output("rad", "body pitch angle, positive nose down"),
-    roll: output("rad", "body roll angle, positive right side down"),
-    vs: output("m/s", "body heave velocity"),
-    pitch_rate: output("rad/s", "body pitch rate"),
-    roll_rate: output("rad/s", "body roll rate"),
-    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [F_fl, F_fr, F_rl, F_rr],
-    pitch_acc: output("rad/s2", "body pitch acceleration") <- [F_fl, F_fr, F_rl, F_rr],
-    roll_acc: output("rad/s2", "body roll acceleration") <- [F_fl, F_fr, F_rl, F_rr],
+    body_motion_rows!(pitch, roll; F_fl, F_fr, F_rl, F_rr),
     acc_seat: output("m/s2", "vertical acceleration at the seat (x_seat, y_seat)") <- [F_fl, F_fr, F_rl, F_rr],
     state_rows!(
         x_zs, der_x_zs, "m", "m/s", "state: the body heave zs";

@@ -10,12 +10,8 @@ use crate::plant::linear::{LinearPlant, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::Vehicle;
-use crate::vehicle::effects::{
-    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
-};
-use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
-use crate::vehicle::wiring::CornerRows;
-use crate::vehicle::{require, Corner as CornerParameters, Mount, Placement};
+use crate::vehicle::wiring::VehicleRows;
+use crate::vehicle::{require, Mount, Placement};
 
 crate::variable_table! {
     Mu: parameter(35.0, "kg", "unsprung mass M_u (wheel, tire, axle share)").corner_parameter(0, CornerParameter::Mu),
@@ -68,16 +64,9 @@ pub struct Corner;
 
 const WHEEL: usize = 0;
 
-/// The one corner's rows.
-const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
-
-const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
-
 /// No strut friction: a stuck strut would make the wheel follow the mount, which
 /// needs the mount's acceleration, and the cut passes only its position and velocity.
-const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
+const ROWS: VehicleRows<1, 1> = VehicleRows::of(&TABLE);
 
 impl LinearPlant for Corner {
     fn spec() -> &'static ModelSpec {
@@ -85,9 +74,9 @@ impl LinearPlant for Corner {
     }
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
-        let corner = CornerParameters::read_set(values, &TABLE, 0)?;
-        let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
-        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+        let [corner] = ROWS.read_corners(&SPEC, values)?;
+        let effects = ROWS.read_effects(&SPEC, values)?;
+        let gravity = effects.gravity;
         let body_load = values[vr::body_load];
         require(
             "body_load",
@@ -100,18 +89,10 @@ impl LinearPlant for Corner {
             velocity: vr::v_mount,
         };
         let static_load = body_load + corner.mu * gravity;
-        let placement = Placement::at(&CORNERS[0], WHEEL, mount, static_load);
-        let vehicle = Vehicle {
-            spec: &SPEC,
-            dofs: vec![("zu", "vu", corner.mu)],
-            rotations: &[],
-            corners: vec![(corner, placement, effects)],
-            links: Vec::new(),
-            frame_friction: Vec::new(),
-            weighted: Vec::new(),
-            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
-            body_outputs: &|_| Ok(()),
-        };
+        let placement = Placement::at(&ROWS.corners[0], WHEEL, mount, static_load);
+        let dofs = vec![("zu", "vu", corner.mu)];
+        let mut vehicle = Vehicle::new(&SPEC, dofs, effects.semi_active, &|_| Ok(()));
+        vehicle.corners = vec![(corner, placement, effects.sets[0])];
         let motions = vec![Motion {
             name: "wheel_hop",
             coordinate: Coordinate::dof(WHEEL),

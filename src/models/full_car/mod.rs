@@ -10,14 +10,9 @@ use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::{Link, Vehicle};
-use crate::vehicle::effects::{
-    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
-};
-use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
-use crate::vehicle::wiring::CornerRows;
+use crate::vehicle::wiring::VehicleRows;
 use crate::vehicle::{
-    comfort_weighting, require, BodyOutputs, BodyParameters, Corner, Mount, Placement, RigidBody,
-    ROLL,
+    comfort_weighting, require, BodyOutputs, BodyParameters, Mount, Placement, RigidBody, ROLL,
 };
 
 crate::variable_table! {
@@ -50,15 +45,7 @@ crate::variable_table! {
     Fa_fr: input(0.0, "N", "front right actuator force; + pushes the body up and the wheel down").corner(1, CornerPart::Actuator),
     Fa_rl: input(0.0, "N", "rear left actuator force; + pushes the body up and the wheel down").corner(2, CornerPart::Actuator),
     Fa_rr: input(0.0, "N", "rear right actuator force; + pushes the body up and the wheel down").corner(3, CornerPart::Actuator),
-    zs: output("m", "body heave at the centre of gravity"),
-    pitch: output("rad", "body pitch angle, positive nose down"),
-    roll: output("rad", "body roll angle, positive right side down"),
-    vs: output("m/s", "body heave velocity"),
-    pitch_rate: output("rad/s", "body pitch rate"),
-    roll_rate: output("rad/s", "body roll rate"),
-    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
-    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
-    roll_acc: output("rad/s2", "body roll acceleration") <- [zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr],
+    body_motion_rows!(pitch, roll; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
     corner_output_rows!(0; zu_fl, vu_fl, acc_u_fl, susp_defl_fl, tire_defl_fl, susp_force_fl, tire_force_fl; "front left", zr_fl, Fa_fl, Bs_cmd_fl),
     corner_output_rows!(1; zu_fr, vu_fr, acc_u_fr, susp_defl_fr, tire_defl_fr, susp_force_fr, tire_force_fr; "front right", zr_fr, Fa_fr, Bs_cmd_fr),
     corner_output_rows!(2; zu_rl, vu_rl, acc_u_rl, susp_defl_rl, tire_defl_rl, susp_force_rl, tire_force_rl; "rear left", zr_rl, Fa_rl, Bs_cmd_rl),
@@ -151,22 +138,9 @@ const BODY_OUTPUTS: BodyOutputs = BodyOutputs::of(&TABLE);
 /// The wheels' degrees of freedom, in the order fl, fr, rl, rr.
 const WHEELS: [usize; 4] = [3, 4, 5, 6];
 
-/// The corners' rows, fl, fr, rl, rr; the front corners read parameter set 0, the
-/// rear ones set 1.
-const CORNERS: [CornerRows; 4] = [
-    CornerRows::of(&TABLE, 0),
-    CornerRows::of(&TABLE, 1),
-    CornerRows::of(&TABLE, 2),
-    CornerRows::of(&TABLE, 3),
-];
-
-const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
-
-const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
-
-const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 1);
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
+/// The corners fl, fr, rl, rr; the front corners read parameter set 0, the rear
+/// ones set 1.
+const ROWS: VehicleRows<4, 2> = VehicleRows::of(&TABLE);
 
 impl LinearPlant for FullCar {
     fn spec() -> &'static ModelSpec {
@@ -188,8 +162,7 @@ impl LinearPlant for FullCar {
             karb_r >= 0.0,
             "the anti-roll bar stiffness must be >= 0 N.m/rad",
         )?;
-        let front = Corner::read_set(values, &TABLE, 0)?;
-        let rear = Corner::read_set(values, &TABLE, 1)?;
+        let [front, rear] = ROWS.read_corners(&SPEC, values)?;
         let corners = [front, front, rear, rear];
 
         let mut dofs = body.dofs();
@@ -199,19 +172,24 @@ impl LinearPlant for FullCar {
             ("zu_rl", "vu_rl", rear.mu),
             ("zu_rr", "vu_rr", rear.mu),
         ]);
-        let front_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &FRONT_EFFECTS)?;
-        let rear_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &REAR_EFFECTS)?;
+        let read = ROWS.read_effects(&SPEC, values)?;
+        let [front_effects, rear_effects] = read.sets;
         let effects = [front_effects, front_effects, rear_effects, rear_effects];
         // The centre of gravity is on the centreline: each axle's share of the body's
         // weight is split equally between its wheels.
-        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+        let gravity = read.gravity;
         let [front_weight, rear_weight] = body.axle_weights(gravity);
         let loads = [front_weight, front_weight, rear_weight, rear_weight]
             .map(|axle_weight| axle_weight / 2.0);
         let mounts = body.corner_mounts();
         let placements: [Placement; 4] = std::array::from_fn(|i| {
             let load = loads[i] + corners[i].mu * gravity;
-            Placement::at(&CORNERS[i], WHEELS[i], Mount::Body(mounts[i].clone()), load)
+            Placement::at(
+                &ROWS.corners[i],
+                WHEELS[i],
+                Mount::Body(mounts[i].clone()),
+                load,
+            )
         });
         // The anti-roll bars: a torsion spring on body roll minus axle roll.
         let roll = Coordinate::dof(ROLL);
@@ -227,22 +205,16 @@ impl LinearPlant for FullCar {
             Link::spring(roll.minus(&axle_roll), karb)
         });
         let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
-        let vehicle = Vehicle {
-            spec: &SPEC,
-            dofs,
-            rotations: body.rotations(),
-            corners: corners
-                .into_iter()
-                .zip(placements)
-                .zip(effects)
-                .map(|((c, p), e)| (c, p, e))
-                .collect(),
-            links: springs.into(),
-            frame_friction: Vec::new(),
-            weighted: vec![comfort_weighting(body.seat_point())?],
-            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
-            body_outputs: &body_outputs,
-        };
+        let mut vehicle = Vehicle::new(&SPEC, dofs, read.semi_active, &body_outputs);
+        vehicle.rotations = body.rotations();
+        vehicle.corners = corners
+            .into_iter()
+            .zip(placements)
+            .zip(effects)
+            .map(|((c, p), e)| (c, p, e))
+            .collect();
+        vehicle.links = springs.into();
+        vehicle.weighted = vec![comfort_weighting(body.seat_point())?];
         let pair = |left: usize, right: usize, sign: f64| {
             Coordinate(vec![(left, 0.5), (right, 0.5 * sign)])
         };

@@ -10,14 +10,8 @@ use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::Vehicle;
-use crate::vehicle::effects::{
-    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
-};
-use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
-use crate::vehicle::wiring::CornerRows;
-use crate::vehicle::{
-    comfort_weighting, BodyOutputs, BodyParameters, Corner, Mount, Placement, RigidBody,
-};
+use crate::vehicle::wiring::VehicleRows;
+use crate::vehicle::{comfort_weighting, BodyOutputs, BodyParameters, Mount, Placement, RigidBody};
 
 crate::variable_table! {
     Ms: parameter(1200.0, "kg", "sprung mass M_s (the whole body)"),
@@ -39,12 +33,7 @@ crate::variable_table! {
     zr_r: input(0.0, "m", "road displacement under the rear tire").corner(1, CornerPart::Road),
     Fa_f: input(0.0, "N", "front actuator force; + pushes the body up and the front wheel down").corner(0, CornerPart::Actuator),
     Fa_r: input(0.0, "N", "rear actuator force; + pushes the body up and the rear wheel down").corner(1, CornerPart::Actuator),
-    zs: output("m", "body heave at the centre of gravity"),
-    pitch: output("rad", "body pitch angle, positive nose down"),
-    vs: output("m/s", "body heave velocity"),
-    pitch_rate: output("rad/s", "body pitch rate"),
-    acc_s: output("m/s2", "body heave acceleration at the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
-    pitch_acc: output("rad/s2", "body pitch acceleration") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
+    body_motion_rows!(pitch; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
     corner_output_rows!(0; zu_f, vu_f, acc_u_f, susp_defl_f, tire_defl_f, susp_force_f, tire_force_f; "front", zr_f, Fa_f, Bs_cmd_f),
     corner_output_rows!(1; zu_r, vu_r, acc_u_r, susp_defl_r, tire_defl_r, susp_force_r, tire_force_r; "rear", zr_r, Fa_r, Bs_cmd_r),
     acc_seat: output("m/s2", "vertical acceleration at the seat, x_seat ahead of the centre of gravity") <- [zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r],
@@ -118,16 +107,8 @@ const BODY: BodyParameters = BodyParameters::of(&TABLE);
 
 const BODY_OUTPUTS: BodyOutputs = BodyOutputs::of(&TABLE);
 
-/// The corners' rows, front and rear, each with its own parameter set.
-const CORNERS: [CornerRows; 2] = [CornerRows::of(&TABLE, 0), CornerRows::of(&TABLE, 1)];
-
-const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
-
-const FRONT_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
-
-const REAR_EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 1);
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
+/// The corners, front and rear, each with its own parameter set.
+const ROWS: VehicleRows<2, 2> = VehicleRows::of(&TABLE);
 
 impl LinearPlant for HalfCar {
     fn spec() -> &'static ModelSpec {
@@ -136,34 +117,35 @@ impl LinearPlant for HalfCar {
 
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
         let body = RigidBody::read(values, &BODY)?;
-        let front = Corner::read_set(values, &TABLE, 0)?;
-        let rear = Corner::read_set(values, &TABLE, 1)?;
-        let front_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &FRONT_EFFECTS)?;
-        let rear_effects = CornerEffects::read(&SPEC, values, &SWITCHES, &REAR_EFFECTS)?;
+        let [front, rear] = ROWS.read_corners(&SPEC, values)?;
+        let effects = ROWS.read_effects(&SPEC, values)?;
+        let gravity = effects.gravity;
         let mut dofs = body.dofs();
         dofs.extend([("zu_f", "vu_f", front.mu), ("zu_r", "vu_r", rear.mu)]);
         let [front_mount, rear_mount] = body.axle_mounts();
-        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
         let [front_weight, rear_weight] = body.axle_weights(gravity);
         let front_load = front_weight + front.mu * gravity;
         let rear_load = rear_weight + rear.mu * gravity;
-        let front_place = Placement::at(&CORNERS[0], WHEEL_F, Mount::Body(front_mount), front_load);
-        let rear_place = Placement::at(&CORNERS[1], WHEEL_R, Mount::Body(rear_mount), rear_load);
+        let front_place = Placement::at(
+            &ROWS.corners[0],
+            WHEEL_F,
+            Mount::Body(front_mount),
+            front_load,
+        );
+        let rear_place = Placement::at(
+            &ROWS.corners[1],
+            WHEEL_R,
+            Mount::Body(rear_mount),
+            rear_load,
+        );
         let body_outputs = |out: &mut MechanicalOutputs| body.define_outputs(out, &BODY_OUTPUTS);
-        let vehicle = Vehicle {
-            spec: &SPEC,
-            dofs,
-            rotations: body.rotations(),
-            corners: vec![
-                (front, front_place, front_effects),
-                (rear, rear_place, rear_effects),
-            ],
-            links: Vec::new(),
-            frame_friction: Vec::new(),
-            weighted: vec![comfort_weighting(body.seat_point())?],
-            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
-            body_outputs: &body_outputs,
-        };
+        let mut vehicle = Vehicle::new(&SPEC, dofs, effects.semi_active, &body_outputs);
+        vehicle.rotations = body.rotations();
+        vehicle.corners = vec![
+            (front, front_place, effects.sets[0]),
+            (rear, rear_place, effects.sets[1]),
+        ];
+        vehicle.weighted = vec![comfort_weighting(body.seat_point())?];
         let mut motions = body.motions();
         motions.extend(
             [

@@ -11,11 +11,7 @@ use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::Vehicle;
-use crate::vehicle::effects::{
-    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
-};
-use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
-use crate::vehicle::wiring::CornerRows;
+use crate::vehicle::wiring::VehicleRows;
 use crate::vehicle::{comfort_weighting, require, Mount, Placement, COMFORT};
 use equations::Parameters;
 
@@ -99,20 +95,13 @@ pub fn parameters(values: &[f64]) -> Parameters {
 const BODY: usize = 0;
 const WHEEL: usize = 1;
 
-/// The one corner's rows.
-const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
-
-const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
-
-const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
+const ROWS: VehicleRows<1, 1> = VehicleRows::of(&TABLE);
 
 /// The realisation of a (validated) parameter set, starting from the physical state
 /// (zs0, vs0, zu0, vu0) = `start` under the inputs in `values`, with the effects the
 /// values switch on.
 pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realisation, ModelError> {
-    let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
+    let effects = ROWS.read_effects(&SPEC, values)?;
     let body_friction = values[vr::F_body];
     require(
         "F_body",
@@ -120,27 +109,26 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
         body_friction >= 0.0,
         "a friction force must be >= 0 N",
     )?;
-    let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+    let gravity = effects.gravity;
     let body = Coordinate::dof(BODY);
     let static_load = (p.ms + p.mu) * gravity;
-    let placement = Placement::at(&CORNERS[0], WHEEL, Mount::Body(body.clone()), static_load);
+    let placement = Placement::at(
+        &ROWS.corners[0],
+        WHEEL,
+        Mount::Body(body.clone()),
+        static_load,
+    );
     let body_outputs = |out: &mut MechanicalOutputs| {
         out.define(vr::zs, &[Term::Position(&body, 1.0)])?;
         out.define(vr::vs, &[Term::Velocity(&body, 1.0)])?;
         out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])?;
         out.define(vr::acc_s_wk, &[Term::Weighted(COMFORT, 1.0)])
     };
-    let vehicle = Vehicle {
-        spec: &SPEC,
-        dofs: vec![("zs", "vs", p.ms), ("zu", "vu", p.mu)],
-        rotations: &[],
-        corners: vec![(p.corner(), placement, effects)],
-        links: Vec::new(),
-        frame_friction: vec![(body.clone(), body_friction)],
-        weighted: vec![comfort_weighting(body.clone())?],
-        semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
-        body_outputs: &body_outputs,
-    };
+    let dofs = vec![("zs", "vs", p.ms), ("zu", "vu", p.mu)];
+    let mut vehicle = Vehicle::new(&SPEC, dofs, effects.semi_active, &body_outputs);
+    vehicle.corners = vec![(p.corner(), placement, effects.sets[0])];
+    vehicle.frame_friction = vec![(body.clone(), body_friction)];
+    vehicle.weighted = vec![comfort_weighting(body.clone())?];
     let motions = vec![
         Motion {
             name: "body",

@@ -10,12 +10,8 @@ use crate::plant::linear::{LinearPlant, MechanicalOutputs, Realisation, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::Coordinate;
 use crate::vehicle::assembly::{Link, Vehicle};
-use crate::vehicle::effects::{
-    read_gravity, CornerEffectParameters, CornerEffects, EffectSwitches,
-};
-use crate::vehicle::semi_active::{SemiActive, SemiActiveParameters};
-use crate::vehicle::wiring::CornerRows;
-use crate::vehicle::{comfort_weighting, require, Corner, Mount, Placement, COMFORT};
+use crate::vehicle::wiring::VehicleRows;
+use crate::vehicle::{comfort_weighting, require, Mount, Placement, COMFORT};
 
 crate::variable_table! {
     M_seat: parameter(75.0, "kg", "seat mass M_seat: the seat with its occupant"),
@@ -84,14 +80,7 @@ const BODY: usize = 0;
 const WHEEL: usize = 1;
 const SEAT: usize = 2;
 
-/// The one corner's rows.
-const CORNERS: [CornerRows; 1] = [CornerRows::of(&TABLE, 0)];
-
-const SWITCHES: EffectSwitches = EffectSwitches::of(&TABLE, vr::gravity);
-
-const EFFECTS: CornerEffectParameters = CornerEffectParameters::of(&TABLE, 0);
-
-const SEMI_ACTIVE: SemiActiveParameters = SemiActiveParameters::of(&TABLE, vr::Bs_min, vr::Bs_max);
+const ROWS: VehicleRows<1, 1> = VehicleRows::of(&TABLE);
 
 impl LinearPlant for QuarterCarSeat {
     fn spec() -> &'static ModelSpec {
@@ -120,13 +109,18 @@ impl LinearPlant for QuarterCarSeat {
             "the cushion damping must be >= 0 N.s/m",
         )?;
         require("Ms", ms, ms > 0.0, "the sprung mass must be > 0 kg")?;
-        let corner = Corner::read_set(values, &TABLE, 0)?;
-        let effects = CornerEffects::read(&SPEC, values, &SWITCHES, &EFFECTS)?;
-        let gravity = read_gravity(&SPEC, values, &SWITCHES)?;
+        let [corner] = ROWS.read_corners(&SPEC, values)?;
+        let effects = ROWS.read_effects(&SPEC, values)?;
+        let gravity = effects.gravity;
         let (body, seat) = (Coordinate::dof(BODY), Coordinate::dof(SEAT));
         let cushion = seat.minus(&body);
         let static_load = (m_seat + ms + corner.mu) * gravity;
-        let placement = Placement::at(&CORNERS[0], WHEEL, Mount::Body(body.clone()), static_load);
+        let placement = Placement::at(
+            &ROWS.corners[0],
+            WHEEL,
+            Mount::Body(body.clone()),
+            static_load,
+        );
         let body_outputs = |out: &mut MechanicalOutputs| {
             out.define(vr::z_seat, &[Term::Position(&seat, 1.0)])?;
             out.define(vr::v_seat, &[Term::Velocity(&seat, 1.0)])?;
@@ -137,25 +131,19 @@ impl LinearPlant for QuarterCarSeat {
             out.define(vr::acc_s, &[Term::Acceleration(&body, 1.0)])?;
             out.define(vr::acc_seat_wk, &[Term::Weighted(COMFORT, 1.0)])
         };
-        let vehicle = Vehicle {
-            spec: &SPEC,
-            dofs: vec![
-                ("zs", "vs", ms),
-                ("zu", "vu", corner.mu),
-                ("z_seat", "v_seat", m_seat),
-            ],
-            rotations: &[],
-            corners: vec![(corner, placement, effects)],
-            links: vec![Link {
-                coordinate: cushion.clone(),
-                stiffness: k_seat,
-                damping: b_seat,
-            }],
-            frame_friction: Vec::new(),
-            weighted: vec![comfort_weighting(seat.clone())?],
-            semi_active: SemiActive::read(&SPEC, values, &SEMI_ACTIVE)?,
-            body_outputs: &body_outputs,
-        };
+        let dofs = vec![
+            ("zs", "vs", ms),
+            ("zu", "vu", corner.mu),
+            ("z_seat", "v_seat", m_seat),
+        ];
+        let mut vehicle = Vehicle::new(&SPEC, dofs, effects.semi_active, &body_outputs);
+        vehicle.corners = vec![(corner, placement, effects.sets[0])];
+        vehicle.links = vec![Link {
+            coordinate: cushion.clone(),
+            stiffness: k_seat,
+            damping: b_seat,
+        }];
+        vehicle.weighted = vec![comfort_weighting(seat.clone())?];
         let motions = [
             ("seat", seat.clone()),
             ("body", body.clone()),
