@@ -177,15 +177,16 @@ def test_step_to_stop_time_within_tolerance_is_accepted(slave):
     assert slave.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(1.0, abs=1e-12)
 
 
-def test_parameters_whose_figures_overflow_are_refused_at_initialization(slave):
-    """Ks = 1e300 is finite and positive, but its modal figures are not: refused at
-    fmi2ExitInitializationMode naming the figure, not reported as OK with a NaN."""
+def test_parameters_beyond_any_suspension_are_refused_at_initialization_by_name(slave):
+    """Ks = 1e300 is finite and positive, but no suspension is that stiff, and its
+    motion would be too fast for a step's work to stay bounded: refused at
+    fmi2ExitInitializationMode naming Ks and why, not reported as OK with a NaN."""
     slave.fmu.setupExperiment(startTime=0.0)
     slave.fmu.enterInitializationMode()
     slave.fmu.setReal(slave.refs(["Ks", "zs0"]), [1e300, 0.01])
     assert status_of(slave.fmu.exitInitializationMode) == ERROR
     message = errors(slave)[-1]
-    assert "not finite" in message and ("_freq_hz" in message or "damping_ratio" in message)
+    assert "Ks = 1e300" in message and "fastest motion" in message, message
     # Getters stay usable in the error state, for diagnosis; steps are refused.
     assert status_of(slave.fmu.getReal, slave.refs(["Ks"])) == OK
     assert status_of(slave.fmu.doStep, 0.0, 0.01) == ERROR

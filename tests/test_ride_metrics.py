@@ -422,10 +422,10 @@ def test_statistics_of_a_plant_held_at_rest():
 
 @pytest.mark.parametrize("model", ["QuarterCar", "FullCar"])
 def test_statistics_read_every_step_equal_those_read_once(model):
-    """Issue 16: a step whose length has its integrals at hand adds its share at once,
-    through the forms' low-rank factors; steps nobody reads between wait in a pending sum
-    of outer products. Reading every step and reading only at the end must agree to
-    rounding over 2,000 steps."""
+    """Issue 16, then 28: each step adds its share at once, through the low-rank
+    factors of its length's integrals, whether or not anybody reads the figures in
+    between. Reading every step and reading only at the end agree to the last bit over
+    2,000 steps."""
     import drive
 
     def final(read_every_step):
@@ -454,7 +454,66 @@ def test_statistics_read_every_step_equal_those_read_once(model):
     assert len(every) >= 5
     for name, value in every.items():
         assert value > 0, name
-        assert abs(value - once[name]) <= 5e-14 * value, (name, value, once[name])
+        assert value == once[name], (name, value, once[name])
+
+
+def rollback_inputs(slave):
+    """The inputs a rollback test drives (not the damper commands), and a road for
+    each: smooth, with a bump, so that the statistics and peaks move."""
+    names = [v.name for v in slave.description.modelVariables
+             if v.causality == "input" and not v.name.startswith("Bs_cmd")]
+    return slave.refs(names), lambda t: [0.02 * np.sin((9 + 2 * k) * t) + 0.01 * np.exp(-((t - 0.25) / 0.02) ** 2)
+                                         for k in range(len(names))]
+
+
+@pytest.mark.parametrize("read_every_step", [True, False], ids=["read-every-step", "read-at-the-end"])
+@pytest.mark.parametrize("model", manifest.models(switch="statistics"))
+def test_rollback_continues_bit_for_bit(model, read_every_step):
+    """Issue 28: 200 steps, fmi2GetFMUstate, 100 steps, fmi2SetFMUstate, the same 100
+    steps again: every output, the statistics included, bit-identical; and the same
+    through a serialized state in another instance. Two step sizes alternate, so that
+    the integrals of both are formed before the state is taken."""
+    import drive
+    fmu_path = str(FMU_DIR / f"{model}.fmu")
+    first, other = drive.Slave(fmu_path), drive.Slave(fmu_path)
+    try:
+        outputs = [v.name for v in first.description.modelVariables if v.causality == "output"]
+        refs = first.refs(outputs)
+        inputs, road = rollback_inputs(first)
+        sizes = (1e-3, 2e-3)
+
+        def steps(slave, t, count, k0):
+            seen = []
+            for k in range(k0, k0 + count):
+                h = sizes[k % 2]
+                slave.fmu.setReal(inputs, road(t))
+                slave.fmu.doStep(t, h)
+                t += h
+                if read_every_step or k == k0 + count - 1:
+                    seen.append(slave.fmu.getReal(refs))
+            return t, seen
+
+        drive.initialize(first)
+        t, _ = steps(first, 0.0, 200, 0)
+        state = first.fmu.getFMUstate()
+        blob = first.fmu.serializeFMUstate(state)
+        _, once = steps(first, t, 100, 200)
+        first.fmu.setFMUstate(state)
+        _, again = steps(first, t, 100, 200)
+        assert again == once
+        drive.initialize(other)
+        restored = other.fmu.deSerializeFMUstate(blob)
+        other.fmu.setFMUstate(restored)
+        _, elsewhere = steps(other, t, 100, 200)
+        assert elsewhere == once
+        statistics = [outputs.index(s["name"]) for s in manifest.MODELS[model]["statistics"]]
+        assert all(once[-1][i] > 0 for i in statistics)
+        assert not first.messages and not other.messages, first.messages + other.messages
+        other.fmu.freeFMUstate(restored)
+        first.fmu.freeFMUstate(state)
+    finally:
+        first.close()
+        other.close()
 
 
 @pytest.mark.parametrize("model", manifest.models(switch="statistics"))
@@ -479,3 +538,30 @@ def test_statistics_switched_off_leave_every_other_output_unchanged(model):
             assert np.all(off[name] == 0.0), name
         else:
             assert np.array_equal(on[name], off[name]), name
+
+
+def test_a_step_too_long_for_the_maxima_is_refused_naming_the_way_out():
+    """Issue 28: the running maxima resolve the plant's fastest time scale, so a step
+    spanning more than their bound of them is refused at once, saying what to change,
+    never searched for minutes; with statistics off the same step is taken."""
+    import drive
+    from fmpy.fmi1 import FMICallException
+    fmu_path = str(FMU_DIR / "QuarterCar.fmu")
+    for statistics, long_step_ok in ((True, False), (False, True)):
+        slave = drive.Slave(fmu_path)
+        try:
+            drive.initialize(slave, {"statistics": statistics})
+            fmu = slave.fmu
+            fmu.setReal(slave.refs(["zr"]), [0.01])
+            fmu.doStep(0.0, 0.1)
+            if long_step_ok:
+                fmu.doStep(0.1, 60.0)
+                assert all(np.isfinite(fmu.getReal(slave.refs(["zs", "zu", "tire_force"]))))
+                assert not slave.messages, slave.messages
+            else:
+                with pytest.raises(FMICallException):
+                    fmu.doStep(0.1, 60.0)
+                message = slave.messages[-1][2]
+                assert "time scales" in message and "statistics = false" in message, message
+        finally:
+            slave.close()

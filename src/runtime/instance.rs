@@ -1209,6 +1209,39 @@ mod tests {
         assert_eq!(read(&mut inst, &watched), before);
     }
 
+    /// A restored state whose parameters are finite and of the right sign but stiff
+    /// beyond any suspension (its checksum made anew) is refused, naming the parameter,
+    /// before any step could take unbounded time; a stiff but physical one steps on.
+    #[test]
+    fn a_restored_state_with_a_stiff_parameter_is_refused_by_name() {
+        let mut source = initialized();
+        for k in 0..5 {
+            assert_eq!(source.do_step(k as f64 * 0.01, 0.01), Status::Ok);
+        }
+        for (kt, refused) in [(1e15, true), (1e20, true), (1e9, false)] {
+            let mut snapshot = source.snapshot();
+            snapshot.values[vr::Kt] = kt;
+            let bytes = snapshot.to_bytes();
+            let mut target = initialized();
+            let admitted = Snapshot::from_bytes(&bytes, target.guid())
+                .and_then(|snapshot| target.admit(&snapshot).map(|_| snapshot));
+            match admitted {
+                Err(reason) => {
+                    assert!(refused, "Kt = {kt}: {reason}");
+                    assert!(
+                        reason.contains("Kt = ") && reason.contains("fastest motion"),
+                        "{reason}"
+                    );
+                }
+                Ok(snapshot) => {
+                    assert!(!refused, "Kt = {kt} was accepted");
+                    assert_eq!(target.restore("fmi2SetFMUstate", &snapshot), Status::Ok);
+                    assert_eq!(target.do_step(target.time(), 0.01), Status::Ok);
+                }
+            }
+        }
+    }
+
     /// A small deterministic generator for the fuzz test (splitmix64).
     struct Mixer(u64);
 
@@ -1226,7 +1259,9 @@ mod tests {
         }
 
         fn hostile(&mut self) -> f64 {
-            const CHOICES: [f64; 10] = [
+            // Non-finite, zero, negative, ordinary, and magnitudes that pass a sign
+            // check but would make a plant stiff beyond any suspension.
+            const CHOICES: [f64; 12] = [
                 f64::NAN,
                 f64::INFINITY,
                 f64::NEG_INFINITY,
@@ -1237,6 +1272,8 @@ mod tests {
                 2.0,
                 1e308,
                 -1e-300,
+                1e15,
+                1e20,
             ];
             CHOICES[self.below(CHOICES.len())]
         }

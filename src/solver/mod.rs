@@ -31,6 +31,13 @@ pub enum SolverError {
     Shape,
     /// The system matrices could not be built.
     System(String),
+    /// A step spans more of the plant's fastest time scales than the running maxima
+    /// locate over one step.
+    StepTooLong {
+        h: f64,
+        time_scale: f64,
+        most: usize,
+    },
 }
 
 impl fmt::Display for SolverError {
@@ -42,6 +49,13 @@ impl fmt::Display for SolverError {
             SolverError::NonFinite => f.write_str("the step result is not finite"),
             SolverError::Shape => f.write_str("the system matrices do not fit together"),
             SolverError::System(why) => write!(f, "cannot build the system matrices: {why}"),
+            SolverError::StepTooLong { h, time_scale, most } => write!(
+                f,
+                "a step of {h} s spans {:.0} of the plant's fastest time scales ({time_scale:.3e} s), \
+                 more than the {most} over which the running maxima are located: take shorter \
+                 steps, or set statistics = false",
+                h / time_scale
+            ),
         }
     }
 }

@@ -10,8 +10,7 @@
 //! term positive semidefinite: no cancellation for a long step of a fast plant.
 //! Also the largest |y| over the step: at the ends of sub-intervals short against the
 //! fastest dynamics, and where y' changes sign inside one, located by Brent's method
-//! on the exact solution. Over many steps of one size the integrals add up as
-//! trace(Q_k sum of w0 w0'), so they can wait until they are read.
+//! on the exact solution.
 
 #![forbid(unsafe_code)]
 
@@ -83,6 +82,29 @@ pub fn sub_intervals(norm: f64, h: f64) -> usize {
         (size / 2.0).ceil().clamp(1.0, MOST_SUB_INTERVALS) as usize
     } else {
         1
+    }
+}
+
+/// Most sub-intervals the maxima locate over one step: a step of 32,768 times the
+/// fastest time scale. A longer one is refused rather than searched, so that a step's
+/// work stays bounded whatever the parameters.
+pub const MOST_MAXIMA_SUB_INTERVALS: usize = 16384;
+
+/// Past this many sub-intervals, one exponential carries w across them, not the series.
+const SERIES_PROPAGATION: usize = 32;
+
+/// The sub-intervals of [`MaximaRows::raise`] over a step of `h` (|M| t <= 2 each), or
+/// the error that says the step is too long for them.
+pub fn maxima_sub_intervals(norm: f64, h: f64) -> Result<usize, SolverError> {
+    let count = (norm * h / 2.0).ceil();
+    if count.is_finite() && count <= MOST_MAXIMA_SUB_INTERVALS as f64 {
+        Ok(count.max(1.0) as usize)
+    } else {
+        Err(SolverError::StepTooLong {
+            h,
+            time_scale: 1.0 / norm,
+            most: 2 * MOST_MAXIMA_SUB_INTERVALS,
+        })
     }
 }
 
@@ -160,14 +182,6 @@ impl StepIntegrals {
                 y * y
             })
             .sum()
-    }
-
-    /// The sum of the integrals of y_k^2 over steps from the w0 whose outer products
-    /// sum to `outer`: trace(Q_k outer).
-    pub fn trace_with(&self, k: usize, outer: &DMatrix<f64>) -> f64 {
-        self.forms
-            .get(k)
-            .map_or(0.0, |q| q.component_mul(outer).sum().max(0.0))
     }
 }
 
@@ -397,21 +411,23 @@ impl MaximaRows {
 
     /// Raise `largest[k]` (on entry the running peaks, or 0) to the largest |c_k w(t)|
     /// over [0, h] from w0 to w1 = e^{M h} w0, for each row with a maximum wanted: at
-    /// both ends, at the ends of [`sub_intervals`] (a step long against the dynamics),
-    /// and where y' changes sign inside one. There y(t) = sum_j (c M^j w) t^j / j!; when
-    /// its cubic's largest |value| plus the bound of the rest, g |w| t^4 / 4! (g the
-    /// kept |c M^4| e^{|M| t_max}), stays below the peak already held, the extremum
-    /// cannot raise it and is not located; else Brent's method locates it on the series
-    /// summed to below rounding. Allocates only for a step of several sub-intervals.
+    /// both ends, at the ends of [`maxima_sub_intervals`] (a step long against the
+    /// dynamics), and where y' changes sign inside one. There y(t) = sum_j (c M^j w)
+    /// t^j / j!; when its cubic's largest |value| plus the bound of the rest, g |w| t^4
+    /// / 4! (g the kept |c M^4| e^{|M| t_max}), stays below the peak already held, the
+    /// extremum cannot raise it and is not located; else Brent's method locates it on
+    /// the series summed to below rounding. A step of more sub-intervals than
+    /// [`MOST_MAXIMA_SUB_INTERVALS`] is refused: the work is bounded. Allocates only for
+    /// a step of several sub-intervals.
     pub fn raise(
         &self,
         system: &Propagator,
         (w0, w1): (&DVector<f64>, &DVector<f64>),
         h: f64,
         largest: &mut [f64],
-    ) {
+    ) -> Result<(), SolverError> {
         let (m, norm) = (&system.dense, system.norm);
-        let count = sub_intervals(norm, h);
+        let count = maxima_sub_intervals(norm, h)?;
         let width = h / count as f64;
         for (k, c) in self.rows.iter().enumerate() {
             if self.wanted[k] {
@@ -419,37 +435,37 @@ impl MaximaRows {
             }
         }
         if count == 1 {
-            self.raise_inside(system, (w0, w1), width, largest);
-            return;
+            self.raise_inside((w0, w1), width, largest);
+            return Ok(());
         }
-        // Sub-intervals short against the dynamics end where the series says; only a
-        // step of more than 4096 time scales takes the exponential.
-        let taylor = series_converges(norm, width);
-        let sub = if taylor { None } else { expm(&(m * width)) };
+        // Each sub-interval is short against the dynamics; past a few, one exponential
+        // carries w from one to the next cheaper than the series does.
+        let sub = if count > SERIES_PROPAGATION {
+            expm(&(m * width))
+        } else {
+            None
+        };
         let mut w = w0.clone();
         for j in 0..count {
             // The last sub-interval ends at the known w1.
             let next = match &sub {
                 _ if j + 1 == count => w1.clone(),
-                None if taylor => series_sum(&series_terms((m, norm), &w, width), w.len()),
                 Some(sub) => sub * &w,
-                None => w1.clone(),
+                None => series_sum(&series_terms((m, norm), &w, width), w.len()),
             };
-            self.raise_inside(system, (&w, &next), width, largest);
+            self.raise_inside((&w, &next), width, largest);
             w = next;
         }
+        Ok(())
     }
 
     /// [`MaximaRows::raise`] over one sub-interval of `width` from w to next.
     fn raise_inside(
         &self,
-        system: &Propagator,
         (w, next): (&DVector<f64>, &DVector<f64>),
         width: f64,
         largest: &mut [f64],
     ) {
-        let (m, norm) = (&system.dense, system.norm);
-        let taylor = series_converges(norm, width);
         let n = w.len();
         let (ws, nexts) = (w.as_slice(), next.as_slice());
         for (k, c) in self.rows.iter().enumerate() {
@@ -465,18 +481,16 @@ impl MaximaRows {
                 continue;
             }
             let powers = &self.powers[k];
-            if taylor {
-                let a0 = dot(c.as_slice(), ws);
-                let (a2, a3) = (
-                    dot(&powers[2 * n..3 * n], ws),
-                    dot(&powers[3 * n..4 * n], ws),
-                );
-                let reach: f64 = self.tails[k].iter().zip(ws).map(|(g, v)| g * v.abs()).sum();
-                let tail = reach * width.powi(4) / 24.0;
-                let bound = (cubic_largest([a0, r0, a2, a3], width) + tail) * (1.0 + 1e-9);
-                if bound < largest[k] {
-                    continue;
-                }
+            let a0 = dot(c.as_slice(), ws);
+            let (a2, a3) = (
+                dot(&powers[2 * n..3 * n], ws),
+                dot(&powers[3 * n..4 * n], ws),
+            );
+            let reach: f64 = self.tails[k].iter().zip(ws).map(|(g, v)| g * v.abs()).sum();
+            let tail = reach * width.powi(4) / 24.0;
+            let bound = (cubic_largest([a0, r0, a2, a3], width) + tail) * (1.0 + 1e-9);
+            if bound < largest[k] {
+                continue;
             }
             // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!, a_j = c M^j w.
             let mut a = [0.0; TAYLOR_TERMS];
@@ -498,26 +512,9 @@ impl MaximaRows {
             let (value_terms, rate_terms) = (polynomial(0), polynomial(1));
             let horner =
                 |p: &[f64; TAYLOR_TERMS], t: f64| p.iter().rev().fold(0.0, |sum, pj| sum * t + pj);
-            let value = if taylor {
-                let rate = |t: f64| horner(&rate_terms, t);
-                let (t, _) = brent(rate, (0.0, r0), (width, r1), 1e-13 * width, 100);
-                horner(&value_terms, t).abs()
-            } else {
-                // A sub-interval still long (a step of more than 4096 time scales):
-                // the exponential itself at each trial point.
-                let at = |t: f64, row: &DVector<f64>| match expm(&(m * t)) {
-                    Some(e) => row.dot(&(e * w)),
-                    None => f64::NAN,
-                };
-                let (t, _) = brent(
-                    |t| at(t, &self.rates[k]),
-                    (0.0, r0),
-                    (width, r1),
-                    1e-13 * width,
-                    100,
-                );
-                at(t, c).abs()
-            };
+            let rate = |t: f64| horner(&rate_terms, t);
+            let (t, _) = brent(rate, (0.0, r0), (width, r1), 1e-13 * width, 100);
+            let value = horner(&value_terms, t).abs();
             if value.is_finite() {
                 largest[k] = largest[k].max(value);
             }
@@ -603,7 +600,9 @@ mod tests {
             let system = Propagator::new(m.clone());
             let maxima = MaximaRows::new(&system, vec![c.clone()], &[true]);
             let mut peak = [0.0];
-            maxima.raise(&system, (&w0, &w1), h, &mut peak);
+            maxima
+                .raise(&system, (&w0, &w1), h, &mut peak)
+                .expect("raise");
             let peak = peak[0];
             let w = gramian(&m, &w0, h).expect("gramian");
             assert!(
@@ -646,7 +645,9 @@ mod tests {
             (sampled * (1.0 + 1e-7), sampled * (1.0 + 1e-7)),
         ] {
             let mut peak = [held];
-            maxima.raise(&system, (&w0, &w1), h, &mut peak);
+            maxima
+                .raise(&system, (&w0, &w1), h, &mut peak)
+                .expect("raise");
             assert!(
                 (peak[0] - expected).abs() < 1e-12,
                 "held {held}: {} vs {expected}",

@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "fmi2_resolve.h"
 
@@ -456,6 +457,36 @@ static void hostile(void) {
             EXPECT(SetReal(p, &bad_params[i].vr, 1, &bad_params[i].value), fmi2OK);
             EXPECT(EnterInitializationMode(p), fmi2OK);
             EXPECT(ExitInitializationMode(p), fmi2Error);
+            FreeInstance(p);
+        }
+    }
+
+    /* Stiff parameters that pass a sign check: refused at initialization for a motion
+       beyond any suspension, or stepped in bounded time; never a hang (the alarm ends
+       the program if a call does not return). */
+    {
+        double stiff[] = {1e15, 1e18, 1e20};
+        for (size_t i = 0; i < sizeof stiff / sizeof stiff[0]; i++) {
+            fmi2Component p = make("stiff");
+            SetupExperiment(p, fmi2False, 0, 0, fmi2False, 0);
+            EXPECT(SetReal(p, &VR_KT, 1, &stiff[i]), fmi2OK);
+            EXPECT(EnterInitializationMode(p), fmi2OK);
+            alarm(300);
+            int logs = logged;
+            fmi2Status status = ExitInitializationMode(p);
+            cases++;
+            if (status == fmi2Error) {
+                if (logged == logs || !strstr(last_message, "fastest motion")) {
+                    failed++;
+                    fprintf(stderr, "FAIL stiff %g refused without saying why: %s\n", stiff[i], last_message);
+                }
+            } else if (status == fmi2OK) {
+                for (int k = 0; k < 20; k++) EXPECT(DoStep(p, k * 1e-3, 1e-3, fmi2True), fmi2OK);
+            } else {
+                failed++;
+                fprintf(stderr, "FAIL stiff %g: ExitInitializationMode gave %d\n", stiff[i], (int)status);
+            }
+            alarm(0);
             FreeInstance(p);
         }
     }

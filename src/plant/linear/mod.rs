@@ -14,6 +14,7 @@
 pub mod statistics;
 pub mod structure;
 pub mod switched;
+pub mod time_scale;
 
 use crate::fmu::{
     check_saved_finite, saved_flag, Capability, Causality, Directional, ModalFigure, Model,
@@ -673,7 +674,6 @@ impl Prepared {
             now.mode = was.mode;
             now.prepare_current(&self.ports, continuous)?;
         }
-        fold_statistics(before)?;
         if let (Some(now), Some(was)) = (
             self.statistics.as_deref_mut(),
             before.statistics.as_deref_mut(),
@@ -727,6 +727,7 @@ impl<P: LinearPlant> Linear<P> {
         state: Option<&[f64]>,
     ) -> Result<(Prepared, Realisation), ModelError> {
         let realisation = P::realise(values)?;
+        time_scale::check(P::spec(), P::realise, values, &realisation)?;
         let start = state.unwrap_or(&realisation.initial_state);
         if start.len() != realisation.a.nrows() {
             return Err(ModelError::new(format!(
@@ -827,29 +828,7 @@ fn equilibrium(
         })
 }
 
-/// Integrate what the running statistics hold pending, with the plant in force.
-fn fold_statistics(prepared: &mut Prepared) -> Result<(), ModelError> {
-    let Some(s) = prepared.statistics.as_deref_mut() else {
-        return Ok(());
-    };
-    let sources = s.running.source_outputs();
-    let ports = &prepared.ports;
-    let Statistics {
-        running,
-        system,
-        rows,
-        ..
-    } = s;
-    match prepared.switched.as_deref_mut() {
-        Some(switched) => {
-            running.fold(&mut |mode| switched.statistics_system(mode, ports, &sources))
-        }
-        None => running.fold(&mut |_| Ok((system.clone(), rows.clone()))),
-    }
-}
-
-/// The running statistics go on through a retune: the accumulators are the run's
-/// (folded with the plant before it, see [`fold_statistics`]).
+/// The running statistics go on through a retune: the accumulators are the run's.
 fn carry_statistics(before: &Prepared, after: &mut Prepared) {
     if let (Some(old), Some(new)) = (
         before.statistics.as_deref(),
@@ -929,8 +908,7 @@ impl<P: LinearPlant> Model for Linear<P> {
                 // switches are integrated at once by their Taylor series: their modes
                 // and lengths recur too seldom.
                 match pieces.as_slice() {
-                    // A whole step in one mode: `add` leaves nothing changed on error by
-                    // itself (what it folded stays folded).
+                    // A whole step in one mode: `add` leaves nothing changed on error.
                     [piece] if piece.duration == h => {
                         s.running.add(piece.stretch(), systems)?;
                     }
@@ -1132,16 +1110,8 @@ impl<P: LinearPlant> Model for Linear<P> {
             running.prepare_current(&prepared.ports, continuous)?;
         }
         self.variants.clear();
-        let length = prepared
-            .switched
-            .as_deref()
-            .map_or(prepared.z.len(), |r| r.z_len());
-        let keys = prepared
-            .switched
-            .as_deref()
-            .map_or(1, |r| r.plant.piecewise.mode_count());
         let used = match prepared.statistics.as_deref_mut() {
-            Some(s) => s.running.restore(rest, length, keys)?,
+            Some(s) => s.running.restore(rest)?,
             None => 0,
         };
         if used != rest.len() {
@@ -1166,7 +1136,6 @@ impl<P: LinearPlant> Model for Linear<P> {
         let Some(prepared) = self.prepared.as_mut() else {
             return Ok(());
         };
-        fold_statistics(prepared)?;
         if let Some(s) = prepared.statistics.as_deref() {
             s.running.write(values);
         }
@@ -1274,9 +1243,6 @@ impl<P: LinearPlant> Model for Linear<P> {
 
     fn retune(&mut self, current: &[f64], tuned: &mut [f64]) -> Result<(), ModelError> {
         let prepared = self.prepared.as_mut().ok_or_else(not_initialized)?;
-        // What is pending belongs to the plant before; a failed retune keeps it folded,
-        // which changes no figure.
-        fold_statistics(prepared)?;
         if let Some(running) = prepared.switched.as_mut() {
             let after = P::realise(tuned)?;
             let plant = after

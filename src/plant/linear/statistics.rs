@@ -3,8 +3,9 @@
 //! is its RMS (the square root of the integral of its square over the elapsed time),
 //! one with `Max` the largest |<name>|. Each step adds its exact share ([`crate::solver::quadratic`]),
 //! so the figures do not depend on the step size. Owns the reading of the roles, the
-//! accumulators (they travel in the FMU state), their caches per step size, and the
-//! laziness that makes unread statistics almost free.
+//! accumulators (they travel in the FMU state) and their caches per step size. Each
+//! stretch's share depends on the stretch alone, never on what the caches hold, so a
+//! run restored from its FMU state continues bit for bit.
 
 #![forbid(unsafe_code)]
 
@@ -51,26 +52,15 @@ struct Source {
     max: Option<usize>,
 }
 
-/// How many (mode, step size) pairs keep their integrals, and how many stretches of
-/// distinct (mode, duration) wait to be integrated.
-const CACHE_SLOTS: usize = 4;
-const PENDING_SLOTS: usize = 8;
+/// How many (mode, step size) pairs keep their integrals: a master that cycles
+/// through up to eight step sizes forms each one's integrals once.
+const CACHE_SLOTS: usize = 8;
 
 /// w' = M w and the rows of the sources over w, for a mode.
 pub type System = (DMatrix<f64>, Vec<DVector<f64>>);
 
 /// Builds the [`System`] of a mode (the key) when a cache needs it.
 pub type Systems<'a> = &'a mut dyn FnMut(usize) -> Result<System, ModelError>;
-
-/// Stretches of one (mode, duration) not yet integrated: the sum of w0 w0' over them
-/// (each one's integral of y^2 is w0' Q w0, so their total is trace(Q sum)). A slot
-/// stays after its sum is integrated, empty (0 x 0), to mark a length that recurs.
-#[derive(Debug, Clone)]
-struct Pending {
-    key: usize,
-    duration: f64,
-    outer: DMatrix<f64>,
-}
 
 /// A mode's system and its sources' rows for the maxima, balanced (w = D w~, M~ =
 /// D^-1 M D, c~ = c D): the Taylor series of the stretches converge over intervals as
@@ -93,21 +83,20 @@ pub struct Accumulators {
     elapsed: f64,
 }
 
-/// The accumulators and their caches. The integrals are taken lazily: each step adds
-/// its start state's outer product to a pending sum, and Van Loan's integrals are
-/// computed only when the statistics are read (or too many step sizes wait), so that
-/// a run that never reads them never pays for them.
+/// The accumulators and their caches: a step of a length that recurs adds its share
+/// through the Van Loan integrals of its (mode, length), formed once and cached; a
+/// stretch whose length does not recur (an event's, an integrator's) is integrated by
+/// its Taylor series. The caches change the cost of a step, never its result.
 #[derive(Debug, Clone)]
 pub struct Running {
     sources: Vec<Source>,
     /// Whether each source has a maximum asked for.
     wanted: Vec<bool>,
-    /// The integral of each source's square so far, less what is pending.
+    /// The integral of each source's square so far.
     integral: Vec<f64>,
     /// The largest magnitude of each source so far (0 before the first step).
     peak: Vec<f64>,
     elapsed: f64,
-    pending: Vec<Pending>,
     forms: Vec<(usize, u64, StepIntegrals)>,
     modes: Vec<ModeRows>,
     /// Work space of a step, kept so that a step allocates nothing: the stretch's ends
@@ -150,7 +139,6 @@ impl Running {
             peak: vec![0.0; sources.len()],
             sources,
             elapsed: 0.0,
-            pending: Vec::new(),
             forms: Vec::new(),
             modes: Vec::new(),
             scaled: (DVector::zeros(0), DVector::zeros(0)),
@@ -210,7 +198,8 @@ impl Running {
             }
         }
         r.maxima
-            .raise(&r.system, (start, end), duration, &mut self.found);
+            .raise(&r.system, (start, end), duration, &mut self.found)
+            .map_err(failed)?;
         if self.found.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
@@ -229,68 +218,50 @@ impl Running {
     }
 
     /// A step of `duration` from w0 to w1 on the system of `key` in a run whose step
-    /// lengths may recur (Co-Simulation): a length whose Van Loan integrals are formed
-    /// adds its share at once through their factors; a length seen before (a slot has
-    /// it) waits in its pending sum until the statistics are read, one Van Loan per
-    /// length; a new length is integrated at once by its Taylor series and remembered,
-    /// so a run that changes its step every step never forms Van Loan's integrals.
+    /// lengths recur (Co-Simulation): its share through the factors of the Van Loan
+    /// integrals of (key, duration), formed at the first step of that length and kept.
     /// Nothing changes on error.
     pub fn add(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
         let Some(stretch) = stretch.lasting() else {
             return Ok(());
         };
-        let (key, ends, duration) = (stretch.key, stretch.ends, stretch.duration);
-        let bits = duration.to_bits();
-        if let Some(slot) = self.form_slot(key, bits) {
-            // Its integrals are at hand: add the step's share now, through the forms'
-            // factors, so that reading the statistics every step folds nothing.
-            self.peaks(stretch, systems)?;
-            let (integrals, w0) = (&self.forms[slot].2, ends.0.as_slice());
-            for (k, found) in self.found_integrals.iter_mut().enumerate() {
-                *found = integrals.integral_factored(k, w0);
-            }
-            if self.found_integrals.iter().any(|v| !v.is_finite()) {
-                return Err(ModelError::new(
-                    "the running statistics over the step are not finite",
-                ));
-            }
-            for (total, share) in self.integral.iter_mut().zip(&self.found_integrals) {
-                *total += share;
-            }
-            self.take_peaks(duration);
-            return Ok(());
-        }
-        let matches = |p: &Pending| p.key == key && p.duration.to_bits() == bits;
-        let Some(slot) = self.pending.iter().position(matches) else {
-            self.remember(key, duration, systems)?;
-            return self.add_piece(stretch, systems);
-        };
+        let slot = self.forms_of(stretch.key, stretch.duration, systems)?;
         self.peaks(stretch, systems)?;
-        let w0 = ends.0;
-        let outer = &mut self.pending[slot].outer;
-        if outer.nrows() != w0.len() {
-            *outer = DMatrix::zeros(w0.len(), w0.len());
+        let (integrals, w0) = (&self.forms[slot].2, stretch.ends.0.as_slice());
+        for (k, found) in self.found_integrals.iter_mut().enumerate() {
+            *found = integrals.integral_factored(k, w0);
         }
-        add_outer(outer, w0.as_slice());
-        self.take_peaks(duration);
+        if self.found_integrals.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::new(
+                "the running statistics over the step are not finite",
+            ));
+        }
+        for (total, share) in self.integral.iter_mut().zip(&self.found_integrals) {
+            *total += share;
+        }
+        self.take_peaks(stretch.duration);
         Ok(())
     }
 
-    /// Keep a slot for a new step length; the oldest goes when all are taken, what
-    /// they hold integrated first.
-    fn remember(&mut self, key: usize, duration: f64, systems: Systems) -> Result<(), ModelError> {
-        if self.pending.len() == PENDING_SLOTS {
-            if self.pending[0].outer.nrows() > 0 {
-                self.fold(systems)?;
-            }
-            self.pending.remove(0);
+    /// The slot of the integrals of mode `key` over `duration`, formed if no slot has
+    /// them (the oldest goes when all are taken).
+    fn forms_of(
+        &mut self,
+        key: usize,
+        duration: f64,
+        systems: Systems,
+    ) -> Result<usize, ModelError> {
+        let bits = duration.to_bits();
+        if let Some(slot) = self.form_slot(key, bits) {
+            return Ok(slot);
         }
-        self.pending.push(Pending {
-            key,
-            duration,
-            outer: DMatrix::zeros(0, 0),
-        });
-        Ok(())
+        let (system, rows) = systems(key)?;
+        let integrals = StepIntegrals::new(&system, &rows, duration).map_err(failed)?;
+        if self.forms.len() == CACHE_SLOTS {
+            self.forms.remove(0);
+        }
+        self.forms.push((key, bits, integrals));
+        Ok(self.forms.len() - 1)
     }
 
     /// A stretch whose length is not seen again (an event's, an integrator's step):
@@ -330,45 +301,7 @@ impl Running {
             .position(|(k, b, _)| *k == key && *b == bits)
     }
 
-    /// Integrate everything pending (Van Loan's integrals per (mode, duration), cached).
-    pub fn fold(&mut self, systems: Systems) -> Result<(), ModelError> {
-        if self.pending.iter().all(|p| p.outer.nrows() == 0) {
-            return Ok(());
-        }
-        let mut totals = self.integral.clone();
-        for p in self.pending.iter().filter(|p| p.outer.nrows() > 0) {
-            let bits = p.duration.to_bits();
-            let slot = match self.form_slot(p.key, bits) {
-                Some(slot) => slot,
-                None => {
-                    let (system, rows) = systems(p.key)?;
-                    let integrals =
-                        StepIntegrals::new(&system, &rows, p.duration).map_err(failed)?;
-                    if self.forms.len() == CACHE_SLOTS {
-                        self.forms.remove(0);
-                    }
-                    self.forms.push((p.key, bits, integrals));
-                    self.forms.len() - 1
-                }
-            };
-            let forms = &self.forms[slot].2;
-            for (k, total) in totals.iter_mut().enumerate() {
-                *total += forms.trace_with(k, &p.outer);
-            }
-        }
-        if totals.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::new(
-                "the running statistics over the steps are not finite",
-            ));
-        }
-        self.integral = totals;
-        for p in &mut self.pending {
-            p.outer = DMatrix::zeros(0, 0);
-        }
-        Ok(())
-    }
-
-    /// Write the statistics into `values` (after [`Running::fold`]): 0 before any time
+    /// Write the statistics into `values`: 0 before any time
     /// has passed. They depend on the run so far only (the last step's end with the
     /// inputs it held), never on an input set since: no direct feedthrough.
     pub fn write(&self, values: &mut [f64]) {
@@ -395,123 +328,47 @@ impl Running {
         }
     }
 
-    /// Put back what [`Running::accumulators`] took (add_piece leaves nothing pending).
+    /// Put back what [`Running::accumulators`] took.
     pub fn set_accumulators(&mut self, saved: Accumulators) {
         self.integral = saved.integral;
         self.peak = saved.peak;
         self.elapsed = saved.elapsed;
     }
 
-    /// Drop the cached integrals and transitions (the plant's matrices changed); what
-    /// is pending must be folded first.
+    /// Drop the cached integrals and transitions (the plant's matrices changed).
     pub fn forget_cache(&mut self) {
         self.forms.clear();
         self.modes.clear();
     }
 
-    /// The accumulators for the FMU state: elapsed time, integrals, peaks, then each
-    /// pending slot as (key, duration, whether it holds a sum, the sum's entries if so).
+    /// The accumulators for the FMU state: elapsed time, integrals, peaks.
     pub fn save(&self) -> Vec<f64> {
         let mut saved = vec![self.elapsed];
         saved.extend(&self.integral);
         saved.extend(&self.peak);
-        saved.push(self.pending.len() as f64);
-        for p in &self.pending {
-            saved.push(p.key as f64);
-            saved.push(p.duration);
-            saved.push(if p.outer.nrows() > 0 { 1.0 } else { 0.0 });
-            saved.extend(p.outer.iter());
-        }
         saved
     }
 
-    /// Take back accumulators from [`Running::save`] for a plant whose w has `length`
-    /// entries and whose keys are below `keys`, refusing numbers no run makes; returns
-    /// how many numbers it took.
-    pub fn restore(
-        &mut self,
-        saved: &[f64],
-        length: usize,
-        keys: usize,
-    ) -> Result<usize, ModelError> {
+    /// Take back accumulators from [`Running::save`], refusing numbers no run makes;
+    /// returns how many numbers it took.
+    pub fn restore(&mut self, saved: &[f64]) -> Result<usize, ModelError> {
         let bad = |why: String| ModelError::new(format!("the saved running statistics {why}"));
         let n = self.sources.len();
-        let head = 2 + 2 * n;
-        if saved.len() < head {
+        let Some(head) = saved.get(..1 + 2 * n) else {
             return Err(bad(format!(
-                "have {} numbers, at least {head} expected",
-                saved.len()
+                "have {} numbers, {} expected",
+                saved.len(),
+                1 + 2 * n
             )));
-        }
-        if let Some(v) = saved[..1 + 2 * n]
-            .iter()
-            .find(|v| !(v.is_finite() && **v >= 0.0))
-        {
+        };
+        if let Some(v) = head.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
             return Err(bad(format!("hold {v}, not a finite number >= 0")));
         }
-        let count = saved[head - 1];
-        if !(count.fract() == 0.0 && (0.0..=PENDING_SLOTS as f64).contains(&count)) {
-            return Err(bad(format!(
-                "have {count} pending sums, not 0 to {PENDING_SLOTS}"
-            )));
-        }
-        let mut pending = Vec::new();
-        let mut at = head;
-        for _ in 0..count as usize {
-            let Some(&[key, duration, filled]) = saved.get(at..at + 3) else {
-                return Err(bad(format!(
-                    "have {} numbers, more expected for pending sum {}",
-                    saved.len(),
-                    pending.len() + 1
-                )));
-            };
-            let size = match filled {
-                0.0 => 0,
-                1.0 => length,
-                _ => return Err(bad("hold a pending sum no run makes".to_string())),
-            };
-            let entries = saved.get(at + 3..at + 3 + size * size).ok_or_else(|| {
-                bad(format!(
-                    "have {} numbers, {} expected",
-                    saved.len(),
-                    at + 3 + size * size
-                ))
-            })?;
-            let fits = key.fract() == 0.0
-                && key >= 0.0
-                && key < keys as f64
-                && duration.is_finite()
-                && duration > 0.0;
-            if !fits || entries.iter().any(|v| !v.is_finite()) {
-                return Err(bad("hold a pending sum no run makes".to_string()));
-            }
-            pending.push(Pending {
-                key: key as usize,
-                duration,
-                outer: DMatrix::from_column_slice(size, size, entries),
-            });
-            at += 3 + size * size;
-        }
-        let total = at;
-        self.elapsed = saved[0];
-        self.integral.copy_from_slice(&saved[1..1 + n]);
-        self.peak.copy_from_slice(&saved[1 + n..1 + 2 * n]);
-        self.pending = pending;
+        self.elapsed = head[0];
+        self.integral.copy_from_slice(&head[1..1 + n]);
+        self.peak.copy_from_slice(&head[1 + n..]);
         self.last_completed = None;
-        Ok(total)
-    }
-}
-
-/// outer += w w' (both triangles: the sum is read as a whole), by columns, skipping
-/// the entries of w that are zero (the slopes of held inputs).
-fn add_outer(outer: &mut DMatrix<f64>, w: &[f64]) {
-    let n = w.len();
-    for (column, &wj) in outer.as_mut_slice().chunks_exact_mut(n).zip(w) {
-        if wj != 0.0 {
-            for (o, wi) in column.iter_mut().zip(w) {
-                *o += wi * wj;
-            }
-        }
+        Ok(head.len())
     }
 }
 
