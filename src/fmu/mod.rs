@@ -90,6 +90,13 @@ pub trait Model: Send {
     /// written once, by [`Model::initialize`]).
     fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]);
 
+    /// Write the computed locals (a plant's continuous states and their derivatives,
+    /// which Model Exchange reads and Co-Simulation seldom does) for the current state
+    /// and inputs: apart from the outputs, so that a step's outputs do not pay for them.
+    fn update_locals(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+        let _ = (values, input_slopes);
+    }
+
     /// First time derivatives of the outputs, written at the outputs' value references
     /// of `out` (same length as `values`), from the state equations and input slopes.
     fn output_derivatives(

@@ -507,6 +507,7 @@ impl Access {
     const SET_AFTER_INIT: u8 = 16;
     const COMPUTED: u8 = 32;
     const TUNABLE_PARAMETER: u8 = 64;
+    const LOCAL: u8 = 128;
 
     pub const fn of(v: &Variable) -> Access {
         let mut bits = match v.var_type {
@@ -527,6 +528,9 @@ impl Access {
             && matches!(v.variability, Variability::Tunable)
         {
             bits |= Self::TUNABLE_PARAMETER;
+        }
+        if matches!(v.causality, Causality::Local) {
+            bits |= Self::LOCAL;
         }
         Access(bits)
     }
@@ -554,6 +558,12 @@ impl Access {
     #[inline]
     pub fn computed(self) -> bool {
         self.0 & Self::COMPUTED != 0
+    }
+
+    /// A computed local (a state or a derivative): written apart from the outputs.
+    #[inline]
+    pub fn local(self) -> bool {
+        self.0 & Self::LOCAL != 0
     }
 
     /// A tunable parameter: setting it after initialization retunes the model.

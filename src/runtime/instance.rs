@@ -43,6 +43,9 @@ pub struct Instance {
     input_slopes: Vec<f64>,
     model: Box<dyn Model>,
     outputs_current: bool,
+    /// Whether the computed locals (states, derivatives) in `values` are current: only
+    /// while the outputs are, for the outputs are written first.
+    locals_current: bool,
     /// Whether the running statistics in `values` are current ([`Model::write_statistics`]).
     statistics_current: bool,
     /// Which value references are running statistics (computed only when read).
@@ -83,6 +86,7 @@ impl Instance {
             input_slopes: vec![0.0; entry.spec.variables.len()],
             model: (entry.create)(),
             outputs_current: false,
+            locals_current: false,
             statistics_current: false,
             statistic_outputs: (0..entry.spec.variables.len())
                 .map(|vr| entry.spec.statistic(vr).is_some())
@@ -258,6 +262,7 @@ impl Instance {
             return status;
         }
         self.outputs_current = true;
+        self.locals_current = false;
         self.state = match self.interface {
             Interface::CoSimulation => InstanceState::StepComplete,
             Interface::ModelExchange => InstanceState::EventMode,
@@ -339,6 +344,20 @@ impl Instance {
             .update_outputs(&mut self.values, &self.input_slopes);
         self.check_finite(function)?;
         self.outputs_current = true;
+        self.locals_current = false;
+        Ok(())
+    }
+
+    /// The outputs, and then the computed locals (states and derivatives), current.
+    fn refresh_locals(&mut self, function: impl Display + Copy) -> Result<(), Status> {
+        if self.outputs_current && self.locals_current {
+            return Ok(());
+        }
+        self.refresh_outputs(function)?;
+        self.model
+            .update_locals(&mut self.values, &self.input_slopes);
+        self.check_finite(function)?;
+        self.locals_current = true;
         Ok(())
     }
 
@@ -395,18 +414,26 @@ impl Instance {
         out: &mut [T],
         convert: impl Fn(f64) -> T,
     ) -> Status {
-        if !self.outputs_current {
-            let mut computed_needed = false;
+        if !(self.outputs_current && self.locals_current) {
+            let (mut computed_needed, mut locals_needed) = (false, false);
             for &vr in vrs {
                 match self.access(vr, expected) {
-                    Some(access) => computed_needed |= access.computed(),
+                    Some(access) => {
+                        computed_needed |= access.computed();
+                        locals_needed |= access.local();
+                    }
                     None => return self.refuse_lookup(vr, expected, function),
                 }
             }
-            if computed_needed {
-                if let Err(status) = self.refresh_outputs(function) {
-                    return status;
-                }
+            let refreshed = if locals_needed {
+                self.refresh_locals(function)
+            } else if computed_needed {
+                self.refresh_outputs(function)
+            } else {
+                Ok(())
+            };
+            if let Err(status) = refreshed {
+                return status;
             }
         }
         if !self.statistics_current
@@ -653,7 +680,7 @@ impl Instance {
         if let Err(status) = self.check_state_count(function, out.len()) {
             return status;
         }
-        if let Err(status) = self.refresh_outputs(function) {
+        if let Err(status) = self.refresh_locals(function) {
             return status;
         }
         for (slot, &(state, derivative)) in out.iter_mut().zip(&self.continuous) {
@@ -845,12 +872,9 @@ impl Instance {
             }
         }
         self.time = end;
-        self.model
-            .update_outputs(&mut self.values, &self.input_slopes);
-        if let Err(status) = self.check_finite(function) {
-            return status;
-        }
-        self.outputs_current = true;
+        // The outputs are computed when they are read (and checked finite then); the
+        // state the step wrote the solver has checked.
+        self.outputs_current = false;
         Status::Ok
     }
 

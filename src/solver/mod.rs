@@ -192,9 +192,10 @@ impl StepMatrices {
     }
 }
 
-/// How many step sizes the cache remembers: masters use one step size, or a regular
-/// one and a shorter last one.
-const CACHE_SLOTS: usize = 2;
+/// How many step sizes the cache remembers: most masters use one step size, or a
+/// regular one and a shorter last one; one that cycles through up to eight pays each
+/// size's exponential once. A slot holds matrices only once a step has used it.
+const CACHE_SLOTS: usize = 8;
 
 /// Step matrices cached per step size (by its exact bits). The system matrices are
 /// asked for only on a miss, so the cache need not keep them.

@@ -19,11 +19,10 @@ use crate::numerics::expm::expm;
 use crate::numerics::roots::brent;
 use nalgebra::{DMatrix, DVector};
 
-/// The integrals of one step size for a set of rows.
+/// The integrals of one step size for a set of rows, kept as factors only: Q_k itself
+/// is n x n, its factor n x (its numerical rank), a few columns over a short step.
 #[derive(Debug, Clone)]
 pub struct StepIntegrals {
-    /// Q_k, one per row asked for.
-    pub forms: Vec<DMatrix<f64>>,
     /// F_k' with Q_k = F_k' F_k to rounding, by columns: sqrt(lambda) v for the
     /// eigenpairs of Q_k above 1e-18 of its largest. Q_k is positive semidefinite of low
     /// numerical rank over a short step, so w0' Q_k w0 = |F_k w0|^2 costs a few dot
@@ -160,14 +159,7 @@ impl StepIntegrals {
             return Err(SolverError::NonFinite);
         }
         let factors = forms.iter().map(factor).collect();
-        Ok(StepIntegrals { forms, factors })
-    }
-
-    /// The integral of y_k^2 over the step from w0.
-    pub fn integral(&self, k: usize, w0: &DVector<f64>) -> f64 {
-        self.forms
-            .get(k)
-            .map_or(0.0, |q| w0.dot(&(q * w0)).max(0.0))
+        Ok(StepIntegrals { factors })
     }
 
     /// The integral of y_k^2 over the step from w0 through the factor: |F_k w0|^2.
@@ -586,15 +578,10 @@ mod tests {
                 .sum::<f64>()
                 * dt
                 / 3.0;
-            let exact = integrals.integral(0, &w0);
+            let exact = integrals.integral_factored(0, w0.as_slice());
             assert!(
                 (exact - simpson).abs() <= 1e-10 * simpson,
                 "{h}: {exact} vs {simpson}"
-            );
-            let factored = integrals.integral_factored(0, w0.as_slice());
-            assert!(
-                (factored - exact).abs() <= 1e-14 * exact,
-                "{h}: factored {factored} vs {exact}"
             );
             let w1 = expm(&(&m * h)).expect("expm") * &w0;
             let system = Propagator::new(m.clone());

@@ -26,6 +26,7 @@ use crate::solver::StepCache;
 use nalgebra::DMatrix;
 use statistics::Stretch;
 use std::marker::PhantomData;
+use std::ops::Range;
 
 /// Realises a linear plant for the parameters in a value array (the analyses and
 /// the model structure work on it).
@@ -434,26 +435,35 @@ impl SparseRows {
     }
 
     #[inline]
-    fn apply(&self, z: &[f64], mut write: impl FnMut(usize, f64)) {
+    fn apply(&self, z: &[f64], write: impl FnMut(usize, f64)) {
+        self.apply_rows(0..self.ends.len(), z, write);
+    }
+
+    /// The rows in `rows` alone (the outputs, or the states and derivatives), each
+    /// written with its index among all rows.
+    #[inline]
+    fn apply_rows(&self, rows: Range<usize>, z: &[f64], mut write: impl FnMut(usize, f64)) {
         if z.len() < self.width {
             // A short z (never from the glue): its missing entries read as zero.
             let mut padded = z.to_vec();
             padded.resize(self.width, 0.0);
-            return self.apply(&padded, write);
+            return self.apply_rows(rows, &padded, write);
         }
         let z = &z[..self.width];
-        let mut rest: &[(usize, f64)] = &self.entries;
-        let mut start = 0;
-        for (i, &end) in self.ends.iter().enumerate() {
-            let (row, tail) = rest.split_at((end - start).min(rest.len()));
-            rest = tail;
-            start = end;
+        let rows = rows.start.min(self.ends.len())..rows.end.min(self.ends.len());
+        let mut start = match rows.start {
+            0 => 0,
+            first => self.ends[first - 1],
+        };
+        for i in rows {
+            let end = self.ends[i];
             let mut sum = 0.0;
-            for &(column, coefficient) in row {
+            for &(column, coefficient) in self.entries.get(start..end).unwrap_or(&[]) {
                 if let Some(v) = z.get(column) {
                     sum += coefficient * v;
                 }
             }
+            start = end;
             write(i, sum);
         }
     }
@@ -640,15 +650,7 @@ impl Prepared {
     /// Put the inputs and their slopes into z; whether any slope is nonzero.
     #[inline]
     fn load_inputs(&mut self, values: &[f64], slopes: &[f64]) -> bool {
-        let (n, m) = (self.states, self.ports.inputs.len());
-        let mut ramped = false;
-        for (k, &vr) in self.ports.inputs.iter().enumerate() {
-            self.z[n + k] = values.get(vr).copied().unwrap_or(0.0);
-            let slope = slopes.get(vr).copied().unwrap_or(0.0);
-            self.z[n + m + k] = slope;
-            ramped |= slope != 0.0;
-        }
-        ramped
+        load_inputs(&mut self.z, self.states, &self.ports, values, slopes)
     }
 
     fn state(&self) -> &[f64] {
@@ -683,6 +685,33 @@ impl Prepared {
             now.running.forget_cache();
         }
         Ok(())
+    }
+}
+
+/// Put the inputs and their slopes into z = (x, u, u') after its `states` entries;
+/// whether any slope is nonzero.
+fn load_inputs(
+    z: &mut [f64],
+    states: usize,
+    ports: &Ports,
+    values: &[f64],
+    slopes: &[f64],
+) -> bool {
+    let m = ports.inputs.len();
+    let mut ramped = false;
+    for (k, &vr) in ports.inputs.iter().enumerate() {
+        z[states + k] = values.get(vr).copied().unwrap_or(0.0);
+        let slope = slopes.get(vr).copied().unwrap_or(0.0);
+        z[states + m + k] = slope;
+        ramped |= slope != 0.0;
+    }
+    ramped
+}
+
+/// Write row `i`'s value `y` to the variable it targets.
+fn put(targets: &[usize], values: &mut [f64], i: usize, y: f64) {
+    if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
+        *slot = y;
     }
 }
 
@@ -746,6 +775,51 @@ impl<P: LinearPlant> Linear<P> {
         }
         let prepared = Prepared::new(&realisation, P::spec(), &continuous, start, values);
         Ok((prepared, realisation))
+    }
+
+    /// Write the rows `rows` of [`Prepared::rows`] (outputs first, then the states and
+    /// their derivatives) for the current state and inputs; NaN when the realisation
+    /// for the inputs cannot be made.
+    fn write_rows(&mut self, rows: Range<usize>, values: &mut [f64], input_slopes: &[f64]) {
+        let scheduled = self.schedule(values);
+        let Some(prepared) = self.prepared.as_mut() else {
+            return;
+        };
+        let Prepared {
+            z,
+            rows: sparse,
+            targets,
+            constants,
+            switched,
+            ports,
+            states,
+            ..
+        } = prepared;
+        let written = match (scheduled, switched.as_deref_mut()) {
+            (Err(_), _) => Err(()),
+            (Ok(()), Some(running)) => {
+                let continuous = (targets.len() - ports.outputs.len()) / 2;
+                running.load(&z[..*states], ports, values, input_slopes);
+                running
+                    .apply_current(ports, continuous, rows.clone(), |i, y| {
+                        put(targets, values, i, y)
+                    })
+                    .map_err(|_| ())
+            }
+            (Ok(()), None) => {
+                load_inputs(z, *states, ports, values, input_slopes);
+                sparse.apply_rows(rows.clone(), z, |i, y| put(targets, values, i, y));
+                for &(i, k) in constants.iter().filter(|(i, _)| rows.contains(i)) {
+                    if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
+                        *slot += k;
+                    }
+                }
+                Ok(())
+            }
+        };
+        if written.is_err() {
+            rows.for_each(|i| put(targets, values, i, f64::NAN));
+        }
     }
 
     /// Make the realisation in force the one for the scheduling inputs in `values`
@@ -954,60 +1028,16 @@ impl<P: LinearPlant> Model for Linear<P> {
     }
 
     fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]) {
-        if self.schedule(values).is_err() {
-            if let Some(prepared) = self.prepared.as_ref() {
-                for &vr in &prepared.targets {
-                    if let Some(slot) = values.get_mut(vr) {
-                        *slot = f64::NAN;
-                    }
-                }
-            }
-            return;
-        }
-        let Some(prepared) = self.prepared.as_mut() else {
-            return;
-        };
-        if let Some(running) = prepared.switched.as_mut() {
-            let x = prepared.z[..prepared.states].to_vec();
-            let continuous = (prepared.targets.len() - prepared.ports.outputs.len()) / 2;
-            let targets = &prepared.targets;
-            let mut written = Vec::with_capacity(targets.len());
-            let result = running.outputs(
-                &x,
-                &prepared.ports,
-                values,
-                input_slopes,
-                continuous,
-                |i, y| {
-                    written.push((i, y));
-                },
-            );
-            let fill = if result.is_ok() { None } else { Some(f64::NAN) };
-            for (i, y) in written {
-                if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
-                    *slot = fill.unwrap_or(y);
-                }
-            }
-            return;
-        }
-        prepared.load_inputs(values, input_slopes);
-        let Prepared {
-            z,
-            rows,
-            targets,
-            constants,
-            ..
-        } = prepared;
-        rows.apply(z, |i, y| {
-            if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
-                *slot = y;
-            }
-        });
-        for &(i, k) in constants.iter() {
-            if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
-                *slot += k;
-            }
-        }
+        let outputs = self.prepared.as_ref().map_or(0, |p| p.ports.outputs.len());
+        self.write_rows(0..outputs, values, input_slopes);
+    }
+
+    fn update_locals(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+        let (outputs, rows) = self
+            .prepared
+            .as_ref()
+            .map_or((0, 0), |p| (p.ports.outputs.len(), p.targets.len()));
+        self.write_rows(outputs..rows, values, input_slopes);
     }
 
     fn output_derivatives(

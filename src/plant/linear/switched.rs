@@ -111,7 +111,8 @@ impl Running {
     }
 
     /// z from the state, the table's inputs and their slopes.
-    fn load(&mut self, x: &[f64], ports: &Ports, values: &[f64], slopes: &[f64]) {
+    /// Put the state, the inputs and their slopes into z.
+    pub fn load(&mut self, x: &[f64], ports: &Ports, values: &[f64], slopes: &[f64]) {
         let (n, m) = (self.states, ports.inputs.len());
         self.z[..n].copy_from_slice(x);
         for (k, &vr) in ports.inputs.iter().enumerate() {
@@ -187,15 +188,6 @@ impl Running {
     }
 
     /// The rows of the outputs, states and derivatives in the current mode.
-    fn current_rows(
-        &mut self,
-        ports: &Ports,
-        continuous: usize,
-    ) -> Result<&SparseRows, ModelError> {
-        self.prepare_current(ports, continuous)?;
-        self.prepared_rows()
-    }
-
     fn prepared_rows(&self) -> Result<&SparseRows, ModelError> {
         self.rows
             .get(&self.mode)
@@ -282,19 +274,21 @@ impl Running {
         Ok(SparseRows::new(&[&c, &d, &e]))
     }
 
-    /// Apply the current mode's rows at (x, u, u') and write each to its target.
-    pub fn outputs(
+    /// Apply the current mode's rows `rows` at the z last loaded ([`Running::load`]),
+    /// writing each with its index.
+    pub fn apply_current(
         &mut self,
-        x: &[f64],
         ports: &Ports,
-        values: &[f64],
-        slopes: &[f64],
         continuous: usize,
-        mut write: impl FnMut(usize, f64),
+        rows: std::ops::Range<usize>,
+        write: impl FnMut(usize, f64),
     ) -> Result<(), ModelError> {
-        self.load(x, ports, values, slopes);
-        let z = self.z.clone();
-        self.current_rows(ports, continuous)?.apply(&z, &mut write);
+        self.prepare_current(ports, continuous)?;
+        let sparse = self
+            .rows
+            .get(&self.mode)
+            .ok_or_else(|| ModelError::new(format!("mode {} is not prepared", self.mode)))?;
+        sparse.apply_rows(rows, &self.z, write);
         Ok(())
     }
 
