@@ -87,14 +87,17 @@ pub trait Model: Send {
     ) -> Result<(), ModelError>;
 
     /// Write the outputs for the current state and inputs (calculated parameters are
-    /// written once, by [`Model::initialize`]).
-    fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]);
+    /// written once, by [`Model::initialize`]); whether every value written is finite,
+    /// so that the caller checks what was written and nothing else.
+    fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]) -> bool;
 
     /// Write the computed locals (a plant's continuous states and their derivatives,
     /// which Model Exchange reads and Co-Simulation seldom does) for the current state
-    /// and inputs: apart from the outputs, so that a step's outputs do not pay for them.
-    fn update_locals(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+    /// and inputs: apart from the outputs, so that a step's outputs do not pay for them;
+    /// whether every value written is finite.
+    fn update_locals(&mut self, values: &mut [f64], input_slopes: &[f64]) -> bool {
         let _ = (values, input_slopes);
+        true
     }
 
     /// First time derivatives of the outputs, written at the outputs' value references

@@ -258,6 +258,7 @@ impl Instance {
         }
         self.model
             .update_outputs(&mut self.values, &self.input_slopes);
+        // Initialization also wrote the calculated parameters: check every value.
         if let Err(status) = self.check_finite(self.abi.named("ExitInitializationMode")) {
             return status;
         }
@@ -340,9 +341,14 @@ impl Instance {
                 return Err(self.fail_model(function, error));
             }
         }
-        self.model
+        let in_initialization = self.state == InstanceState::InitializationMode;
+        let finite = self
+            .model
             .update_outputs(&mut self.values, &self.input_slopes);
-        self.check_finite(function)?;
+        if !finite || in_initialization {
+            // In initialization the calculated parameters were written too.
+            self.check_finite(function)?;
+        }
         self.outputs_current = true;
         self.locals_current = false;
         Ok(())
@@ -354,9 +360,12 @@ impl Instance {
             return Ok(());
         }
         self.refresh_outputs(function)?;
-        self.model
-            .update_locals(&mut self.values, &self.input_slopes);
-        self.check_finite(function)?;
+        if !self
+            .model
+            .update_locals(&mut self.values, &self.input_slopes)
+        {
+            self.check_finite(function)?;
+        }
         self.locals_current = true;
         Ok(())
     }

@@ -19,15 +19,19 @@ use crate::numerics::expm::expm;
 use crate::numerics::roots::brent;
 use nalgebra::{DMatrix, DVector};
 
-/// The integrals of one step size for a set of rows, kept as factors only: Q_k itself
-/// is n x n, its factor n x (its numerical rank), a few columns over a short step.
+/// The integrals of one step size for a set of rows, kept as factors only: Q_k = F_k'
+/// F_k to rounding, with F_k' the columns sqrt(lambda) v for the eigenpairs of Q_k
+/// above 1e-18 of its largest (Q_k is n x n, F_k' n x its numerical rank). Every row's
+/// factor sits side by side in one row-major n x R table, so that F w0 for all rows is
+/// R-wide sums over the entries of w0 that are not zero (held inputs' slopes are).
 #[derive(Debug, Clone)]
 pub struct StepIntegrals {
-    /// F_k' with Q_k = F_k' F_k to rounding, by columns: sqrt(lambda) v for the
-    /// eigenpairs of Q_k above 1e-18 of its largest. Q_k is positive semidefinite of low
-    /// numerical rank over a short step, so w0' Q_k w0 = |F_k w0|^2 costs a few dot
-    /// products, not n^2.
-    factors: Vec<DMatrix<f64>>,
+    /// Row j holds entry j of every factor column, rows' columns one after the other.
+    table: Vec<f64>,
+    /// R, the factor columns of all rows together.
+    width: usize,
+    /// Where row k's columns start in a table row; the last entry is R.
+    starts: Vec<usize>,
 }
 
 /// Eigenvalues of a form below this share of its largest are dropped from its factor:
@@ -158,22 +162,45 @@ impl StepIntegrals {
         if !forms.iter().all(|q| q.iter().all(|v| v.is_finite())) {
             return Err(SolverError::NonFinite);
         }
-        let factors = forms.iter().map(factor).collect();
-        Ok(StepIntegrals { factors })
+        let factors: Vec<DMatrix<f64>> = forms.iter().map(factor).collect();
+        let mut starts = vec![0];
+        for f in &factors {
+            starts.push(starts.last().copied().unwrap_or(0) + f.ncols());
+        }
+        let width = starts.last().copied().unwrap_or(0);
+        let mut table = Vec::with_capacity(n * width);
+        for j in 0..n {
+            for f in &factors {
+                table.extend(f.row(j).iter());
+            }
+        }
+        Ok(StepIntegrals {
+            table,
+            width,
+            starts,
+        })
     }
 
-    /// The integral of y_k^2 over the step from w0 through the factor: |F_k w0|^2.
-    pub fn integral_factored(&self, k: usize, w0: &[f64]) -> f64 {
-        let Some(f) = self.factors.get(k) else {
-            return 0.0;
-        };
-        f.as_slice()
-            .chunks_exact(f.nrows().max(1))
-            .map(|column| {
-                let y: f64 = column.iter().zip(w0).map(|(a, b)| a * b).sum();
-                y * y
-            })
-            .sum()
+    /// The integral of each y_k^2 over the step from w0 into `out`: |F_k w0|^2, with
+    /// F w0 formed in `projection` (a buffer kept by the caller, so that a step
+    /// allocates nothing).
+    pub fn integrals(&self, w0: &[f64], projection: &mut Vec<f64>, out: &mut [f64]) {
+        projection.clear();
+        projection.resize(self.width, 0.0);
+        for (row, &w) in self.table.chunks_exact(self.width.max(1)).zip(w0) {
+            if w != 0.0 {
+                for (p, f) in projection.iter_mut().zip(row) {
+                    *p += f * w;
+                }
+            }
+        }
+        for (k, slot) in out.iter_mut().enumerate() {
+            let columns = match (self.starts.get(k), self.starts.get(k + 1)) {
+                (Some(&a), Some(&b)) => &projection[a..b],
+                _ => &[],
+            };
+            *slot = columns.iter().map(|y| y * y).sum();
+        }
     }
 }
 
@@ -578,7 +605,9 @@ mod tests {
                 .sum::<f64>()
                 * dt
                 / 3.0;
-            let exact = integrals.integral_factored(0, w0.as_slice());
+            let mut exact = [0.0];
+            integrals.integrals(w0.as_slice(), &mut Vec::new(), &mut exact);
+            let exact = exact[0];
             assert!(
                 (exact - simpson).abs() <= 1e-10 * simpson,
                 "{h}: {exact} vs {simpson}"

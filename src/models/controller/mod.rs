@@ -187,11 +187,12 @@ impl Model for Controller {
         Ok(())
     }
 
-    fn update_outputs(&mut self, values: &mut [f64], _slopes: &[f64]) {
+    fn update_outputs(&mut self, values: &mut [f64], _slopes: &[f64]) -> bool {
         if let Some(running) = &self.running {
             values[vr::Bs_cmd] = running.held.damping;
             values[vr::Fa] = running.held.force;
         }
+        values[vr::Bs_cmd].is_finite() && values[vr::Fa].is_finite()
     }
 
     /// Held outputs: their derivatives are zero between samples.

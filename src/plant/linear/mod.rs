@@ -779,12 +779,13 @@ impl<P: LinearPlant> Linear<P> {
 
     /// Write the rows `rows` of [`Prepared::rows`] (outputs first, then the states and
     /// their derivatives) for the current state and inputs; NaN when the realisation
-    /// for the inputs cannot be made.
-    fn write_rows(&mut self, rows: Range<usize>, values: &mut [f64], input_slopes: &[f64]) {
+    /// for the inputs cannot be made. Whether every value written is finite.
+    fn write_rows(&mut self, rows: Range<usize>, values: &mut [f64], input_slopes: &[f64]) -> bool {
         let scheduled = self.schedule(values);
         let Some(prepared) = self.prepared.as_mut() else {
-            return;
+            return true;
         };
+        let mut finite = true;
         let Prepared {
             z,
             rows: sparse,
@@ -802,16 +803,21 @@ impl<P: LinearPlant> Linear<P> {
                 running.load(&z[..*states], ports, values, input_slopes);
                 running
                     .apply_current(ports, continuous, rows.clone(), |i, y| {
+                        finite &= y.is_finite();
                         put(targets, values, i, y)
                     })
                     .map_err(|_| ())
             }
             (Ok(()), None) => {
                 load_inputs(z, *states, ports, values, input_slopes);
-                sparse.apply_rows(rows.clone(), z, |i, y| put(targets, values, i, y));
+                sparse.apply_rows(rows.clone(), z, |i, y| {
+                    finite &= y.is_finite();
+                    put(targets, values, i, y)
+                });
                 for &(i, k) in constants.iter().filter(|(i, _)| rows.contains(i)) {
                     if let Some(slot) = targets.get(i).and_then(|&vr| values.get_mut(vr)) {
                         *slot += k;
+                        finite &= slot.is_finite();
                     }
                 }
                 Ok(())
@@ -819,7 +825,9 @@ impl<P: LinearPlant> Linear<P> {
         };
         if written.is_err() {
             rows.for_each(|i| put(targets, values, i, f64::NAN));
+            return false;
         }
+        finite
     }
 
     /// Make the realisation in force the one for the scheduling inputs in `values`
@@ -1027,17 +1035,17 @@ impl<P: LinearPlant> Model for Linear<P> {
         Ok(())
     }
 
-    fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+    fn update_outputs(&mut self, values: &mut [f64], input_slopes: &[f64]) -> bool {
         let outputs = self.prepared.as_ref().map_or(0, |p| p.ports.outputs.len());
-        self.write_rows(0..outputs, values, input_slopes);
+        self.write_rows(0..outputs, values, input_slopes)
     }
 
-    fn update_locals(&mut self, values: &mut [f64], input_slopes: &[f64]) {
+    fn update_locals(&mut self, values: &mut [f64], input_slopes: &[f64]) -> bool {
         let (outputs, rows) = self
             .prepared
             .as_ref()
             .map_or((0, 0), |p| (p.ports.outputs.len(), p.targets.len()));
-        self.write_rows(outputs..rows, values, input_slopes);
+        self.write_rows(outputs..rows, values, input_slopes)
     }
 
     fn output_derivatives(

@@ -104,6 +104,8 @@ pub struct Running {
     scaled: (DVector<f64>, DVector<f64>),
     found: Vec<f64>,
     found_integrals: Vec<f64>,
+    /// F w0 of a step ([`StepIntegrals::integrals`]).
+    projection: Vec<f64>,
     /// Model Exchange: the time and the w = (x, u, u') of the last completed step.
     pub last_completed: Option<(f64, Vec<f64>)>,
 }
@@ -143,6 +145,7 @@ impl Running {
             modes: Vec::new(),
             scaled: (DVector::zeros(0), DVector::zeros(0)),
             found: Vec::new(),
+            projection: Vec::new(),
             last_completed: None,
         })
     }
@@ -228,9 +231,7 @@ impl Running {
         let slot = self.forms_of(stretch.key, stretch.duration, systems)?;
         self.peaks(stretch, systems)?;
         let (integrals, w0) = (&self.forms[slot].2, stretch.ends.0.as_slice());
-        for (k, found) in self.found_integrals.iter_mut().enumerate() {
-            *found = integrals.integral_factored(k, w0);
-        }
+        integrals.integrals(w0, &mut self.projection, &mut self.found_integrals);
         if self.found_integrals.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::new(
                 "the running statistics over the step are not finite",

@@ -70,14 +70,17 @@ impl<L: RoadLayout> Model for ProfileSource<L> {
         Ok(())
     }
 
-    fn update_outputs(&mut self, values: &mut [f64], _slopes: &[f64]) {
+    fn update_outputs(&mut self, values: &mut [f64], _slopes: &[f64]) -> bool {
+        let mut finite = true;
         if let Some(tracks) = &self.tracks {
             for tap in &tracks.taps {
                 let sample = tracks.profiles[tap.track].sample(self.time - tap.delay);
                 values[tap.zr] = sample.zr;
                 values[tap.zr_dot] = sample.zr_dot;
+                finite &= sample.zr.is_finite() && sample.zr_dot.is_finite();
             }
         }
+        finite
     }
 
     fn output_derivatives(&self, _: &[f64], _: &[f64], out: &mut [f64]) -> Result<(), ModelError> {
