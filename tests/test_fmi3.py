@@ -246,7 +246,7 @@ def fmi2_driver(tmp_path_factory):
 
 def quarter_car_token():
     description = fmpy.read_model_description(fmi3_fmu("QuarterCar"))
-    assert len(description.modelVariables) - 1 == 77  # the C driver's VR_TIME
+    assert len(description.modelVariables) - 1 == 78  # the C driver's VR_TIME
     return description.instantiationToken
 
 

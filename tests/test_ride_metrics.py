@@ -565,3 +565,38 @@ def test_a_step_too_long_for_the_maxima_is_refused_naming_the_way_out():
                 assert "time scales" in message and "statistics = false" in message, message
         finally:
             slave.close()
+
+
+@pytest.mark.parametrize("model", manifest.models(switch="comfort_filter"))
+def test_comfort_filter_switched_off_holds_it_at_rest_and_changes_nothing_else(model):
+    """Issue 28: with the Boolean parameter comfort_filter off the Wk states stay 0, and
+    so do the comfort figure and its statistics; every other output is bit-identical to
+    a run with the filter on (the filter is driven by the plant and never feeds back)."""
+    from fmpy import read_model_description
+    path = FMU_DIR / f"{model}.fmu"
+    variables = read_model_description(str(path)).modelVariables
+    outputs = [v.name for v in variables if v.causality == "output"]
+    filter_states = [s for s in manifest.states(model) if s.startswith("x_wk")]
+    assert len(filter_states) == 8
+    comfort = [n for n in outputs if n.endswith("_wk")]
+    comfort += [s["name"] for s in manifest.MODELS[model]["statistics"] if s["of"] in comfort]
+    inputs = [v.name for v in variables if v.causality == "input" and not v.name.startswith("Bs_cmd")]
+    grid = np.arange(0, 0.5 + 1e-9, 1e-3)
+    rng = np.random.default_rng(28)
+    drive_inputs = {name: np.cumsum(rng.normal(0, 1e-3, len(grid))) for name in inputs}
+    watched = outputs + filter_states
+    on = run_held(path, {}, grid, drive_inputs, watched)
+    off = run_held(path, {manifest.MODELS[model]["switches"]["comfort_filter"]: False}, grid, drive_inputs,
+                   watched)
+    for name in watched:
+        if name in comfort or name in filter_states:
+            assert np.any(on[name] != 0.0), name
+            assert np.all(off[name] == 0.0), name
+        else:
+            assert np.array_equal(on[name], off[name]), name
+
+
+def test_every_model_with_a_comfort_figure_can_switch_it_off():
+    """A model whose table has the Wk states has the comfort_filter switch."""
+    with_filter = [m for m in manifest.MODELS if any(s.startswith("x_wk") for s in manifest.states(m))]
+    assert with_filter and set(with_filter) == set(manifest.models(switch="comfort_filter"))

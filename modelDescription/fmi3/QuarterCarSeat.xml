@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuarterCarSeat" instantiationToken="{55ab7977-df9a-87bb-889e-0ac7cb358221}" description="3-DOF quarter car with a seat (seat mass M_seat on cushion K_seat, B_seat; body Ms; wheel Mu on spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuarterCarSeat" instantiationToken="{f725624c-3b20-829e-b478-99a524f5092b}" description="3-DOF quarter car with a seat (seat mass M_seat on cushion K_seat, B_seat; body Ms; wheel Mu on spring Ks, damper Bs, tire Kt) with exact steps" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="QuarterCarSeat" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="QuarterCarSeat" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -37,7 +37,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="5.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="84" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="85" description="simulation time, the independent variable" causality="independent" variability="continuous"/>
     <Float64 name="M_seat" valueReference="0" description="seat mass M_seat: the seat with its occupant" causality="parameter" variability="fixed" initial="exact" unit="kg" start="75.0"/>
     <Float64 name="K_seat" valueReference="1" description="seat cushion stiffness K_seat" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="45000.0"/>
     <Float64 name="B_seat" valueReference="2" description="seat cushion damping B_seat" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="800.0"/>
@@ -122,6 +122,7 @@
     <Float64 name="Bs_cmd" valueReference="81" description="The damping command, with semi_active: below Bs_min gives Bs_min, above Bs_max gives Bs_max" causality="input" variability="continuous" unit="N.s/m" start="1500.0"/>
     <Float64 name="Bs_applied" valueReference="82" description="The damping coefficient in force: the parameter, or with semi_active the clamped Bs_cmd" causality="output" variability="continuous" initial="calculated" unit="N.s/m"/>
     <Boolean name="statistics" valueReference="83" description="keep the running statistics rms_* and max_* (each step adds its exact share); off, they stay 0 and a step skips their work" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="comfort_filter" valueReference="84" description="step the ISO 2631-1 Wk comfort weighting and its 8 states; off, they and the comfort figure stay 0 and a step skips them" causality="parameter" variability="fixed" initial="exact" start="true"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="11" dependencies="36"/>

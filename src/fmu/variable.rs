@@ -211,17 +211,21 @@ pub enum Capability {
     TwoRateDamper,
     /// Damper coefficients commanded by an input, clamped and held over each step.
     SemiActive,
+    /// Step the ISO 2631-1 comfort weighting (off: its states stay 0, and so does the
+    /// comfort figure, and a step skips them).
+    ComfortFilter,
 }
 
 impl Capability {
     /// Every capability, in the order of the manifest.
-    pub const ALL: [Capability; 6] = [
+    pub const ALL: [Capability; 7] = [
         Capability::Statistics,
         Capability::StartInEquilibrium,
         Capability::TireLiftOff,
         Capability::EndStops,
         Capability::TwoRateDamper,
         Capability::SemiActive,
+        Capability::ComfortFilter,
     ];
 
     /// The capability's name in the manifest and the docs.
@@ -233,6 +237,7 @@ impl Capability {
             Capability::EndStops => "end_stops",
             Capability::TwoRateDamper => "two_rate_damper",
             Capability::SemiActive => "semi_active",
+            Capability::ComfortFilter => "comfort_filter",
         }
     }
 }

@@ -125,6 +125,18 @@ pub struct VelocityFed {
 }
 
 impl VelocityFed {
+    /// A filter of this order that stays at rest whatever drives it: its states held
+    /// at 0 and its output 0 (a weighting switched off keeps its place in the state).
+    pub fn at_rest(&self) -> VelocityFed {
+        let n = self.order();
+        VelocityFed {
+            a: DMatrix::zeros(n, n),
+            input: DVector::zeros(n),
+            c: DVector::zeros(n),
+            b: DVector::zeros(n),
+        }
+    }
+
     /// The state at the start for the velocity z' there, with the weighting at rest
     /// (it has seen no acceleration before).
     pub fn start(&self, rate: f64) -> DVector<f64> {

@@ -70,23 +70,31 @@ fn check_step(h: f64) -> Result<(), SolverError> {
     }
 }
 
-/// The size of the leading block of states that the others do not feed (A's upper
-/// right block zero), if there is one short of all states.
+/// The size of the largest leading block of states that the others do not feed (A's
+/// upper right block zero), if there is one short of all states: a plant before the
+/// weightings it drives, whether they are stepped or held.
 fn leading_block(a: &DMatrix<f64>) -> Option<usize> {
     let n = a.nrows();
-    (1..n).find(|&lead| (0..lead).all(|i| (lead..n).all(|j| a[(i, j)] == 0.0)))
+    (1..n)
+        .rev()
+        .find(|&lead| (0..lead).all(|i| (lead..n).all(|j| a[(i, j)] == 0.0)))
 }
 
 /// The discrete-time step of one step size `h`, stored as the rows of [Phi G0 G1]
 /// (or [Phi G0] until a step with input slopes needs G1), so that one dot product
-/// per state with z = (x, u0, u1) gives x(t + h).
+/// per state with z = (x, u0, u1) gives x(t + h). Only the states that move are stored,
+/// over the columns of z they read: a state whose rows of A and B are zero (a
+/// weighting switched off) keeps its value, and nothing computes it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepMatrices {
     pub step_size: f64,
     states: usize,
     inputs: usize,
     ramped: bool,
-    /// Row-major, `states` rows of `columns()` entries.
+    /// The states that move, and the columns of z their rows read.
+    moving: Vec<usize>,
+    read: Vec<usize>,
+    /// Row-major, a row of `read.len()` entries per moving state.
     rows: Vec<f64>,
 }
 
@@ -106,46 +114,61 @@ impl StepMatrices {
             return Err(SolverError::Shape);
         }
         let k = if ramped { n + 2 * m } else { n + m };
-        let mut augmented = vec![0.0; k * k];
-        for i in 0..n {
-            for j in 0..n {
-                augmented[i * k + j] = a[(i, j)] * h;
+        let held = |i: usize| a.row(i).iter().chain(b.row(i).iter()).all(|&v| v == 0.0);
+        let lead = leading_block(a);
+        // Dense rows of [Phi G0 G1], `k` entries each.
+        let mut full = vec![0.0; n * k];
+        match lead {
+            // A plant before weightings that are all held: the plant's exponential alone.
+            Some(lead) if (lead..n).all(held) => {}
+            _ => {
+                let mut augmented = vec![0.0; k * k];
+                for i in 0..n {
+                    for j in 0..n {
+                        augmented[i * k + j] = a[(i, j)] * h;
+                    }
+                    for j in 0..m {
+                        augmented[i * k + n + j] = b[(i, j)] * h;
+                    }
+                }
+                if ramped {
+                    for j in 0..m {
+                        augmented[(n + j) * k + n + m + j] = h;
+                    }
+                }
+                let exponential = expm_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
+                full.copy_from_slice(&exponential[..n * k]);
             }
-            for j in 0..m {
-                augmented[i * k + n + j] = b[(i, j)] * h;
-            }
-        }
-        if ramped {
-            for j in 0..m {
-                augmented[(n + j) * k + n + m + j] = h;
-            }
-        }
-        let exponential = expm_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
-        let mut rows = Vec::with_capacity(n * k);
-        for i in 0..n {
-            rows.extend_from_slice(&exponential[i * k..i * k + k]);
         }
         // States that later states do not feed (a plant before the weightings it
         // drives) take their rows from their own exponential: the whole one's scaling
         // suits its fastest part and would cost the slow leading block accuracy.
-        if let Some(lead) = leading_block(a) {
+        if let Some(lead) = lead {
             let sub = a.view((0, 0), (lead, lead)).into_owned();
             let sub_b = b.rows(0, lead).into_owned();
             let own = StepMatrices::new(&sub, &sub_b, h, ramped)?;
-            let own_columns = own.columns();
             for i in 0..lead {
-                let row = &mut rows[i * k..i * k + k];
+                let row = &mut full[i * k..i * k + k];
                 row.fill(0.0);
-                let own_row = &own.rows[i * own_columns..(i + 1) * own_columns];
-                row[..lead].copy_from_slice(&own_row[..lead]);
-                row[n..].copy_from_slice(&own_row[lead..]);
+                let (own_states, own_inputs) = row.split_at_mut(n);
+                own.row_into(i, &mut own_states[..lead], own_inputs);
             }
+        }
+        let moving: Vec<usize> = (0..n).filter(|&i| !held(i)).collect();
+        let read: Vec<usize> = (0..k)
+            .filter(|&j| moving.iter().any(|&i| full[i * k + j] != 0.0))
+            .collect();
+        let mut rows = Vec::with_capacity(moving.len() * read.len());
+        for &i in &moving {
+            rows.extend(read.iter().map(|&j| full[i * k + j]));
         }
         Ok(StepMatrices {
             step_size: h,
             states: n,
             inputs: m,
             ramped,
+            moving,
+            read,
             rows,
         })
     }
@@ -158,10 +181,31 @@ impl StepMatrices {
         }
     }
 
+    /// Row `i` of [Phi G0 G1], split into its state columns and its input columns.
+    fn row_into(&self, i: usize, states: &mut [f64], inputs: &mut [f64]) {
+        states.fill(0.0);
+        inputs.fill(0.0);
+        if i < states.len() && !self.moving.contains(&i) {
+            states[i] = 1.0;
+        }
+        let width = self.read.len();
+        if let Some(r) = self.moving.iter().position(|&s| s == i) {
+            for (&j, &v) in self.read.iter().zip(&self.rows[r * width..(r + 1) * width]) {
+                match j.checked_sub(self.states) {
+                    None => states[j] = v,
+                    Some(input) => inputs[input] = v,
+                }
+            }
+        }
+    }
+
     fn block(&self, first_column: usize, width: usize) -> DMatrix<f64> {
         let columns = self.columns();
+        let mut dense = vec![0.0; columns];
         DMatrix::from_fn(self.states, width, |i, j| {
-            self.rows[i * columns + first_column + j]
+            let (states, inputs) = dense.split_at_mut(self.states);
+            self.row_into(i, states, inputs);
+            dense[first_column + j]
         })
     }
 
@@ -185,9 +229,25 @@ impl StepMatrices {
     /// for ramped matrices when a slope is nonzero).
     #[inline]
     pub fn apply(&self, z: &[f64], next: &mut [f64]) {
-        let columns = self.columns();
-        for (out, row) in next.iter_mut().zip(self.rows.chunks_exact(columns)) {
-            *out = row.iter().zip(z).map(|(s, v)| s * v).sum();
+        let n = next.len().min(z.len());
+        next[..n].copy_from_slice(&z[..n]);
+        let width = self.read.len();
+        if width == 0 {
+            return;
+        }
+        let dense = width == self.columns();
+        for (&i, row) in self.moving.iter().zip(self.rows.chunks_exact(width)) {
+            let value = if dense {
+                row.iter().zip(z).map(|(s, v)| s * v).sum()
+            } else {
+                row.iter()
+                    .zip(&self.read)
+                    .map(|(s, &j)| s * z.get(j).copied().unwrap_or(0.0))
+                    .sum()
+            };
+            if let Some(slot) = next.get_mut(i) {
+                *slot = value;
+            }
         }
     }
 }

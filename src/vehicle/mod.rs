@@ -15,7 +15,7 @@ pub mod rows;
 pub mod semi_active;
 pub mod wiring;
 
-use crate::fmu::{ModelError, Variable};
+use crate::fmu::{Capability, ModelError, ModelSpec, Variable};
 use crate::plant::linear::{MechanicalOutputs, Ports, Term};
 use crate::plant::mechanical::modes::Motion;
 use crate::plant::mechanical::{body_point, Coordinate, Mechanism, Weighted};
@@ -288,17 +288,27 @@ pub struct BodyOutputs {
 pub const COMFORT: usize = 0;
 
 /// ISO 2631-1's Wk on the vertical acceleration of `point`, for [`Mechanism::weigh`]:
-/// the comfort figure of paper 1's body acceleration.
-pub fn comfort_weighting(point: Coordinate) -> Result<Weighted, ModelError> {
+/// the comfort figure of paper 1's body acceleration. With the table's switch
+/// `comfort_filter` off, a filter of Wk's order at rest: the states stay in the
+/// interface at 0, and the step skips them.
+pub fn comfort_weighting(
+    spec: &ModelSpec,
+    values: &[f64],
+    point: Coordinate,
+) -> Result<Weighted, ModelError> {
     let filter = WK
         .filter()
         .balanced()
         .velocity_fed()
         .ok_or_else(|| ModelError::new("the Wk weighting has a relative degree below 2"))?;
+    let switch = spec.switch(Capability::ComfortFilter).ok_or_else(|| {
+        ModelError::new("a table with the comfort weighting needs its switch comfort_filter")
+    })?;
+    let on = values.get(switch).is_some_and(|&v| v != 0.0);
     Ok(Weighted {
         name: "wk",
         coordinate: point,
-        filter,
+        filter: if on { filter } else { filter.at_rest() },
     })
 }
 

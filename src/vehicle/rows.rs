@@ -99,6 +99,19 @@ macro_rules! statistics_switch_row {
     };
 }
 
+/// The switch of the comfort weighting (on by default); a table with
+/// `comfort_filter_rows!` needs it: [`crate::vehicle::comfort_weighting`] refuses to
+/// realise a plant without it.
+#[macro_export]
+macro_rules! comfort_switch_row {
+    (() [$($done:tt)*] $($rest:tt)*) => {
+        $crate::variable_table! { @rows [$($done)*]
+            comfort_filter: boolean_parameter(true, "step the ISO 2631-1 Wk comfort weighting and its 8 states; off, they and the comfort figure stay 0 and a step skips them").switches($crate::fmu::Capability::ComfortFilter),
+            $($rest)*
+        }
+    };
+}
+
 /// The switch that starts a plant at rest in its static equilibrium; `$otherwise` says
 /// where it starts without.
 #[macro_export]

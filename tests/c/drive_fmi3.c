@@ -21,7 +21,7 @@
 #define VR_MS 0
 #define VR_ZR 10
 #define VR_ZS 12
-#define VR_TIME 77 /* the independent variable: one past the table */
+#define VR_TIME 78 /* the independent variable: one past the table */
 #define NX 12      /* continuous states: 4 mechanical, 8 of the Wk comfort weighting */
 
 static int failures = 0;

@@ -45,6 +45,7 @@ crate::variable_table! {
     comfort_filter_rows!(acc_seat_wk, "acc_seat", "seat"),
     comfort_statistics_rows!(rms_acc_seat_wk, max_acc_seat_wk, acc_seat_wk),
     statistics_switch_row!(),
+    comfort_switch_row!(),
 }
 
 crate::model_spec! {
@@ -75,7 +76,7 @@ impl LinearPlant for Body {
         let ports = Ports::of(&SPEC);
         let mut mechanism =
             Mechanism::new(&body.dofs(), ports.inputs.len()).with_rotations(body.rotations());
-        mechanism.weighted = vec![comfort_weighting(body.seat_point())?];
+        mechanism.weighted = vec![comfort_weighting(&SPEC, values, body.seat_point())?];
         let mounts = body.corner_mounts();
         mechanism.force(&mounts[0], ports.input(vr::F_fl)?);
         mechanism.force(&mounts[1], ports.input(vr::F_fr)?);

@@ -115,6 +115,7 @@ crate::variable_table! {
     mount_motion_rows!(2; vs_rl, acc_s_rl; "rear left"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
     mount_motion_rows!(3; vs_rr, acc_s_rr; "rear right"; zr_fl, zr_fr, zr_rl, zr_rr, Fa_fl, Fa_fr, Fa_rl, Fa_rr, Bs_cmd_fl, Bs_cmd_fr, Bs_cmd_rl, Bs_cmd_rr),
     statistics_switch_row!(),
+    comfort_switch_row!(),
 }
 
 crate::model_spec! {
@@ -214,7 +215,7 @@ impl LinearPlant for FullCar {
             .map(|((c, p), e)| (c, p, e))
             .collect();
         vehicle.links = springs.into();
-        vehicle.weighted = vec![comfort_weighting(body.seat_point())?];
+        vehicle.weighted = vec![comfort_weighting(&SPEC, values, body.seat_point())?];
         let pair = |left: usize, right: usize, sign: f64| {
             Coordinate(vec![(left, 0.5), (right, 0.5 * sign)])
         };

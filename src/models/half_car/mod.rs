@@ -84,6 +84,7 @@ crate::variable_table! {
     mount_motion_rows!(0; vs_f, acc_s_f; "front"; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
     mount_motion_rows!(1; vs_r, acc_s_r; "rear"; zr_f, zr_r, Fa_f, Fa_r, Bs_cmd_f, Bs_cmd_r),
     statistics_switch_row!(),
+    comfort_switch_row!(),
 }
 
 crate::model_spec! {
@@ -145,7 +146,7 @@ impl LinearPlant for HalfCar {
             (front, front_place, effects.sets[0]),
             (rear, rear_place, effects.sets[1]),
         ];
-        vehicle.weighted = vec![comfort_weighting(body.seat_point())?];
+        vehicle.weighted = vec![comfort_weighting(&SPEC, values, body.seat_point())?];
         let mut motions = body.motions();
         motions.extend(
             [

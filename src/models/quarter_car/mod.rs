@@ -63,6 +63,7 @@ crate::variable_table! {
     semi_active_rows!(),
     damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
+    comfort_switch_row!(),
 }
 
 crate::model_spec! {
@@ -128,7 +129,7 @@ pub fn realise(p: &Parameters, start: [f64; 4], values: &[f64]) -> Result<Realis
     let mut vehicle = Vehicle::new(&SPEC, dofs, effects.semi_active, &body_outputs);
     vehicle.corners = vec![(p.corner(), placement, effects.sets[0])];
     vehicle.frame_friction = vec![(body.clone(), body_friction)];
-    vehicle.weighted = vec![comfort_weighting(body.clone())?];
+    vehicle.weighted = vec![comfort_weighting(&SPEC, values, body.clone())?];
     let motions = vec![
         Motion {
             name: "body",

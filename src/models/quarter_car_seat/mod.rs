@@ -59,6 +59,7 @@ crate::variable_table! {
     semi_active_rows!(),
     damper_command_rows!(0; Bs_cmd, Bs_applied; "The", 1500.0),
     statistics_switch_row!(),
+    comfort_switch_row!(),
 }
 
 crate::model_spec! {
@@ -143,7 +144,7 @@ impl LinearPlant for QuarterCarSeat {
             stiffness: k_seat,
             damping: b_seat,
         }];
-        vehicle.weighted = vec![comfort_weighting(seat.clone())?];
+        vehicle.weighted = vec![comfort_weighting(&SPEC, values, seat.clone())?];
         let motions = [
             ("seat", seat.clone()),
             ("body", body.clone()),
