@@ -8,7 +8,7 @@
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::hint::black_box;
 use std::time::Instant;
-use suspension_fmu::fmu::Causality;
+use suspension_fmu::fmu::{Capability, Causality};
 use suspension_fmu::models::quarter_car::equations::Parameters;
 use suspension_fmu::models::quarter_car::ENTRY;
 use suspension_fmu::models::{find, ModelEntry};
@@ -154,12 +154,18 @@ impl Fmu {
     /// A fresh initialized QuarterCar with the Boolean parameters `flags` set to
     /// `values` in initialization mode.
     fn ready_with(&self, flags: &[c_uint], values: &[c_int]) -> Component {
+        self.ready_model_with(&self.guid, flags, values)
+    }
+
+    /// A fresh initialized instance of the model with this GUID, with the Boolean
+    /// parameters `flags` set to `values` in initialization mode.
+    fn ready_model_with(&self, guid: &CString, flags: &[c_uint], values: &[c_int]) -> Component {
         // SAFETY: a fresh instance; the arrays match their lengths.
         unsafe {
             let c = (self.instantiate)(
                 c"bench".as_ptr(),
                 1,
-                self.guid.as_ptr(),
+                guid.as_ptr(),
                 std::ptr::null(),
                 std::ptr::null(),
                 0,
@@ -662,11 +668,11 @@ fn main() {
         "every model (cycle: SetReal of every input + DoStep + GetReal of every output, 1 ms):"
     );
     println!();
-    println!("| model | states | inputs | outputs | cycle | floor | cycle / floor | new step size every step | instantiate + init + free | memory per instance |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("| model | states | inputs | outputs | cycle | floor | cycle / floor | 8 step sizes in turn | new step size every step | instantiate + init + free | memory per instance |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for row in &rows {
         println!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {:.1} µs | {:.0} bytes |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1} µs | {:.0} bytes |",
             row.id,
             row.states,
             row.inputs,
@@ -678,9 +684,77 @@ fn main() {
             } else {
                 "".to_string()
             },
+            nanoseconds(row.cycling),
             nanoseconds(row.change),
             row.lifecycle / 1000.0,
             row.bytes
+        );
+    }
+    println!();
+    println!("with the comfort filter and the statistics off (floor: the states that still move):");
+    println!();
+    println!("| model | cycle | floor | cycle / floor | memory per instance |");
+    println!("|---|---|---|---|---|");
+    for row in &rows {
+        if let Some((cycle, floor, bytes)) = row.lean {
+            println!(
+                "| {} | {} | {} | {:.2} | {bytes:.0} bytes |",
+                row.id,
+                nanoseconds(cycle),
+                nanoseconds(floor),
+                cycle / floor
+            );
+        }
+    }
+    println!();
+    println!("against issue 28's targets:");
+    let row = |id: &str| rows.iter().find(|r| r.id == id);
+    if let Some(qc) = row("QuarterCar") {
+        if let Some((lean, _, lean_bytes)) = qc.lean {
+            println!(
+                "  QuarterCar, filter and statistics off / floor of 4 states   {:>8.2}   [<= 1.5]",
+                lean / floor4
+            );
+            println!(
+                "  QuarterCar memory, filter and statistics off                 {:>8.0} bytes [<= 4096]",
+                lean_bytes
+            );
+        }
+        println!(
+            "  QuarterCar defaults / floor of its {plant_states} states with the statistics' least {:>8.2}   [<= 2]",
+            qc.cycle / floor_statistics
+        );
+        println!(
+            "  QuarterCar memory, defaults                                  {:>8.0} bytes [<= 10240]",
+            qc.bytes
+        );
+        println!(
+            "  QuarterCar instantiate + init + free                         {:>8.2} us [<= 5]",
+            qc.lifecycle / 1000.0
+        );
+        println!(
+            "  QuarterCar new step size every step                          {:>8.2} us [<= 10]",
+            qc.change / 1000.0
+        );
+        println!(
+            "  QuarterCar 8 step sizes in turn / one step size              {:>8.2}   [no exponential: ~1]",
+            qc.cycling / qc.cycle
+        );
+    }
+    for id in ["HalfCar", "FullCar"] {
+        if let Some(r) = row(id) {
+            let lean = r.lean.map_or(f64::NAN, |(c, f, _)| c / f);
+            println!(
+                "  {id:<8} defaults / floor {:>6.2}, everything off / its floor {:>6.2}   [<= 2, <= 2]",
+                r.cycle / r.floor,
+                lean
+            );
+        }
+    }
+    if let Some(r) = row("FullCar") {
+        println!(
+            "  FullCar new step size every step                             {:>8.2} us [<= 60]",
+            r.change / 1000.0
         );
     }
 }
@@ -789,9 +863,30 @@ struct ModelRow {
     outputs: usize,
     cycle: f64,
     floor: f64,
+    /// With the comfort filter and the statistics off (where the model has them): the
+    /// cycle, the floor of the states that still move, and the memory.
+    lean: Option<(f64, f64, f64)>,
     change: f64,
+    /// A master cycling through eight step sizes, after the first pass.
+    cycling: f64,
     lifecycle: f64,
     bytes: f64,
+}
+
+/// The Boolean switches that take the comfort filter and the statistics out of a
+/// model's step, and the states that then still move (the filter's 8 stay at rest).
+fn lean_switches(entry: &ModelEntry) -> (Vec<c_uint>, usize) {
+    let switches: Vec<c_uint> = [Capability::ComfortFilter, Capability::Statistics]
+        .iter()
+        .filter_map(|&c| entry.spec.switch(c))
+        .map(|vr| vr as c_uint)
+        .collect();
+    let held = if entry.spec.switch(Capability::ComfortFilter).is_some() {
+        8
+    } else {
+        0
+    };
+    (switches, sizes(entry).0 - held)
 }
 
 /// A model's fixed-step cycle (SetReal of every input, DoStep, GetReal of every
@@ -828,6 +923,25 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
             for k in 0..count {
                 step(c, t, h, &mut u, &mut y, k);
                 t += h;
+            }
+            black_box(&y);
+        }),
+    );
+    // Eight step sizes in turn, each seen before: no exponential after the first pass.
+    let sizes_in_turn: [f64; 8] = std::array::from_fn(|i| 1e-3 * (1.0 + 0.1 * i as f64));
+    for (k, &size) in sizes_in_turn.iter().enumerate() {
+        step(c, t, size, &mut u, &mut y, k);
+        t += size;
+    }
+    let mut turn = 0usize;
+    let cycling = report(
+        &format!("{id}: cycle through 8 step sizes in turn"),
+        measure(20_000, |count| {
+            for k in 0..count {
+                let size = sizes_in_turn[turn % 8];
+                turn += 1;
+                step(c, t, size, &mut u, &mut y, k);
+                t += size;
             }
             black_box(&y);
         }),
@@ -878,6 +992,41 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
         // SAFETY: each instance is freed once.
         unsafe { (fmu.free)(c) };
     }
+    let (switches, moving) = lean_switches(entry);
+    let lean = (!switches.is_empty()).then(|| {
+        let off = vec![0 as c_int; switches.len()];
+        let c = fmu.ready_model_with(&guid, &switches, &off);
+        let mut t = 0.0;
+        let cycle = report(
+            &format!("{id}: the same cycle, comfort filter and statistics off"),
+            measure(20_000, |count| {
+                for k in 0..count {
+                    step(c, t, h, &mut u, &mut y, k);
+                    t += h;
+                }
+                black_box(&y);
+            }),
+        );
+        // SAFETY: c is live and not used afterwards.
+        unsafe { (fmu.free)(c) };
+        let floor = report(
+            &format!("{id}: floor of its {moving} moving states"),
+            Floor::new(moving, m, p, 0).measure(),
+        );
+        let before = heap_bytes();
+        let instances: Vec<Component> = (0..count)
+            .map(|_| fmu.ready_model_with(&guid, &switches, &off))
+            .collect();
+        for &c in &instances {
+            step(c, 0.0, h, &mut u, &mut y, 0);
+        }
+        let bytes = (heap_bytes() - before) / count as f64;
+        for c in instances {
+            // SAFETY: each instance is freed once.
+            unsafe { (fmu.free)(c) };
+        }
+        (cycle, floor, bytes)
+    });
     println!();
     ModelRow {
         id: id.to_string(),
@@ -886,7 +1035,9 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
         outputs: p,
         cycle,
         floor,
+        lean,
         change,
+        cycling,
         lifecycle,
         bytes,
     }
