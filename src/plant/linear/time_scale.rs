@@ -35,6 +35,12 @@ pub fn check(
     values: &[f64],
     realisation: &Realisation,
 ) -> Result<(), ModelError> {
+    // A plain norm within the bound is accepted without balancing (the usual case, and
+    // cheap); the balanced norm is what judges a plant that looks fast, since a stiff
+    // plant's position and velocity states differ by its frequency.
+    if norm_inf(&realisation.a) <= FASTEST_RATE {
+        return Ok(());
+    }
     let rate = fastest_rate(&realisation.a);
     if rate <= FASTEST_RATE {
         return Ok(());
