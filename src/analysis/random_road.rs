@@ -59,10 +59,101 @@ pub enum Statistic {
     WhiteFeedthrough,
 }
 
-/// Solve A P + P A^T + Q = 0 for a symmetric Q (A stable), as one linear system in
-/// the n (n + 1) / 2 entries of P on and above the diagonal (the Kronecker form with
-/// the symmetry used: a quarter of the unknowns' cube of the full form's work).
+/// Solve A P + P A^T + Q = 0 for a symmetric Q (A stable) by Bartels and Stewart's
+/// method: A = U T U' with T quasi-triangular (real Schur), then T Y + Y T' = -U' Q U
+/// block by block from the last, P = U Y U'. O(n^3) instead of the Kronecker form's
+/// O(n^6), which stays as the fallback should the Schur form not converge.
 pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    if !a.is_square() || q.shape() != a.shape() {
+        return None;
+    }
+    // Balanced first (A~ = D^-1 A D, powers of two): then P = D P~ D with
+    // A~ P~ + P~ A~' + D^-1 Q D^-1 = 0, and states of mixed units keep their precision.
+    let (balanced, d) = crate::numerics::linear::balance(a);
+    let q_balanced = DMatrix::from_fn(q.nrows(), q.ncols(), |i, j| q[(i, j)] / (d[i] * d[j]));
+    let n = a.nrows();
+    match balanced.try_schur(f64::EPSILON, 100 * n.max(1)) {
+        Some(schur) => {
+            let (u, t) = schur.unpack();
+            let f = -(u.transpose() * q_balanced * &u);
+            let y = quasi_triangular_lyapunov(&t, &f)?;
+            let p = &u * y * u.transpose();
+            let p = DMatrix::from_fn(n, n, |i, j| p[(i, j)] * d[i] * d[j]);
+            Some((&p + p.transpose()) * 0.5)
+        }
+        None => lyapunov_kronecker(a, q),
+    }
+}
+
+/// The diagonal blocks of a quasi-triangular T: (first row, size 1 or 2).
+fn schur_blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
+    let n = t.nrows();
+    let mut blocks = Vec::new();
+    let mut i = 0;
+    while i < n {
+        let size = if i + 1 < n && t[(i + 1, i)] != 0.0 {
+            2
+        } else {
+            1
+        };
+        blocks.push((i, size));
+        i += size;
+    }
+    blocks
+}
+
+/// Y with T Y + Y T' = F for T quasi-triangular: block (k, l) from
+/// T_kk Y_kl + Y_kl T_ll' = F_kl - sum_{m > k} T_km Y_ml - sum_{m > l} Y_km T_lm',
+/// the later blocks first; each a Sylvester equation of at most 4 unknowns.
+fn quasi_triangular_lyapunov(t: &DMatrix<f64>, f: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = t.nrows();
+    let blocks = schur_blocks(t);
+    let mut y = DMatrix::<f64>::zeros(n, n);
+    for &(l, q) in blocks.iter().rev() {
+        for &(k, p) in blocks.iter().rev() {
+            let mut r = f.view((k, l), (p, q)).into_owned();
+            if k + p < n {
+                r -= t.view((k, k + p), (p, n - k - p)) * y.view((k + p, l), (n - k - p, q));
+            }
+            if l + q < n {
+                r -= y.view((k, l + q), (p, n - l - q))
+                    * t.view((l, l + q), (q, n - l - q)).transpose();
+            }
+            // (I_q (x) T_kk + T_ll (x) I_p) vec(Y_kl) = vec(R), vec by columns.
+            let size = p * q;
+            let mut system = DMatrix::<f64>::zeros(size, size);
+            for c in 0..q {
+                for i in 0..p {
+                    let row = c * p + i;
+                    for m in 0..p {
+                        system[(row, c * p + m)] += t[(k + i, k + m)];
+                    }
+                    for d in 0..q {
+                        system[(row, d * p + i)] += t[(l + c, l + d)];
+                    }
+                }
+            }
+            let rhs = DVector::from_iterator(
+                size,
+                (0..q)
+                    .flat_map(|c| (0..p).map(move |i| (i, c)))
+                    .map(|(i, c)| r[(i, c)]),
+            );
+            let solved = system.lu().solve(&rhs)?;
+            for c in 0..q {
+                for i in 0..p {
+                    y[(k + i, l + c)] = solved[c * p + i];
+                }
+            }
+        }
+    }
+    y.iter().all(|v| v.is_finite()).then_some(y)
+}
+
+/// The Kronecker form: one linear system in the n (n + 1) / 2 entries of P on and
+/// above the diagonal (the symmetry used: a quarter of the unknowns' cube of the full
+/// form's work).
+fn lyapunov_kronecker(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = a.nrows();
     let count = n * (n + 1) / 2;
     let index = |i: usize, j: usize| {
@@ -364,6 +455,34 @@ mod tests {
         let p = lyapunov(&a, &q).expect("stable");
         let residual = &a * &p + &p * a.transpose() + &q;
         assert!(residual.amax() < 1e-12, "{residual}");
+    }
+
+    /// Bartels and Stewart against the Kronecker form on a plant with real and complex
+    /// poles (1 x 1 and 2 x 2 Schur blocks), and its residual.
+    #[test]
+    fn bartels_stewart_agrees_with_the_kronecker_form() {
+        let a = DMatrix::from_row_slice(
+            5,
+            5,
+            &[
+                0.0, 1.0, 0.0, 0.0, 0.0, -40.0, -3.0, 12.0, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 8.0,
+                0.0, -900.0, -6.0, 0.0, 0.0, 0.0, 0.0, 0.0, -2.5,
+            ],
+        );
+        let b = DMatrix::from_row_slice(5, 2, &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.3, 1.0, 0.0, 2.0]);
+        let q = &b * b.transpose();
+        let fast = lyapunov(&a, &q).expect("stable");
+        let kronecker = lyapunov_kronecker(&a, &q).expect("stable");
+        let scale = kronecker.amax();
+        assert!(
+            (&fast - &kronecker).amax() <= 1e-12 * scale,
+            "{fast} vs {kronecker}"
+        );
+        let residual = &a * &fast + &fast * a.transpose() + &q;
+        assert!(residual.amax() <= 1e-12 * (a.amax() * scale), "{residual}");
+        assert!(schur_blocks(&a.clone().schur().unpack().1)
+            .iter()
+            .any(|&(_, size)| size == 2));
     }
 
     #[test]
