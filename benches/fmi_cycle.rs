@@ -1059,7 +1059,13 @@ fn profile_model(fmu: &Fmu, id: &str, h: f64, count: usize) {
         // SAFETY: a fresh instance, freed once.
         unsafe { (fmu.free)(c) };
     }
-    let c = fmu.ready_model(&guid);
+    // BENCH_PROFILE_LEAN=1: with the comfort filter and the statistics off.
+    let c = if std::env::var_os("BENCH_PROFILE_LEAN").is_some() {
+        let (switches, _) = lean_switches(entry);
+        fmu.ready_model_with(&guid, &switches, &vec![0; switches.len()])
+    } else {
+        fmu.ready_model(&guid)
+    };
     let mut u = vec![0.0; inputs.len()];
     let mut y = vec![0.0; outputs.len()];
     for k in 0..count {

@@ -423,20 +423,24 @@ impl Instance {
         out: &mut [T],
         convert: impl Fn(f64) -> T,
     ) -> Status {
-        if !(self.outputs_current && self.locals_current) {
-            let (mut computed_needed, mut locals_needed) = (false, false);
+        // One pass over the request finds what it reads that is stale: outputs, locals
+        // (states and derivatives), running statistics; none when all are current.
+        let locals_stale = !(self.outputs_current && self.locals_current);
+        if locals_stale || !self.statistics_current {
+            let (mut computed, mut locals, mut statistics) = (false, false, false);
             for &vr in vrs {
                 match self.access(vr, expected) {
                     Some(access) => {
-                        computed_needed |= access.computed();
-                        locals_needed |= access.local();
+                        computed |= access.computed();
+                        locals |= access.local();
                     }
                     None => return self.refuse_lookup(vr, expected, function),
                 }
+                statistics |= self.statistic_outputs.get(vr as usize) == Some(&true);
             }
-            let refreshed = if locals_needed {
+            let refreshed = if locals && locals_stale {
                 self.refresh_locals(function)
-            } else if computed_needed {
+            } else if computed {
                 self.refresh_outputs(function)
             } else {
                 Ok(())
@@ -444,16 +448,12 @@ impl Instance {
             if let Err(status) = refreshed {
                 return status;
             }
-        }
-        if !self.statistics_current
-            && vrs
-                .iter()
-                .any(|&vr| self.statistic_outputs.get(vr as usize) == Some(&true))
-        {
-            if let Err(error) = self.model.write_statistics(&mut self.values) {
-                return self.fail_model(function, error);
+            if statistics && !self.statistics_current {
+                if let Err(error) = self.model.write_statistics(&mut self.values) {
+                    return self.fail_model(function, error);
+                }
+                self.statistics_current = true;
             }
-            self.statistics_current = true;
         }
         // One pass that checks and copies (on a refusal the values are undefined). The
         // tables are taken into locals so that the writes to `out` cannot make the

@@ -155,9 +155,13 @@ impl StepMatrices {
             }
         }
         let moving: Vec<usize> = (0..n).filter(|&i| !held(i)).collect();
-        let read: Vec<usize> = (0..k)
+        let mut read: Vec<usize> = (0..k)
             .filter(|&j| moving.iter().any(|&i| full[i * k + j] != 0.0))
             .collect();
+        // Gathering z by index pays only when it leaves out a good share of the columns.
+        if read.len() * 4 > k * 3 {
+            read = (0..k).collect();
+        }
         let mut rows = Vec::with_capacity(moving.len() * read.len());
         for &i in &moving {
             rows.extend(read.iter().map(|&j| full[i * k + j]));
