@@ -1148,8 +1148,12 @@ impl<P: LinearPlant> Model for Linear<P> {
             running.prepare_current(&prepared.ports, continuous)?;
         }
         self.variants.clear();
+        let keys = prepared
+            .switched
+            .as_deref()
+            .map_or(1, |r| r.plant.piecewise.mode_count());
         let used = match prepared.statistics.as_deref_mut() {
-            Some(s) => s.running.restore(rest)?,
+            Some(s) => s.running.restore(rest, keys)?,
             None => 0,
         };
         if used != rest.len() {

@@ -52,9 +52,18 @@ struct Source {
     max: Option<usize>,
 }
 
-/// How many (mode, step size) pairs keep their integrals: a master that cycles
-/// through up to eight step sizes forms each one's integrals once.
+/// How many (mode, step length) pairs the run remembers: a master that cycles through
+/// up to eight step sizes forms each one's integrals once.
 const CACHE_SLOTS: usize = 8;
+
+/// A step length the run has met on a mode, and its integrals once formed (they are a
+/// function of the mode and the length alone, so when they are formed changes no bit).
+#[derive(Debug, Clone)]
+struct Length {
+    key: usize,
+    duration: f64,
+    integrals: Option<StepIntegrals>,
+}
 
 /// w' = M w and the rows of the sources over w, for a mode.
 pub type System = (DMatrix<f64>, Vec<DVector<f64>>);
@@ -97,7 +106,9 @@ pub struct Running {
     /// The largest magnitude of each source so far (0 before the first step).
     peak: Vec<f64>,
     elapsed: f64,
-    forms: Vec<(usize, u64, StepIntegrals)>,
+    /// The lengths met, oldest first: what decides a step's path, so it travels in the
+    /// FMU state (their integrals do not: they are formed again when needed).
+    lengths: Vec<Length>,
     modes: Vec<ModeRows>,
     /// Work space of a step, kept so that a step allocates nothing: the stretch's ends
     /// balanced, and the peaks found.
@@ -141,7 +152,7 @@ impl Running {
             peak: vec![0.0; sources.len()],
             sources,
             elapsed: 0.0,
-            forms: Vec::new(),
+            lengths: Vec::new(),
             modes: Vec::new(),
             scaled: (DVector::zeros(0), DVector::zeros(0)),
             found: Vec::new(),
@@ -221,17 +232,43 @@ impl Running {
     }
 
     /// A step of `duration` from w0 to w1 on the system of `key` in a run whose step
-    /// lengths recur (Co-Simulation): its share through the factors of the Van Loan
-    /// integrals of (key, duration), formed at the first step of that length and kept.
-    /// Nothing changes on error.
+    /// lengths may recur (Co-Simulation). A length met for the first time is integrated
+    /// by its Taylor series ([`Running::add_piece`]) and remembered; a remembered one
+    /// adds its share through the factors of its Van Loan integrals, formed at its
+    /// second step. The path depends on the lengths the run has met, which the FMU
+    /// state holds, so a restored run takes the same one. Nothing changes on error.
     pub fn add(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
         let Some(stretch) = stretch.lasting() else {
             return Ok(());
         };
-        let slot = self.forms_of(stretch.key, stretch.duration, systems)?;
+        let (key, duration) = (stretch.key, stretch.duration);
+        let bits = duration.to_bits();
+        let Some(slot) = self
+            .lengths
+            .iter()
+            .position(|l| l.key == key && l.duration.to_bits() == bits)
+        else {
+            self.add_piece(stretch, systems)?;
+            if self.lengths.len() == CACHE_SLOTS {
+                self.lengths.remove(0);
+            }
+            self.lengths.push(Length {
+                key,
+                duration,
+                integrals: None,
+            });
+            return Ok(());
+        };
+        if self.lengths[slot].integrals.is_none() {
+            let (system, rows) = systems(key)?;
+            let integrals = StepIntegrals::new(&system, &rows, duration).map_err(failed)?;
+            self.lengths[slot].integrals = Some(integrals);
+        }
         self.peaks(stretch, systems)?;
-        let (integrals, w0) = (&self.forms[slot].2, stretch.ends.0.as_slice());
-        integrals.integrals(w0, &mut self.projection, &mut self.found_integrals);
+        let w0 = stretch.ends.0.as_slice();
+        if let Some(integrals) = &self.lengths[slot].integrals {
+            integrals.integrals(w0, &mut self.projection, &mut self.found_integrals);
+        }
         if self.found_integrals.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::new(
                 "the running statistics over the step are not finite",
@@ -240,29 +277,8 @@ impl Running {
         for (total, share) in self.integral.iter_mut().zip(&self.found_integrals) {
             *total += share;
         }
-        self.take_peaks(stretch.duration);
+        self.take_peaks(duration);
         Ok(())
-    }
-
-    /// The slot of the integrals of mode `key` over `duration`, formed if no slot has
-    /// them (the oldest goes when all are taken).
-    fn forms_of(
-        &mut self,
-        key: usize,
-        duration: f64,
-        systems: Systems,
-    ) -> Result<usize, ModelError> {
-        let bits = duration.to_bits();
-        if let Some(slot) = self.form_slot(key, bits) {
-            return Ok(slot);
-        }
-        let (system, rows) = systems(key)?;
-        let integrals = StepIntegrals::new(&system, &rows, duration).map_err(failed)?;
-        if self.forms.len() == CACHE_SLOTS {
-            self.forms.remove(0);
-        }
-        self.forms.push((key, bits, integrals));
-        Ok(self.forms.len() - 1)
     }
 
     /// A stretch whose length is not seen again (an event's, an integrator's step):
@@ -293,13 +309,6 @@ impl Running {
         }
         self.take_peaks(duration);
         Ok(())
-    }
-
-    /// The slot of the cached integrals of mode `key` over a step of length `bits`.
-    fn form_slot(&self, key: usize, bits: u64) -> Option<usize> {
-        self.forms
-            .iter()
-            .position(|(k, b, _)| *k == key && *b == bits)
     }
 
     /// Write the statistics into `values`: 0 before any time
@@ -336,40 +345,81 @@ impl Running {
         self.elapsed = saved.elapsed;
     }
 
-    /// Drop the cached integrals and transitions (the plant's matrices changed).
+    /// Drop the cached integrals and transitions (the plant's matrices changed); the
+    /// lengths met stay, and their integrals are formed again for the new plant.
     pub fn forget_cache(&mut self) {
-        self.forms.clear();
+        for length in &mut self.lengths {
+            length.integrals = None;
+        }
         self.modes.clear();
     }
 
-    /// The accumulators for the FMU state: elapsed time, integrals, peaks.
+    /// The accumulators for the FMU state: elapsed time, integrals, peaks, then the
+    /// lengths met (their count, then each one's mode and length).
     pub fn save(&self) -> Vec<f64> {
         let mut saved = vec![self.elapsed];
         saved.extend(&self.integral);
         saved.extend(&self.peak);
+        saved.push(self.lengths.len() as f64);
+        for length in &self.lengths {
+            saved.extend([length.key as f64, length.duration]);
+        }
         saved
     }
 
-    /// Take back accumulators from [`Running::save`], refusing numbers no run makes;
-    /// returns how many numbers it took.
-    pub fn restore(&mut self, saved: &[f64]) -> Result<usize, ModelError> {
+    /// Take back accumulators from [`Running::save`] for a plant of `keys` modes,
+    /// refusing numbers no run makes; returns how many numbers it took.
+    pub fn restore(&mut self, saved: &[f64], keys: usize) -> Result<usize, ModelError> {
         let bad = |why: String| ModelError::new(format!("the saved running statistics {why}"));
         let n = self.sources.len();
-        let Some(head) = saved.get(..1 + 2 * n) else {
+        let head = 2 + 2 * n;
+        if saved.len() < head {
             return Err(bad(format!(
-                "have {} numbers, {} expected",
-                saved.len(),
-                1 + 2 * n
+                "have {} numbers, at least {head} expected",
+                saved.len()
             )));
-        };
-        if let Some(v) = head.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+        }
+        if let Some(v) = saved[..head - 1]
+            .iter()
+            .find(|v| !(v.is_finite() && **v >= 0.0))
+        {
             return Err(bad(format!("hold {v}, not a finite number >= 0")));
         }
-        self.elapsed = head[0];
-        self.integral.copy_from_slice(&head[1..1 + n]);
-        self.peak.copy_from_slice(&head[1 + n..]);
+        let count = saved[head - 1];
+        if !(count.fract() == 0.0 && (0.0..=CACHE_SLOTS as f64).contains(&count)) {
+            return Err(bad(format!(
+                "remember {count} step lengths, not 0 to {CACHE_SLOTS}"
+            )));
+        }
+        let end = head + 2 * count as usize;
+        let Some(pairs) = saved.get(head..end) else {
+            return Err(bad(format!("have {} numbers, {end} expected", saved.len())));
+        };
+        let mut lengths = Vec::with_capacity(CACHE_SLOTS);
+        for pair in pairs.chunks_exact(2) {
+            let (key, duration) = (pair[0], pair[1]);
+            let fits = key.fract() == 0.0
+                && key >= 0.0
+                && key < keys as f64
+                && duration.is_finite()
+                && duration > 0.0;
+            if !fits {
+                return Err(bad(format!(
+                    "remember a step of {duration} s in mode {key}, which no run makes"
+                )));
+            }
+            lengths.push(Length {
+                key: key as usize,
+                duration,
+                integrals: None,
+            });
+        }
+        self.elapsed = saved[0];
+        self.integral.copy_from_slice(&saved[1..1 + n]);
+        self.peak.copy_from_slice(&saved[1 + n..1 + 2 * n]);
+        self.lengths = lengths;
         self.last_completed = None;
-        Ok(head.len())
+        Ok(end)
     }
 }
 
