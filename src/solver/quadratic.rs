@@ -93,8 +93,19 @@ pub fn sub_intervals(norm: f64, h: f64) -> usize {
 /// work stays bounded whatever the parameters.
 pub const MOST_MAXIMA_SUB_INTERVALS: usize = 16384;
 
-/// Past this many sub-intervals, one exponential carries w across them, not the series.
-const SERIES_PROPAGATION: usize = 32;
+/// How many sub-interval widths keep their exponential ([`SubIntervals`]).
+const TRANSITION_SLOTS: usize = 8;
+
+/// What [`MaximaRows::raise`] keeps between steps that cut themselves into
+/// sub-intervals: e^{M t} for the widths t met (a function of M and t alone), and the
+/// ends of the sub-interval at hand, so that such a step allocates nothing once its
+/// width is known.
+#[derive(Debug, Clone, Default)]
+pub struct SubIntervals {
+    transitions: Vec<(u64, DMatrix<f64>)>,
+    start: DVector<f64>,
+    end: DVector<f64>,
+}
 
 /// The sub-intervals of [`MaximaRows::raise`] over a step of `h` (|M| t <= 2 each), or
 /// the error that says the step is too long for them.
@@ -444,9 +455,9 @@ impl MaximaRows {
         (w0, w1): (&DVector<f64>, &DVector<f64>),
         h: f64,
         largest: &mut [f64],
+        across: &mut SubIntervals,
     ) -> Result<(), SolverError> {
-        let (m, norm) = (&system.dense, system.norm);
-        let count = maxima_sub_intervals(norm, h)?;
+        let count = maxima_sub_intervals(system.norm, h)?;
         let width = h / count as f64;
         for (k, c) in self.rows.iter().enumerate() {
             if self.wanted[k] {
@@ -457,23 +468,41 @@ impl MaximaRows {
             self.raise_inside((w0, w1), width, largest);
             return Ok(());
         }
-        // Each sub-interval is short against the dynamics; past a few, one exponential
-        // carries w from one to the next cheaper than the series does.
-        let sub = if count > SERIES_PROPAGATION {
-            expm(&(m * width))
-        } else {
-            None
+        // Each sub-interval is short against the dynamics: one exponential of its width,
+        // kept per width, carries w from one to the next.
+        let SubIntervals {
+            transitions,
+            start,
+            end,
+        } = across;
+        let slot = match transitions
+            .iter()
+            .position(|(bits, _)| *bits == width.to_bits())
+        {
+            Some(slot) => slot,
+            None => {
+                let transition = expm(&(&system.dense * width)).ok_or(SolverError::NonFinite)?;
+                if transitions.len() == TRANSITION_SLOTS {
+                    transitions.remove(0);
+                }
+                transitions.push((width.to_bits(), transition));
+                transitions.len() - 1
+            }
         };
-        let mut w = w0.clone();
+        let transition = &transitions[slot].1;
+        start.clone_from(w0);
+        if end.len() != w0.len() {
+            *end = DVector::zeros(w0.len());
+        }
         for j in 0..count {
             // The last sub-interval ends at the known w1.
-            let next = match &sub {
-                _ if j + 1 == count => w1.clone(),
-                Some(sub) => sub * &w,
-                None => series_sum(&series_terms((m, norm), &w, width), w.len()),
-            };
-            self.raise_inside((&w, &next), width, largest);
-            w = next;
+            if j + 1 == count {
+                end.clone_from(w1);
+            } else {
+                end.gemv(1.0, transition, start, 0.0);
+            }
+            self.raise_inside((start, end), width, largest);
+            std::mem::swap(start, end);
         }
         Ok(())
     }
@@ -617,7 +646,13 @@ mod tests {
             let maxima = MaximaRows::new(&system, vec![c.clone()], &[true]);
             let mut peak = [0.0];
             maxima
-                .raise(&system, (&w0, &w1), h, &mut peak)
+                .raise(
+                    &system,
+                    (&w0, &w1),
+                    h,
+                    &mut peak,
+                    &mut SubIntervals::default(),
+                )
                 .expect("raise");
             let peak = peak[0];
             let w = gramian(&m, &w0, h).expect("gramian");
@@ -662,7 +697,13 @@ mod tests {
         ] {
             let mut peak = [held];
             maxima
-                .raise(&system, (&w0, &w1), h, &mut peak)
+                .raise(
+                    &system,
+                    (&w0, &w1),
+                    h,
+                    &mut peak,
+                    &mut SubIntervals::default(),
+                )
                 .expect("raise");
             assert!(
                 (peak[0] - expected).abs() < 1e-12,

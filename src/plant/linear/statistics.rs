@@ -10,7 +10,9 @@
 #![forbid(unsafe_code)]
 
 use crate::fmu::{Capability, ModelError, ModelSpec, Statistic};
-use crate::solver::quadratic::{stretch_integrals, MaximaRows, Propagator, StepIntegrals};
+use crate::solver::quadratic::{
+    stretch_integrals, MaximaRows, Propagator, StepIntegrals, SubIntervals,
+};
 use crate::solver::SolverError;
 use nalgebra::{DMatrix, DVector};
 
@@ -82,6 +84,8 @@ struct ModeRows {
     maxima: MaximaRows,
     /// D's diagonal.
     scale: DVector<f64>,
+    /// The maxima's sub-intervals over the mode's long steps.
+    across: SubIntervals,
 }
 
 /// The integrals, peaks and elapsed time of a [`Running`], without its caches.
@@ -183,6 +187,7 @@ impl Running {
             maxima: MaximaRows::new(&system, rows, &self.wanted),
             system,
             scale,
+            across: SubIntervals::default(),
         });
         Ok(self.modes.len() - 1)
     }
@@ -200,7 +205,7 @@ impl Running {
             return Ok(());
         }
         let slot = self.mode_rows(key, systems)?;
-        let r = &self.modes[slot];
+        let r = &mut self.modes[slot];
         let (start, end) = &mut self.scaled;
         for (scaled, w) in [(&mut *start, ends.0), (&mut *end, ends.1)] {
             if scaled.len() != w.len() {
@@ -212,7 +217,13 @@ impl Running {
             }
         }
         r.maxima
-            .raise(&r.system, (start, end), duration, &mut self.found)
+            .raise(
+                &r.system,
+                (start, end),
+                duration,
+                &mut self.found,
+                &mut r.across,
+            )
             .map_err(failed)?;
         if self.found.iter().all(|v| v.is_finite()) {
             Ok(())
