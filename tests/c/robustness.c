@@ -25,10 +25,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "fmi2_resolve.h"
 
+
+#ifdef _WIN32
+/* No alarm() on Windows: the test's own timeout ends a hang there. */
+static void watchdog(unsigned seconds) { (void)seconds; }
+#else
+#include <unistd.h>
+/* A call that does not return within `seconds` ends the program (0: no limit). */
+static void watchdog(unsigned seconds) { alarm(seconds); }
+#endif
 
 static const char *guid;
 static int cases = 0, failed = 0;
@@ -462,7 +470,7 @@ static void hostile(void) {
     }
 
     /* Stiff parameters that pass a sign check: refused at initialization for a motion
-       beyond any suspension, or stepped in bounded time; never a hang (the alarm ends
+       beyond any suspension, or stepped in bounded time; never a hang (the watchdog ends
        the program if a call does not return). */
     {
         double stiff[] = {1e15, 1e18, 1e20};
@@ -471,7 +479,7 @@ static void hostile(void) {
             SetupExperiment(p, fmi2False, 0, 0, fmi2False, 0);
             EXPECT(SetReal(p, &VR_KT, 1, &stiff[i]), fmi2OK);
             EXPECT(EnterInitializationMode(p), fmi2OK);
-            alarm(300);
+            watchdog(300);
             int logs = logged;
             fmi2Status status = ExitInitializationMode(p);
             cases++;
@@ -486,7 +494,7 @@ static void hostile(void) {
                 failed++;
                 fprintf(stderr, "FAIL stiff %g: ExitInitializationMode gave %d\n", stiff[i], (int)status);
             }
-            alarm(0);
+            watchdog(0);
             FreeInstance(p);
         }
     }
