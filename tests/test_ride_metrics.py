@@ -469,10 +469,11 @@ def rollback_inputs(slave):
 @pytest.mark.parametrize("read_every_step", [True, False], ids=["read-every-step", "read-at-the-end"])
 @pytest.mark.parametrize("model", manifest.models(switch="statistics"))
 def test_rollback_continues_bit_for_bit(model, read_every_step):
-    """Issue 28: 200 steps, fmi2GetFMUstate, 100 steps, fmi2SetFMUstate, the same 100
+    """Issue 28: 600 steps, fmi2GetFMUstate, 100 steps, fmi2SetFMUstate, the same 100
     steps again: every output, the statistics included, bit-identical; and the same
-    through a serialized state in another instance. Two step sizes alternate, so that
-    the integrals of both are formed before the state is taken."""
+    through a serialized state in another instance. Two step sizes alternate, 300 steps
+    each before the state is taken: past the 256 a length takes by its Taylor series,
+    so both paths and the switch between them are in the run."""
     import drive
     fmu_path = str(FMU_DIR / f"{model}.fmu")
     first, other = drive.Slave(fmu_path), drive.Slave(fmu_path)
@@ -494,17 +495,17 @@ def test_rollback_continues_bit_for_bit(model, read_every_step):
             return t, seen
 
         drive.initialize(first)
-        t, _ = steps(first, 0.0, 200, 0)
+        t, _ = steps(first, 0.0, 600, 0)
         state = first.fmu.getFMUstate()
         blob = first.fmu.serializeFMUstate(state)
-        _, once = steps(first, t, 100, 200)
+        _, once = steps(first, t, 100, 600)
         first.fmu.setFMUstate(state)
-        _, again = steps(first, t, 100, 200)
+        _, again = steps(first, t, 100, 600)
         assert again == once
         drive.initialize(other)
         restored = other.fmu.deSerializeFMUstate(blob)
         other.fmu.setFMUstate(restored)
-        _, elsewhere = steps(other, t, 100, 200)
+        _, elsewhere = steps(other, t, 100, 600)
         assert elsewhere == once
         statistics = [outputs.index(s["name"]) for s in manifest.MODELS[model]["statistics"]]
         assert all(once[-1][i] > 0 for i in statistics)

@@ -985,23 +985,16 @@ impl<P: LinearPlant> Model for Linear<P> {
                 let sources = s.running.source_outputs();
                 let ports = &prepared.ports;
                 let systems = &mut |mode| running.statistics_system(mode, ports, &sources);
-                // A whole step in one mode recurs (a run spends most steps without a
-                // switch): it takes the cached integrals. The stretches of a step that
-                // switches are integrated at once by their Taylor series: their modes
-                // and lengths recur too seldom.
-                match pieces.as_slice() {
-                    // A whole step in one mode: `add` leaves nothing changed on error.
-                    [piece] if piece.duration == h => {
-                        s.running.add(piece.stretch(), systems)?;
-                    }
-                    _ => {
-                        let before = s.running.accumulators();
-                        for piece in &pieces {
-                            if let Err(e) = s.running.add_piece(piece.stretch(), systems) {
-                                s.running.set_accumulators(before);
-                                return Err(e);
-                            }
-                        }
+                // Every stretch of a switched plant is integrated at once by its Taylor
+                // series: a switched run meets many (mode, length) pairs, and forming
+                // Van Loan's integrals of each (one exponential of twice w's size per
+                // statistic) costs far more than the series of its steps. The rule
+                // depends on the plant alone, so a restored run takes the same path.
+                let before = s.running.accumulators();
+                for piece in &pieces {
+                    if let Err(e) = s.running.add_piece(piece.stretch(), systems) {
+                        s.running.set_accumulators(before);
+                        return Err(e);
                     }
                 }
             }

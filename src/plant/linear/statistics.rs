@@ -58,12 +58,20 @@ struct Source {
 /// up to eight step sizes forms each one's integrals once.
 const CACHE_SLOTS: usize = 8;
 
-/// A step length the run has met on a mode, and its integrals once formed (they are a
-/// function of the mode and the length alone, so when they are formed changes no bit).
+/// Steps of one length taken by the Taylor series before its Van Loan integrals are
+/// formed: those cost an exponential of twice w's size per statistic (tens of
+/// milliseconds for FullCar), which a short run, or an instance among thousands, must
+/// not pay; a long run pays it once.
+const STEPS_BEFORE_FORMS: u32 = 256;
+
+/// A step length the run has met on a mode, how often, and its integrals once formed
+/// (they are a function of the mode and the length alone, so when they are formed
+/// changes no bit).
 #[derive(Debug, Clone)]
 struct Length {
     key: usize,
     duration: f64,
+    met: u32,
     integrals: Option<StepIntegrals>,
 }
 
@@ -243,33 +251,41 @@ impl Running {
     }
 
     /// A step of `duration` from w0 to w1 on the system of `key` in a run whose step
-    /// lengths may recur (Co-Simulation). A length met for the first time is integrated
-    /// by its Taylor series ([`Running::add_piece`]) and remembered; a remembered one
-    /// adds its share through the factors of its Van Loan integrals, formed at its
-    /// second step. The path depends on the lengths the run has met, which the FMU
-    /// state holds, so a restored run takes the same one. Nothing changes on error.
+    /// lengths may recur (Co-Simulation). The first [`STEPS_BEFORE_FORMS`] steps of a
+    /// length are integrated by its Taylor series ([`Running::add_piece`]); later ones add
+    /// their share through the factors of its Van Loan integrals. The path depends on the
+    /// lengths the run has met and how often, which the FMU state holds, so a restored run
+    /// takes the same one. Nothing changes on error.
     pub fn add(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
         let Some(stretch) = stretch.lasting() else {
             return Ok(());
         };
         let (key, duration) = (stretch.key, stretch.duration);
         let bits = duration.to_bits();
-        let Some(slot) = self
+        let slot = match self
             .lengths
             .iter()
             .position(|l| l.key == key && l.duration.to_bits() == bits)
-        else {
-            self.add_piece(stretch, systems)?;
-            if self.lengths.len() == CACHE_SLOTS {
-                self.lengths.remove(0);
+        {
+            Some(slot) => slot,
+            None => {
+                if self.lengths.len() == CACHE_SLOTS {
+                    self.lengths.remove(0);
+                }
+                self.lengths.push(Length {
+                    key,
+                    duration,
+                    met: 0,
+                    integrals: None,
+                });
+                self.lengths.len() - 1
             }
-            self.lengths.push(Length {
-                key,
-                duration,
-                integrals: None,
-            });
-            return Ok(());
         };
+        if self.lengths[slot].met < STEPS_BEFORE_FORMS {
+            self.add_piece(stretch, systems)?;
+            self.lengths[slot].met += 1;
+            return Ok(());
+        }
         if self.lengths[slot].integrals.is_none() {
             let (system, rows) = systems(key)?;
             let integrals = StepIntegrals::new(&system, &rows, duration).map_err(failed)?;
@@ -366,14 +382,14 @@ impl Running {
     }
 
     /// The accumulators for the FMU state: elapsed time, integrals, peaks, then the
-    /// lengths met (their count, then each one's mode and length).
+    /// lengths met (their count, then each one's mode, length and steps taken).
     pub fn save(&self) -> Vec<f64> {
         let mut saved = vec![self.elapsed];
         saved.extend(&self.integral);
         saved.extend(&self.peak);
         saved.push(self.lengths.len() as f64);
         for length in &self.lengths {
-            saved.extend([length.key as f64, length.duration]);
+            saved.extend([length.key as f64, length.duration, f64::from(length.met)]);
         }
         saved
     }
@@ -402,26 +418,29 @@ impl Running {
                 "remember {count} step lengths, not 0 to {CACHE_SLOTS}"
             )));
         }
-        let end = head + 2 * count as usize;
-        let Some(pairs) = saved.get(head..end) else {
+        let end = head + 3 * count as usize;
+        let Some(entries) = saved.get(head..end) else {
             return Err(bad(format!("have {} numbers, {end} expected", saved.len())));
         };
         let mut lengths = Vec::with_capacity(CACHE_SLOTS);
-        for pair in pairs.chunks_exact(2) {
-            let (key, duration) = (pair[0], pair[1]);
+        for entry in entries.chunks_exact(3) {
+            let (key, duration, met) = (entry[0], entry[1], entry[2]);
             let fits = key.fract() == 0.0
                 && key >= 0.0
                 && key < keys as f64
                 && duration.is_finite()
-                && duration > 0.0;
+                && duration > 0.0
+                && met.fract() == 0.0
+                && (0.0..=f64::from(STEPS_BEFORE_FORMS)).contains(&met);
             if !fits {
                 return Err(bad(format!(
-                    "remember a step of {duration} s in mode {key}, which no run makes"
+                    "remember {met} steps of {duration} s in mode {key}, which no run makes"
                 )));
             }
             lengths.push(Length {
                 key: key as usize,
                 duration,
+                met: met as u32,
                 integrals: None,
             });
         }
