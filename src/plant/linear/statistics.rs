@@ -262,24 +262,23 @@ impl Running {
         };
         let (key, duration) = (stretch.key, stretch.duration);
         let bits = duration.to_bits();
-        let slot = match self
+        let Some(slot) = self
             .lengths
             .iter()
             .position(|l| l.key == key && l.duration.to_bits() == bits)
-        {
-            Some(slot) => slot,
-            None => {
-                if self.lengths.len() == CACHE_SLOTS {
-                    self.lengths.remove(0);
-                }
-                self.lengths.push(Length {
-                    key,
-                    duration,
-                    met: 0,
-                    integrals: None,
-                });
-                self.lengths.len() - 1
+        else {
+            // A length met for the first time: remembered once its step succeeded.
+            self.add_piece(stretch, systems)?;
+            if self.lengths.len() == CACHE_SLOTS {
+                self.lengths.remove(0);
             }
+            self.lengths.push(Length {
+                key,
+                duration,
+                met: 1,
+                integrals: None,
+            });
+            return Ok(());
         };
         if self.lengths[slot].met < STEPS_BEFORE_FORMS {
             self.add_piece(stretch, systems)?;
