@@ -63,6 +63,8 @@ pub struct Mode {
     pub a: DMatrix<f64>,
     pub b: DMatrix<f64>,
     pub guards: Vec<Guard>,
+    /// How many of the last states are weightings the plant drives.
+    weightings: usize,
     cache: StepCache,
 }
 
@@ -72,7 +74,18 @@ impl Mode {
             a,
             b,
             guards,
+            weightings: 0,
             cache: StepCache::default(),
+        }
+    }
+
+    /// The mode of a plant whose last `weightings` states are weightings it drives
+    /// ([`StepMatrices::driving`]).
+    pub fn driving(self, weightings: usize) -> Self {
+        Mode {
+            weightings,
+            cache: StepCache::driving(weightings),
+            ..self
         }
     }
 
@@ -178,7 +191,7 @@ fn advance(mode: &Mode, x: &[f64], u: &[f64], slope: &[f64], ramped: bool, s: f6
         return x.to_vec();
     }
     let mut next = vec![0.0; x.len()];
-    match StepMatrices::new(&mode.a, &mode.b, s, ramped) {
+    match StepMatrices::driving(&mode.a, &mode.b, s, ramped, mode.weightings) {
         Ok(step) => step.apply(&layout(x, u, slope), &mut next),
         Err(_) => next.fill(f64::NAN),
     }

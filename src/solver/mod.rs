@@ -70,14 +70,46 @@ fn check_step(h: f64) -> Result<(), SolverError> {
     }
 }
 
-/// The size of the largest leading block of states that the others do not feed (A's
+/// The size of the smallest leading block of states that the others do not feed (A's
 /// upper right block zero), if there is one short of all states: a plant before the
 /// weightings it drives, whether they are stepped or held.
 fn leading_block(a: &DMatrix<f64>) -> Option<usize> {
+    (1..a.nrows()).find(|&lead| feeds_none_before(a, lead))
+}
+
+/// Whether no state from `lead` on feeds one before it (A's upper right block zero).
+fn feeds_none_before(a: &DMatrix<f64>, lead: usize) -> bool {
     let n = a.nrows();
-    (1..n)
-        .rev()
-        .find(|&lead| (0..lead).all(|i| (lead..n).all(|j| a[(i, j)] == 0.0)))
+    (0..lead).all(|i| (lead..n).all(|j| a[(i, j)] == 0.0))
+}
+
+/// The first `n` rows of e^{M h} for Van Loan's M over x' = A x + B u (with the
+/// inputs' slopes when `ramped`), row-major, `n + m` or `n + 2 m` entries each.
+fn exponential_rows(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    h: f64,
+    ramped: bool,
+) -> Result<Vec<f64>, SolverError> {
+    let (n, m) = (a.nrows(), b.ncols());
+    let k = if ramped { n + 2 * m } else { n + m };
+    let mut augmented = vec![0.0; k * k];
+    for i in 0..n {
+        for j in 0..n {
+            augmented[i * k + j] = a[(i, j)] * h;
+        }
+        for j in 0..m {
+            augmented[i * k + n + j] = b[(i, j)] * h;
+        }
+    }
+    if ramped {
+        for j in 0..m {
+            augmented[(n + j) * k + n + m + j] = h;
+        }
+    }
+    let mut exponential = expm_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
+    exponential.truncate(n * k);
+    Ok(exponential)
 }
 
 /// The discrete-time step of one step size `h`, stored as the rows of [Phi G0 G1]
@@ -107,6 +139,19 @@ impl StepMatrices {
         h: f64,
         ramped: bool,
     ) -> Result<Self, SolverError> {
+        Self::driving(a, b, h, ramped, 0)
+    }
+
+    /// [`StepMatrices::new`] for a plant whose last `weightings` states are weightings
+    /// it drives (the comfort filter): the plant's rows come from its own exponential,
+    /// so they are the same bits whether the weightings are stepped or held.
+    pub fn driving(
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        h: f64,
+        ramped: bool,
+        weightings: usize,
+    ) -> Result<Self, SolverError> {
         check_step(h)?;
         let n = a.nrows();
         let m = b.ncols();
@@ -115,43 +160,30 @@ impl StepMatrices {
         }
         let k = if ramped { n + 2 * m } else { n + m };
         let held = |i: usize| a.row(i).iter().chain(b.row(i).iter()).all(|&v| v == 0.0);
-        let lead = leading_block(a);
-        // Dense rows of [Phi G0 G1], `k` entries each.
-        let mut full = vec![0.0; n * k];
-        match lead {
-            // A plant before weightings that are all held: the plant's exponential alone.
-            Some(lead) if (lead..n).all(held) => {}
-            _ => {
-                let mut augmented = vec![0.0; k * k];
-                for i in 0..n {
-                    for j in 0..n {
-                        augmented[i * k + j] = a[(i, j)] * h;
-                    }
-                    for j in 0..m {
-                        augmented[i * k + n + j] = b[(i, j)] * h;
-                    }
-                }
-                if ramped {
-                    for j in 0..m {
-                        augmented[(n + j) * k + n + m + j] = h;
-                    }
-                }
-                let exponential = expm_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
-                full.copy_from_slice(&exponential[..n * k]);
+        let lead = match n.checked_sub(weightings) {
+            Some(plant) if weightings > 0 && plant > 0 && feeds_none_before(a, plant) => {
+                Some(plant)
             }
-        }
-        // States that later states do not feed (a plant before the weightings it
-        // drives) take their rows from their own exponential: the whole one's scaling
-        // suits its fastest part and would cost the slow leading block accuracy.
+            _ => leading_block(a),
+        };
+        // Dense rows of [Phi G0 G1], `k` entries each.
+        let mut full = match lead {
+            // A plant before weightings that are all held: the plant's exponential alone.
+            Some(lead) if (lead..n).all(held) => vec![0.0; n * k],
+            _ => exponential_rows(a, b, h, ramped)?,
+        };
+        // The leading block (the plant before the weightings it drives) takes its rows
+        // from its own exponential: the whole one's scaling suits its fastest part and
+        // would cost the slower plant accuracy. The weightings keep the whole one's.
         if let Some(lead) = lead {
             let sub = a.view((0, 0), (lead, lead)).into_owned();
             let sub_b = b.rows(0, lead).into_owned();
-            let own = StepMatrices::new(&sub, &sub_b, h, ramped)?;
-            for i in 0..lead {
-                let row = &mut full[i * k..i * k + k];
+            let own = exponential_rows(&sub, &sub_b, h, ramped)?;
+            let own_k = own.len() / lead;
+            for (row, own_row) in full.chunks_exact_mut(k).zip(own.chunks_exact(own_k)) {
                 row.fill(0.0);
-                let (own_states, own_inputs) = row.split_at_mut(n);
-                own.row_into(i, &mut own_states[..lead], own_inputs);
+                row[..lead].copy_from_slice(&own_row[..lead]);
+                row[n..].copy_from_slice(&own_row[lead..]);
             }
         }
         let moving: Vec<usize> = (0..n).filter(|&i| !held(i)).collect();
@@ -267,12 +299,22 @@ const CACHE_SLOTS: usize = 8;
 pub struct StepCache {
     slots: [Option<StepMatrices>; CACHE_SLOTS],
     next_slot: usize,
+    /// The system's trailing weighting states ([`StepMatrices::driving`]).
+    weightings: usize,
 }
 
 /// Builds (A, B) on a cache miss.
 pub type SystemResult = Result<(DMatrix<f64>, DMatrix<f64>), SolverError>;
 
 impl StepCache {
+    /// The cache of a system whose last `weightings` states are weightings it drives.
+    pub fn driving(weightings: usize) -> Self {
+        StepCache {
+            weightings,
+            ..StepCache::default()
+        }
+    }
+
     /// The step matrices for `h` (with G1 when `ramped`), from the cache or computed
     /// from `system()` = (A, B).
     #[inline]
@@ -305,7 +347,7 @@ impl StepCache {
     ) -> Result<usize, SolverError> {
         check_step(h)?;
         let (a, b) = system()?;
-        let step = StepMatrices::new(&a, &b, h, ramped)?;
+        let step = StepMatrices::driving(&a, &b, h, ramped, self.weightings)?;
         // Replace the same step size's held-only entry, if there is one.
         let slot = self
             .slots

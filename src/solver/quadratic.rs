@@ -236,11 +236,60 @@ pub fn stretch_integrals(
         let w = gramian(m, w0, h)?;
         return Ok(rows.iter().map(|c| c.dot(&(&w * c)).max(0.0)).collect());
     }
+    integrate_by_series((m, norm), rows, w0, (count, width), |_, _, _| {})
+}
+
+/// The integrals of [`stretch_integrals`] and the peaks of [`MaximaRows::raise`] over
+/// one stretch from w0 to w1, on one Taylor series per sub-interval: no exponential,
+/// so a step length met for the first time costs a few matrix-vector products. `None`
+/// when the stretch is too long for the series; then take the two apart.
+pub fn stretch_series(
+    system: &Propagator,
+    maxima: &MaximaRows,
+    (w0, w1): (&DVector<f64>, &DVector<f64>),
+    h: f64,
+    largest: &mut [f64],
+) -> Result<Option<Vec<f64>>, SolverError> {
+    let (m, norm) = (&system.dense, system.norm);
+    let n = m.nrows();
+    let fits = w0.len() == n && w1.len() == n && maxima.rows.iter().all(|c| c.len() == n);
+    halving(m, h, fits)?;
+    let count = sub_intervals(norm, h);
+    let width = h / count as f64;
+    if !series_converges(norm, width) {
+        return Ok(None);
+    }
+    maxima.raise_at(w0, largest);
+    let totals = integrate_by_series(
+        (m, norm),
+        &maxima.rows,
+        w0,
+        (count, width),
+        |j, start, end| {
+            // The last sub-interval ends at the known w1.
+            let end = if j + 1 == count { w1 } else { end };
+            maxima.raise_inside((start, end), width, largest);
+        },
+    )?;
+    Ok(Some(totals))
+}
+
+/// The integral of each (c_k w)^2 over `count` sub-intervals of `width` from w0, each
+/// on its Taylor series (|M| width <= 2); `each(j, start, end)` sees sub-interval j's
+/// ends.
+fn integrate_by_series(
+    (m, norm): (&DMatrix<f64>, f64),
+    rows: &[DVector<f64>],
+    w0: &DVector<f64>,
+    (count, width): (usize, f64),
+    mut each: impl FnMut(usize, &DVector<f64>, &DVector<f64>),
+) -> Result<Vec<f64>, SolverError> {
+    let n = m.nrows();
     let mut totals = vec![0.0; rows.len()];
     let mut w = w0.clone();
     let mut scaled = [0.0; TAYLOR_TERMS];
     let inverse: [f64; 2 * TAYLOR_TERMS] = std::array::from_fn(|k| 1.0 / (k + 1) as f64);
-    for _ in 0..count {
+    for j in 0..count {
         // v_j = M^j w width^j / j!: then w(width) = sum v_j and y_k(s width) =
         // sum (c_k v_j) s^j.
         let terms = series_terms((m, norm), &w, width);
@@ -261,7 +310,9 @@ pub fn stretch_integrals(
             }
             *total += width * sum.max(0.0);
         }
-        w = series_sum(&terms, n);
+        let next = series_sum(&terms, n);
+        each(j, &w, &next);
+        w = next;
     }
     if totals.iter().all(|v| v.is_finite()) {
         Ok(totals)
@@ -459,11 +510,7 @@ impl MaximaRows {
     ) -> Result<(), SolverError> {
         let count = maxima_sub_intervals(system.norm, h)?;
         let width = h / count as f64;
-        for (k, c) in self.rows.iter().enumerate() {
-            if self.wanted[k] {
-                largest[k] = largest[k].max(dot(c.as_slice(), w0.as_slice()).abs());
-            }
-        }
+        self.raise_at(w0, largest);
         if count == 1 {
             self.raise_inside((w0, w1), width, largest);
             return Ok(());
@@ -505,6 +552,15 @@ impl MaximaRows {
             std::mem::swap(start, end);
         }
         Ok(())
+    }
+
+    /// Raise `largest[k]` to |c_k w| for each row with a maximum wanted.
+    fn raise_at(&self, w: &DVector<f64>, largest: &mut [f64]) {
+        for (k, c) in self.rows.iter().enumerate() {
+            if self.wanted[k] {
+                largest[k] = largest[k].max(dot(c.as_slice(), w.as_slice()).abs());
+            }
+        }
     }
 
     /// [`MaximaRows::raise`] over one sub-interval of `width` from w to next.

@@ -373,6 +373,7 @@ impl MechanicalOutputs {
         for (_, w) in &first_order.weighted {
             state_names.extend((1..=w.filter.order()).map(|k| format!("{}{k}", w.name)));
         }
+        let weighting_states = first_order.weighting_states();
         Ok(Realisation {
             state_names,
             a: first_order.a,
@@ -385,11 +386,7 @@ impl MechanicalOutputs {
             switched: None,
             scheduling: Vec::new(),
             commands: Vec::new(),
-            weighting_states: first_order
-                .weighted
-                .iter()
-                .map(|(_, w)| w.filter.order())
-                .sum(),
+            weighting_states,
             mechanics: Some(Mechanics {
                 masses,
                 motions,
@@ -638,7 +635,7 @@ impl Prepared {
             states: n,
             z,
             next: vec![0.0; n],
-            cache: StepCache::default(),
+            cache: StepCache::driving(realisation.weighting_states),
         }
     }
 

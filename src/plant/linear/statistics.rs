@@ -11,7 +11,7 @@
 
 use crate::fmu::{Capability, ModelError, ModelSpec, Statistic};
 use crate::solver::quadratic::{
-    stretch_integrals, MaximaRows, Propagator, StepIntegrals, SubIntervals,
+    stretch_integrals, stretch_series, MaximaRows, Propagator, StepIntegrals, SubIntervals,
 };
 use crate::solver::SolverError;
 use nalgebra::{DMatrix, DVector};
@@ -200,39 +200,44 @@ impl Running {
         Ok(self.modes.len() - 1)
     }
 
-    /// The running peaks raised by a stretch from w0 to w1 in mode `key`, into
-    /// `self.found`; the peaks themselves stay as they were.
-    fn peaks(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
-        let Stretch {
-            key,
-            ends,
-            duration,
-        } = stretch;
-        self.found.clone_from(&self.peak);
-        if !self.wanted.iter().any(|&w| w) {
-            return Ok(());
-        }
-        let slot = self.mode_rows(key, systems)?;
-        let r = &mut self.modes[slot];
+    /// The stretch's ends over mode `slot`'s balanced w, into `self.scaled`.
+    fn scale_ends(&mut self, slot: usize, ends: (&DVector<f64>, &DVector<f64>)) {
+        let scale = self.modes[slot].scale.as_slice();
         let (start, end) = &mut self.scaled;
         for (scaled, w) in [(&mut *start, ends.0), (&mut *end, ends.1)] {
             if scaled.len() != w.len() {
                 *scaled = DVector::zeros(w.len());
             }
-            let (scaled, w, scale) = (scaled.as_mut_slice(), w.as_slice(), r.scale.as_slice());
-            for ((s, v), d) in scaled.iter_mut().zip(w).zip(scale) {
+            for ((s, v), d) in scaled.iter_mut().zip(w.as_slice()).zip(scale) {
                 *s = v / d;
             }
         }
+    }
+
+    /// The running peaks raised by a stretch from w0 to w1 in mode `key`, into
+    /// `self.found`; the peaks themselves stay as they were.
+    fn peaks(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
+        self.found.clone_from(&self.peak);
+        if !self.wanted.iter().any(|&w| w) {
+            return Ok(());
+        }
+        let slot = self.mode_rows(stretch.key, systems)?;
+        self.scale_ends(slot, stretch.ends);
+        let r = &mut self.modes[slot];
+        let (start, end) = &self.scaled;
         r.maxima
             .raise(
                 &r.system,
                 (start, end),
-                duration,
+                stretch.duration,
                 &mut self.found,
                 &mut r.across,
             )
             .map_err(failed)?;
+        self.found_finite()
+    }
+
+    fn found_finite(&self) -> Result<(), ModelError> {
         if self.found.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
@@ -307,24 +312,38 @@ impl Running {
         Ok(())
     }
 
-    /// A stretch whose length is not seen again (an event's, an integrator's step):
-    /// integrated at once, by one exponential for all sources. Nothing changes on error.
+    /// A stretch whose length is not seen again (an event's, an integrator's step), or
+    /// one of a length's first steps: integrated at once, with its peaks, on the Taylor
+    /// series of its sub-intervals (Van Loan's forms for one too long for them).
+    /// Nothing changes on error.
     pub fn add_piece(&mut self, stretch: Stretch, systems: Systems) -> Result<(), ModelError> {
         let Some(stretch) = stretch.lasting() else {
             return Ok(());
         };
-        let (key, ends, duration) = (stretch.key, stretch.ends, stretch.duration);
-        self.peaks(stretch, systems)?;
-        let slot = self.mode_rows(key, systems)?;
+        let slot = self.mode_rows(stretch.key, systems)?;
+        self.found.clone_from(&self.peak);
+        self.scale_ends(slot, stretch.ends);
         let r = &self.modes[slot];
-        let start = ends.0.component_div(&r.scale);
-        let shares = stretch_integrals(
-            (&r.system.dense, r.system.norm),
-            &r.maxima.rows,
-            &start,
-            duration,
+        let (start, end) = &self.scaled;
+        let together = stretch_series(
+            &r.system,
+            &r.maxima,
+            (start, end),
+            stretch.duration,
+            &mut self.found,
         )
         .map_err(failed)?;
+        let shares = match together {
+            Some(shares) => shares,
+            None => {
+                self.peaks(stretch, systems)?;
+                let r = &self.modes[slot];
+                let system = (&r.system.dense, r.system.norm);
+                stretch_integrals(system, &r.maxima.rows, &self.scaled.0, stretch.duration)
+                    .map_err(failed)?
+            }
+        };
+        self.found_finite()?;
         if shares.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::new(
                 "the running statistics over the step are not finite",
@@ -333,7 +352,7 @@ impl Running {
         for (total, share) in self.integral.iter_mut().zip(&shares) {
             *total += share;
         }
-        self.take_peaks(duration);
+        self.take_peaks(stretch.duration);
         Ok(())
     }
 

@@ -314,6 +314,13 @@ pub struct FirstOrder {
     pub weighted: Vec<(usize, Weighted)>,
 }
 
+impl FirstOrder {
+    /// How many of the last states are the appended weightings'.
+    pub fn weighting_states(&self) -> usize {
+        self.weighted.iter().map(|(_, w)| w.filter.order()).sum()
+    }
+}
+
 /// One output as a row of C, D and E: y = c x + d u + e u'.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputRow {

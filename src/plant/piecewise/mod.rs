@@ -616,7 +616,8 @@ impl Piecewise {
             })
             .collect();
         let built = Built {
-            mode: Mode::new(first_order.a.clone(), first_order.b.clone(), guards),
+            mode: Mode::new(first_order.a.clone(), first_order.b.clone(), guards)
+                .driving(first_order.weighting_states()),
             first_order,
             owners,
             constraints,
