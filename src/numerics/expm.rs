@@ -75,23 +75,19 @@ impl Square {
     fn at(&self, i: usize, j: usize) -> f64 {
         self.data[i * self.k + j]
     }
-
-    #[inline]
-    fn row_mut(&mut self, i: usize) -> &mut [f64] {
-        let k = self.k;
-        &mut self.data[i * k..(i + 1) * k]
-    }
 }
 
+/// A B, skipping A's zero entries: a plant before the weightings it drives, and
+/// Van Loan's rows of held inputs, keep whole blocks of every power zero.
 fn mul(a: &Square, b: &Square) -> Square {
     let k = a.k;
     let mut c = Square::zeros(k);
-    for i in 0..k {
-        let row = &mut c.data[i * k..(i + 1) * k];
-        for m in 0..k {
-            let aim = a.at(i, m);
-            for (cij, bmj) in row.iter_mut().zip(&b.data[m * k..(m + 1) * k]) {
-                *cij += aim * bmj;
+    for (row, a_row) in c.data.chunks_exact_mut(k).zip(a.data.chunks_exact(k)) {
+        for (&aim, b_row) in a_row.iter().zip(b.data.chunks_exact(k)) {
+            if aim != 0.0 {
+                for (cij, bmj) in row.iter_mut().zip(b_row) {
+                    *cij += aim * bmj;
+                }
             }
         }
     }
@@ -138,32 +134,34 @@ fn solve(mut a: Square, mut b: Square) -> Option<Square> {
         swap_rows(&mut a, col, pivot);
         swap_rows(&mut b, col, pivot);
         let diagonal = a.at(col, col);
-        for row in col + 1..k {
-            let factor = a.at(row, col) / diagonal;
+        let (a_upper, a_lower) = a.data.split_at_mut((col + 1) * k);
+        let (b_upper, b_lower) = b.data.split_at_mut((col + 1) * k);
+        let (a_pivot, b_pivot) = (&a_upper[col * k + col..], &b_upper[col * k..]);
+        for (a_row, b_row) in a_lower.chunks_exact_mut(k).zip(b_lower.chunks_exact_mut(k)) {
+            let factor = a_row[col] / diagonal;
             if factor != 0.0 {
-                for c in col..k {
-                    let v = a.at(col, c);
-                    a.data[row * k + c] -= factor * v;
+                for (x, v) in a_row[col..].iter_mut().zip(a_pivot) {
+                    *x -= factor * v;
                 }
-                for c in 0..k {
-                    let v = b.at(col, c);
-                    b.data[row * k + c] -= factor * v;
+                for (x, v) in b_row.iter_mut().zip(b_pivot) {
+                    *x -= factor * v;
                 }
             }
         }
     }
     for col in (0..k).rev() {
         let diagonal = a.at(col, col);
-        for j in col + 1..k {
-            let factor = a.at(col, j);
+        let (b_upper, b_lower) = b.data.split_at_mut((col + 1) * k);
+        let row = &mut b_upper[col * k..];
+        let factors = &a.data[col * k + col + 1..(col + 1) * k];
+        for (&factor, later) in factors.iter().zip(b_lower.chunks_exact(k)) {
             if factor != 0.0 {
-                for c in 0..k {
-                    let v = b.at(j, c);
-                    b.data[col * k + c] -= factor * v;
+                for (x, v) in row.iter_mut().zip(later) {
+                    *x -= factor * v;
                 }
             }
         }
-        for value in b.row_mut(col) {
+        for value in row.iter_mut() {
             *value /= diagonal;
         }
     }
