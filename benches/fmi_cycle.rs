@@ -400,6 +400,16 @@ fn main() {
         profile_model(&fmu, &id, h, count);
         return;
     }
+    if let Ok(only) = std::env::var("BENCH_MODELS") {
+        // A quick look while working: only these models' rows (comma-separated ids).
+        for id in only.split(',') {
+            match find(id) {
+                Some(entry) => drop(model_row(&fmu, entry, h)),
+                None => eprintln!("BENCH_MODELS: no model {id:?}"),
+            }
+        }
+        return;
+    }
     // Fixed-step cycle.
     let c = fmu.ready();
     let mut out = [0.0; 10];
