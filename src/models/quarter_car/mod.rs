@@ -179,6 +179,36 @@ mod tests {
         assert_eq!(parameters(&SPEC.start_values()), Parameters::default());
     }
 
+    /// Outputs and calculated parameters after a bumpy run of 300 steps from `values`.
+    fn bumpy_run(mut values: Vec<f64>) -> Vec<f64> {
+        let mut model = crate::plant::linear::Linear::<QuarterCar>::default();
+        let slopes = vec![0.0; values.len()];
+        model.initialize(&mut values, 0.0).expect("physical");
+        for k in 0..300 {
+            values[vr::zr] = 0.01 * ((k % 37) as f64 / 37.0);
+            model.do_step(&values, &slopes, 0.0, 1e-3).expect("step");
+        }
+        model.update_outputs(&mut values, &slopes);
+        model.write_statistics(&mut values).expect("statistics");
+        values
+    }
+
+    #[test]
+    fn an_initialization_reused_is_the_fresh_one_and_only_for_the_same_values() {
+        // The first run of a design initializes it afresh (a fresh thread keeps
+        // nothing); the second reuses it and must be the same bits.
+        let fresh = bumpy_run(SPEC.start_values());
+        let again = bumpy_run(SPEC.start_values());
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&fresh), bits(&again));
+        // Another design is its own: a stiffer spring is a faster body mode.
+        let mut stiffer = SPEC.start_values();
+        stiffer[vr::Ks] *= 2.0;
+        let stiff = bumpy_run(stiffer);
+        assert!(stiff[vr::body_freq_hz] > fresh[vr::body_freq_hz] * 1.2);
+        assert_ne!(stiff[vr::zs], fresh[vr::zs]);
+    }
+
     #[test]
     fn static_equilibrium_stays_at_rest_and_step_settles_to_road() {
         let mut model = crate::plant::linear::Linear::<QuarterCar>::default();

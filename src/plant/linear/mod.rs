@@ -11,6 +11,7 @@
 
 #![forbid(unsafe_code)]
 
+mod reuse;
 pub mod statistics;
 pub mod structure;
 pub mod switched;
@@ -922,8 +923,11 @@ fn carry_statistics(before: &Prepared, after: &mut Prepared) {
 /// Marks a saved state that was taken after initialization.
 const SAVED_PREPARED: f64 = 1.0;
 
-impl<P: LinearPlant> Model for Linear<P> {
-    fn initialize(&mut self, values: &mut [f64], time: f64) -> Result<(), ModelError> {
+impl<P: LinearPlant> Linear<P> {
+    /// The plant prepared at its start for the values in `values` (the equilibrium,
+    /// the switched mode, the modal figures written), with the time of its last
+    /// completed step not yet set.
+    fn started(values: &mut [f64]) -> Result<Prepared, ModelError> {
         let (mut prepared, realisation) = Self::prepare(values, None)?;
         let at_rest = prepared
             .ports
@@ -950,6 +954,22 @@ impl<P: LinearPlant> Model for Linear<P> {
             )));
         }
         Self::write_modes(&realisation, values)?;
+        Ok(prepared)
+    }
+}
+
+impl<P: LinearPlant> Model for Linear<P> {
+    fn initialize(&mut self, values: &mut [f64], time: f64) -> Result<(), ModelError> {
+        let plant = std::any::TypeId::of::<P>();
+        let before = reuse::key(values);
+        let mut prepared = match reuse::find(plant, &before, values) {
+            Some(prepared) => prepared,
+            None => {
+                let prepared = Self::started(values)?;
+                reuse::keep(plant, before, values, &prepared);
+                prepared
+            }
+        };
         if let Some(s) = prepared.statistics.as_deref_mut() {
             let n = prepared.states;
             let mut w = prepared.z.clone();
