@@ -488,8 +488,8 @@ struct Prepared {
     /// With switched effects on: the modes, and the mode the plant is in (boxed: a
     /// linear instance pays one pointer for it).
     switched: Option<Box<switched::Running>>,
-    /// The running statistics the table declares, with (for the linear plant) w' = M w
-    /// over w = z and the rows of their outputs.
+    /// The running statistics the table declares, with the rows of their outputs over
+    /// w = z (w' = M w is built from A and B when a cache needs it).
     statistics: Option<Box<Statistics>>,
     /// The inputs this realisation was built for ([`Realisation::scheduling`]) and
     /// the bits of their values then.
@@ -501,7 +501,6 @@ struct Prepared {
 #[derive(Debug, Clone)]
 struct Statistics {
     running: statistics::Running,
-    system: DMatrix<f64>,
     rows: Vec<nalgebra::DVector<f64>>,
     /// w0 and w1 of the step being added, kept so that a step allocates nothing.
     ends: (nalgebra::DVector<f64>, nalgebra::DVector<f64>),
@@ -529,15 +528,20 @@ impl Statistics {
     /// The step of the linear plant set by [`Statistics::step_ends`]: `recurring` when
     /// its length comes again (Co-Simulation), else integrated at once (a Model
     /// Exchange step).
-    fn add(&mut self, h: f64, recurring: bool) -> Result<(), ModelError> {
+    fn add(
+        &mut self,
+        (a, b): (&DMatrix<f64>, &DMatrix<f64>),
+        h: f64,
+        recurring: bool,
+    ) -> Result<(), ModelError> {
         let Statistics {
             running,
-            system,
             rows,
             ends,
         } = self;
         let ends = (&ends.0, &ends.1);
-        let systems = &mut |_| Ok((system.clone(), rows.clone()));
+        // Built only when a cache needs it: the instance does not keep it.
+        let systems = &mut |_| Ok((statistics::ramp_system(a, b), rows.clone()));
         let stretch = Stretch {
             key: 0,
             ends,
@@ -617,7 +621,6 @@ impl Prepared {
                     .collect();
                 Box::new(Statistics {
                     running,
-                    system: statistics::ramp_system(&realisation.a, &realisation.b),
                     rows,
                     ends: Default::default(),
                 })
@@ -1039,7 +1042,7 @@ impl<P: LinearPlant> Model for Linear<P> {
             s.step_ends(z, next, h);
             // A scheduled plant's steps are rarely of one realisation for long: each
             // is integrated at once.
-            s.add(h, scheduling.is_empty())?;
+            s.add((a, b), h, scheduling.is_empty())?;
         }
         z[..*states].copy_from_slice(next);
         Ok(())
@@ -1214,7 +1217,7 @@ impl<P: LinearPlant> Model for Linear<P> {
                     nalgebra::DVector::from_vec(w0),
                     nalgebra::DVector::from_column_slice(&w),
                 );
-                s.add(time - from, false)?;
+                s.add((&prepared.a, &prepared.b), time - from, false)?;
             }
         }
         s.running.last_completed = Some((time, w));
