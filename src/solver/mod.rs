@@ -297,7 +297,10 @@ const CACHE_SLOTS: usize = 8;
 /// asked for only on a miss, so the cache need not keep them.
 #[derive(Debug, Clone, Default)]
 pub struct StepCache {
-    slots: [Option<StepMatrices>; CACHE_SLOTS],
+    /// At most CACHE_SLOTS, grown one at a time: an instance with one step size keeps
+    /// one.
+    slots: Vec<StepMatrices>,
+    /// The slot a new size takes once all are in use.
     next_slot: usize,
     /// The system's trailing weighting states ([`StepMatrices::driving`]).
     weightings: usize,
@@ -324,16 +327,15 @@ impl StepCache {
         ramped: bool,
         system: impl FnOnce() -> SystemResult,
     ) -> Result<&StepMatrices, SolverError> {
-        let hit = self.slots.iter().position(|entry| {
-            entry
-                .as_ref()
-                .is_some_and(|m| m.step_size.to_bits() == h.to_bits() && (!ramped || m.ramped))
-        });
+        let hit = self
+            .slots
+            .iter()
+            .position(|m| m.step_size.to_bits() == h.to_bits() && (!ramped || m.ramped));
         let slot = match hit {
             Some(slot) => slot,
             None => self.fill(h, ramped, system)?,
         };
-        self.slots[slot].as_ref().ok_or(SolverError::NonFinite)
+        self.slots.get(slot).ok_or(SolverError::NonFinite)
     }
 
     /// A new step size: compute its matrices into a slot. Out of line: it is rare.
@@ -349,15 +351,22 @@ impl StepCache {
         let (a, b) = system()?;
         let step = StepMatrices::driving(&a, &b, h, ramped, self.weightings)?;
         // Replace the same step size's held-only entry, if there is one.
-        let slot = self
+        let same = self
             .slots
             .iter()
-            .position(|e| {
-                e.as_ref()
-                    .is_some_and(|m| m.step_size.to_bits() == h.to_bits())
-            })
-            .unwrap_or(self.next_slot);
-        self.slots[slot] = Some(step);
+            .position(|m| m.step_size.to_bits() == h.to_bits());
+        let slot = match same {
+            Some(slot) => slot,
+            None if self.slots.len() < CACHE_SLOTS => {
+                self.slots.reserve_exact(1);
+                self.slots.push(step);
+                self.next_slot = self.slots.len() % CACHE_SLOTS;
+                return Ok(self.slots.len() - 1);
+            }
+            None => self.next_slot,
+        };
+        let entry = self.slots.get_mut(slot).ok_or(SolverError::Shape)?;
+        *entry = step;
         self.next_slot = (slot + 1) % CACHE_SLOTS;
         Ok(slot)
     }

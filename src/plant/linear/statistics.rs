@@ -190,6 +190,7 @@ impl Running {
         let (system, scale) = crate::numerics::linear::balance(&system);
         let rows: Vec<DVector<f64>> = rows.iter().map(|c| c.component_mul(&scale)).collect();
         let system = Propagator::new(system);
+        self.modes.reserve_exact(1);
         self.modes.push(ModeRows {
             key,
             maxima: MaximaRows::new(&system, rows, &self.wanted),
