@@ -998,6 +998,10 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
         step(c, 0.0, h, &mut u, &mut y, 0);
     }
     let bytes = (heap_bytes() - before) / count as f64;
+    println!(
+        "{:<58} {bytes:>10.0} bytes",
+        format!("{id}: heap per instance after one step")
+    );
     for c in instances {
         // SAFETY: each instance is freed once.
         unsafe { (fmu.free)(c) };
@@ -1031,6 +1035,10 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
             step(c, 0.0, h, &mut u, &mut y, 0);
         }
         let bytes = (heap_bytes() - before) / count as f64;
+        println!(
+            "{:<58} {bytes:>10.0} bytes",
+            format!("{id}: the same, comfort filter and statistics off")
+        );
         for c in instances {
             // SAFETY: each instance is freed once.
             unsafe { (fmu.free)(c) };
