@@ -102,52 +102,80 @@ fn schur_blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
     blocks
 }
 
-/// Y with T Y + Y T' = F for T quasi-triangular: block (k, l) from
+/// Y with T Y + Y T' = F for T quasi-triangular and F symmetric: block (k, l) from
 /// T_kk Y_kl + Y_kl T_ll' = F_kl - sum_{m > k} T_km Y_ml - sum_{m > l} Y_km T_lm',
-/// the later blocks first; each a Sylvester equation of at most 4 unknowns.
+/// the later blocks first; each a Sylvester equation of at most 4 unknowns, solved on
+/// the stack. Y is symmetric: the blocks on and above the diagonal are solved, the
+/// others mirrored.
 fn quasi_triangular_lyapunov(t: &DMatrix<f64>, f: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = t.nrows();
     let blocks = schur_blocks(t);
     let mut y = DMatrix::<f64>::zeros(n, n);
-    for &(l, q) in blocks.iter().rev() {
-        for &(k, p) in blocks.iter().rev() {
-            let mut r = f.view((k, l), (p, q)).into_owned();
-            if k + p < n {
-                r -= t.view((k, k + p), (p, n - k - p)) * y.view((k + p, l), (n - k - p, q));
-            }
-            if l + q < n {
-                r -= y.view((k, l + q), (p, n - l - q))
-                    * t.view((l, l + q), (q, n - l - q)).transpose();
-            }
-            // (I_q (x) T_kk + T_ll (x) I_p) vec(Y_kl) = vec(R), vec by columns.
+    for (lower, &(l, q)) in blocks.iter().enumerate().rev() {
+        for &(k, p) in blocks[..=lower].iter().rev() {
+            // The equation's matrix (I_q (x) T_kk + T_ll (x) I_p) and right side
+            // vec(R), vec by columns: unknown c p + i is Y(k + i, l + c).
             let size = p * q;
-            let mut system = DMatrix::<f64>::zeros(size, size);
+            let mut system = [[0.0; 4]; 4];
+            let mut rhs = [0.0; 4];
             for c in 0..q {
                 for i in 0..p {
                     let row = c * p + i;
                     for m in 0..p {
-                        system[(row, c * p + m)] += t[(k + i, k + m)];
+                        system[row][c * p + m] += t[(k + i, k + m)];
                     }
                     for d in 0..q {
-                        system[(row, d * p + i)] += t[(l + c, l + d)];
+                        system[row][d * p + i] += t[(l + c, l + d)];
                     }
+                    let mut r = f[(k + i, l + c)];
+                    for m in k + p..n {
+                        r -= t[(k + i, m)] * y[(m, l + c)];
+                    }
+                    for m in l + q..n {
+                        r -= y[(k + i, m)] * t[(l + c, m)];
+                    }
+                    rhs[row] = r;
                 }
             }
-            let rhs = DVector::from_iterator(
-                size,
-                (0..q)
-                    .flat_map(|c| (0..p).map(move |i| (i, c)))
-                    .map(|(i, c)| r[(i, c)]),
-            );
-            let solved = system.lu().solve(&rhs)?;
+            let solved = solve_small(&mut system, &mut rhs, size)?;
             for c in 0..q {
                 for i in 0..p {
                     y[(k + i, l + c)] = solved[c * p + i];
+                    y[(l + c, k + i)] = solved[c * p + i];
                 }
             }
         }
     }
     y.iter().all(|v| v.is_finite()).then_some(y)
+}
+
+/// x with M x = r for the leading `size` (at most 4) rows and columns, by Gaussian
+/// elimination with partial pivoting; `None` when M is singular.
+fn solve_small(m: &mut [[f64; 4]; 4], r: &mut [f64; 4], size: usize) -> Option<[f64; 4]> {
+    for col in 0..size {
+        let pivot = (col..size).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
+        if m[pivot][col] == 0.0 || !m[pivot][col].is_finite() {
+            return None;
+        }
+        m.swap(col, pivot);
+        r.swap(col, pivot);
+        for row in col + 1..size {
+            let factor = m[row][col] / m[col][col];
+            for c in col..size {
+                m[row][c] -= factor * m[col][c];
+            }
+            r[row] -= factor * r[col];
+        }
+    }
+    let mut x = [0.0; 4];
+    for row in (0..size).rev() {
+        let mut sum = r[row];
+        for c in row + 1..size {
+            sum -= m[row][c] * x[c];
+        }
+        x[row] = sum / m[row][row];
+    }
+    Some(x)
 }
 
 /// The Kronecker form: one linear system in the n (n + 1) / 2 entries of P on and
