@@ -1086,14 +1086,23 @@ fn profile_model(fmu: &Fmu, id: &str, h: f64, count: usize) {
     };
     let mut u = vec![0.0; inputs.len()];
     let mut y = vec![0.0; outputs.len()];
+    // BENCH_PROFILE_NEW_SIZES=1: a new step size every step.
+    let new_sizes = std::env::var_os("BENCH_PROFILE_NEW_SIZES").is_some();
+    let mut t = 0.0;
     for k in 0..count {
         u[0] = 0.01 * (k % 7) as f64;
+        let step = if new_sizes {
+            h * (1.0 + ((k as f64) * 0.618_033_988_749_895).fract())
+        } else {
+            h
+        };
         // SAFETY: c is live and initialized; the arrays match their lengths.
         unsafe {
             (fmu.set_real)(c, inputs.as_ptr(), u.len(), u.as_mut_ptr());
-            (fmu.do_step)(c, k as f64 * h, h, 1);
+            (fmu.do_step)(c, t, step, 1);
             (fmu.get_real)(c, outputs.as_ptr(), y.len(), y.as_mut_ptr());
         }
+        t += step;
     }
     black_box(&y);
 }
