@@ -159,12 +159,14 @@ fn solve_small(m: &mut [[f64; 4]; 4], r: &mut [f64; 4], size: usize) -> Option<[
         }
         m.swap(col, pivot);
         r.swap(col, pivot);
-        for row in col + 1..size {
-            let factor = m[row][col] / m[col][col];
-            for c in col..size {
-                m[row][c] -= factor * m[col][c];
+        let (upper, lower) = m.split_at_mut(col + 1);
+        let pivot_row = &upper[col];
+        for (offset, row) in lower[..size - col - 1].iter_mut().enumerate() {
+            let factor = row[col] / pivot_row[col];
+            for (x, v) in row[col..size].iter_mut().zip(&pivot_row[col..size]) {
+                *x -= factor * v;
             }
-            r[row] -= factor * r[col];
+            r[col + 1 + offset] -= factor * r[col];
         }
     }
     let mut x = [0.0; 4];
