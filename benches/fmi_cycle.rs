@@ -703,16 +703,19 @@ fn main() {
     println!();
     println!("with the comfort filter and the statistics off (floor: the states that still move):");
     println!();
-    println!("| model | cycle | floor | cycle / floor | memory per instance |");
-    println!("|---|---|---|---|---|");
+    println!("| model | cycle | floor | cycle / floor | new step size every step | the same, filter off alone | memory per instance |");
+    println!("|---|---|---|---|---|---|---|");
     for row in &rows {
-        if let Some((cycle, floor, bytes)) = row.lean {
+        if let Some(lean) = &row.lean {
             println!(
-                "| {} | {} | {} | {:.2} | {bytes:.0} bytes |",
+                "| {} | {} | {} | {:.2} | {} | {} | {:.0} bytes |",
                 row.id,
-                nanoseconds(cycle),
-                nanoseconds(floor),
-                cycle / floor
+                nanoseconds(lean.cycle),
+                nanoseconds(lean.floor),
+                lean.cycle / lean.floor,
+                nanoseconds(lean.change),
+                lean.filter_off.map_or("".to_string(), nanoseconds),
+                lean.bytes
             );
         }
     }
@@ -720,14 +723,24 @@ fn main() {
     println!("against issue 28's targets:");
     let row = |id: &str| rows.iter().find(|r| r.id == id);
     if let Some(qc) = row("QuarterCar") {
-        if let Some((lean, _, lean_bytes)) = qc.lean {
+        if let Some(lean) = &qc.lean {
             println!(
-                "  QuarterCar, filter and statistics off / floor of 4 states   {:>8.2}   [<= 1.5]",
-                lean / floor4
+                "  QuarterCar, filter and statistics off / floor of its 4 states {:>6.2}   [<= 1.5]",
+                lean.cycle / lean.floor
             );
             println!(
                 "  QuarterCar memory, filter and statistics off                 {:>8.0} bytes [<= 4096]",
-                lean_bytes
+                lean.bytes
+            );
+            if let Some(filter_off) = lean.filter_off {
+                println!(
+                    "  QuarterCar new step size, filter off (statistics on)         {:>8.2} us [<= 3]",
+                    filter_off / 1000.0
+                );
+            }
+            println!(
+                "  QuarterCar new step size, filter and statistics off          {:>8.2} us",
+                lean.change / 1000.0
             );
         }
         println!(
@@ -753,7 +766,7 @@ fn main() {
     }
     for id in ["HalfCar", "FullCar"] {
         if let Some(r) = row(id) {
-            let lean = r.lean.map_or(f64::NAN, |(c, f, _)| c / f);
+            let lean = r.lean.as_ref().map_or(f64::NAN, |l| l.cycle / l.floor);
             println!(
                 "  {id:<8} defaults / floor {:>6.2}, everything off / its floor {:>6.2}   [<= 2, <= 2]",
                 r.cycle / r.floor,
@@ -866,6 +879,17 @@ fn sizes(entry: &ModelEntry) -> (usize, usize) {
 }
 
 /// One row of the table of every model.
+/// A model's figures with the comfort filter and the statistics off.
+struct Lean {
+    cycle: f64,
+    /// The floor of the states that still move.
+    floor: f64,
+    bytes: f64,
+    /// A new step size every step; and so with the filter off alone.
+    change: f64,
+    filter_off: Option<f64>,
+}
+
 struct ModelRow {
     id: String,
     states: usize,
@@ -873,9 +897,8 @@ struct ModelRow {
     outputs: usize,
     cycle: f64,
     floor: f64,
-    /// With the comfort filter and the statistics off (where the model has them): the
-    /// cycle, the floor of the states that still move, and the memory.
-    lean: Option<(f64, f64, f64)>,
+    /// With the comfort filter and the statistics off, where the model has them.
+    lean: Option<Lean>,
     change: f64,
     /// A master cycling through eight step sizes, after the first pass.
     cycling: f64,
@@ -956,18 +979,29 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
             black_box(&y);
         }),
     );
-    let mut k_total = 0u64;
-    let change = report(
-        &format!("{id}: cycle with a new step size every step"),
-        measure(200, |count| {
-            for k in 0..count {
-                k_total += 1;
-                let size = 1e-3 * (1.0 + ((k_total as f64) * 0.618_033_988_749_895).fract());
-                step(c, t, size, &mut u, &mut y, k);
-                t += size;
-            }
-            black_box(&y);
-        }),
+    // A new step size every step (the golden ratio's multiples never repeat a size).
+    // `t` is the instance's time: a step from any other is refused.
+    let new_sizes = |c: Component, t: &mut f64, label: &str, u: &mut [f64], y: &mut [f64]| {
+        let mut k_total = 0u64;
+        report(
+            &format!("{id}: {label}"),
+            measure(200, |count| {
+                for k in 0..count {
+                    k_total += 1;
+                    let size = 1e-3 * (1.0 + ((k_total as f64) * 0.618_033_988_749_895).fract());
+                    step(c, *t, size, u, y, k);
+                    *t += size;
+                }
+                black_box(&y);
+            }),
+        )
+    };
+    let change = new_sizes(
+        c,
+        &mut t,
+        "cycle with a new step size every step",
+        &mut u,
+        &mut y,
     );
     // SAFETY: c is live and not used afterwards.
     unsafe { (fmu.free)(c) };
@@ -1021,8 +1055,28 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
                 black_box(&y);
             }),
         );
+        let change = new_sizes(
+            c,
+            &mut t,
+            "the same, a new step size every step",
+            &mut u,
+            &mut y,
+        );
         // SAFETY: c is live and not used afterwards.
         unsafe { (fmu.free)(c) };
+        let filter_off = entry.spec.switch(Capability::ComfortFilter).map(|vr| {
+            let c = fmu.ready_model_with(&guid, &[vr as c_uint], &[0]);
+            let cost = new_sizes(
+                c,
+                &mut 0.0,
+                "filter off, statistics on: a new step size every step",
+                &mut u,
+                &mut y,
+            );
+            // SAFETY: c is live and not used afterwards.
+            unsafe { (fmu.free)(c) };
+            cost
+        });
         let floor = report(
             &format!("{id}: floor of its {moving} moving states"),
             Floor::new(moving, m, p, 0).measure(),
@@ -1043,7 +1097,13 @@ fn model_row(fmu: &Fmu, entry: &'static ModelEntry, h: f64) -> ModelRow {
             // SAFETY: each instance is freed once.
             unsafe { (fmu.free)(c) };
         }
-        (cycle, floor, bytes)
+        Lean {
+            cycle,
+            floor,
+            bytes,
+            change,
+            filter_off,
+        }
     });
     println!();
     ModelRow {

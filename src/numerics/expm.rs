@@ -4,6 +4,7 @@
 //! full car's 30 x 30 Van Loan matrix would need about 150 KiB of stack, and an
 //! importer's thread may have much less (a stack overflow cannot be caught).
 
+use crate::numerics::linear::balancing_scale;
 use nalgebra::DMatrix;
 
 /// Padé degrees with the largest 1-norm for which each is accurate to unit roundoff.
@@ -168,16 +169,110 @@ fn solve(mut a: Square, mut b: Square) -> Option<Square> {
     Some(b)
 }
 
+/// Balance A in place by powers of two (Parlett and Reinsch, as
+/// [`crate::numerics::linear::balance`], so exactly): A becomes D^-1 A D; returns D's
+/// diagonal. States of mixed units (metres beside newtons, a filter's canonical form)
+/// inflate the 1-norm by orders of magnitude, and with it the Padé degree, the
+/// squarings and the rounding they add.
+fn balance(a: &mut Square) -> Vec<f64> {
+    let k = a.k;
+    let mut d = vec![1.0; k];
+    for _ in 0..32 {
+        let mut converged = true;
+        for (i, d) in d.iter_mut().enumerate() {
+            let (column, row) = off_diagonal_sums(a, i);
+            if let Some(scale) = balancing_scale(column, row) {
+                converged = false;
+                for v in &mut a.data[i * k..(i + 1) * k] {
+                    *v /= scale;
+                }
+                for row in a.data.chunks_exact_mut(k) {
+                    row[i] *= scale;
+                }
+                *d *= scale;
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    // A column whose row is zero (Van Loan's held inputs) scales freely: no larger
+    // than the largest of the others.
+    let (sums, free): (Vec<f64>, Vec<bool>) = (0..k)
+        .map(|i| {
+            let (column, row) = off_diagonal_sums(a, i);
+            (column, row == 0.0)
+        })
+        .unzip();
+    let largest = (0..k)
+        .filter(|&i| !free[i])
+        .map(|i| sums[i])
+        .fold(0.0, f64::max);
+    for i in 0..k {
+        if largest > 0.0 && free[i] && sums[i] > largest {
+            let mut scale = 1.0;
+            while sums[i] * scale > largest {
+                scale /= 2.0;
+            }
+            for j in 0..k {
+                a.data[j * k + i] *= scale;
+            }
+            d[i] *= scale;
+        }
+    }
+    d
+}
+
+/// The sums of |entries| off the diagonal of column i and of row i.
+fn off_diagonal_sums(a: &Square, i: usize) -> (f64, f64) {
+    let k = a.k;
+    let diagonal = a.data[i * k + i].abs();
+    let mut column = 0.0;
+    for row in a.data.chunks_exact(k) {
+        column += row[i].abs();
+    }
+    let row: f64 = a.data[i * k..(i + 1) * k].iter().map(|v| v.abs()).sum();
+    (column - diagonal, row - diagonal)
+}
+
 /// e^A for the k x k matrix A given row-major, as a row-major vector; `None` when A
 /// is not finite, not square, or the Padé denominator is singular.
 pub fn expm_row_major(k: usize, matrix: &[f64]) -> Option<Vec<f64>> {
     if matrix.len() != k * k || matrix.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let a = Square {
+    scaling_and_squaring(Square {
+        k,
+        data: matrix.to_vec(),
+    })
+}
+
+/// [`expm_row_major`] of A balanced first: e^A = D e^{D^-1 A D} D^-1. For the step
+/// matrices, whose Van Loan matrix mixes metres, newtons and a filter's canonical
+/// form: balanced, QuarterCar's needs a Padé degree of 5 without squarings instead of
+/// 13 with one. (The statistics keep the plain one: their rows of a plant before its
+/// weightings are then the same bits whether the weightings run or not.)
+pub fn expm_balanced_row_major(k: usize, matrix: &[f64]) -> Option<Vec<f64>> {
+    if matrix.len() != k * k || matrix.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let mut a = Square {
         k,
         data: matrix.to_vec(),
     };
+    let d = balance(&mut a);
+    let mut e = scaling_and_squaring(a)?;
+    for (row, &scale) in e.chunks_exact_mut(k).zip(&d) {
+        for (value, &column) in row.iter_mut().zip(&d) {
+            *value *= scale / column;
+        }
+    }
+    e.iter().all(|x| x.is_finite()).then_some(e)
+}
+
+/// e^A by scaling and squaring with the Padé degree the 1-norm allows.
+fn scaling_and_squaring(a: Square) -> Option<Vec<f64>> {
+    let k = a.k;
     let norm = one_norm(&a);
     let (u, v, squarings) = if let Some(&(degree, _)) = THETA.iter().find(|(_, t)| norm <= *t) {
         let b: &[f64] = match degree {
@@ -294,6 +389,37 @@ mod tests {
             let theirs = dynamic(&theirs);
             let err = (ours - &theirs).abs().max() / theirs.abs().max();
             assert!(err < 1e-13, "scale {scale}: {err}");
+        }
+    }
+
+    #[test]
+    fn balanced_exponential_of_a_badly_scaled_oscillator_matches_the_closed_form() {
+        // x' = s v, v' = -w^2 / s x: a rotation by w t in units a factor s apart, with
+        // a held input column (its row zero) of size 1e6 that balancing shrinks.
+        let (w, t) = (60.0, 1.3e-3);
+        for s in [1e-6, 1e-2, 1.0, 1e4] {
+            let a = [0.0, s * t, 0.0, -w * w / s * t, 0.0, 1e6 * t, 0.0, 0.0, 0.0];
+            let e = expm_balanced_row_major(3, &a).expect("finite");
+            let (sin, cos) = (w * t).sin_cos();
+            let want = [
+                cos,
+                s * sin / w,
+                // 1 - cos, without the cancellation.
+                1e6 * s * 2.0 * (w * t / 2.0).sin().powi(2) / (w * w),
+                -w * sin / s,
+                cos,
+                1e6 * sin / w,
+                0.0,
+                0.0,
+                1.0,
+            ];
+            for (i, (got, want)) in e.iter().zip(want).enumerate() {
+                let scale = want.abs().max(1e-300);
+                assert!(
+                    (got - want).abs() <= 1e-15 * scale,
+                    "s {s}, entry {i}: {got} vs {want}"
+                );
+            }
         }
     }
 

@@ -20,19 +20,7 @@ pub fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, DVector<f64>) {
         for i in 0..n {
             let column: f64 = (0..n).filter(|&j| j != i).map(|j| m[(j, i)].abs()).sum();
             let row: f64 = (0..n).filter(|&j| j != i).map(|j| m[(i, j)].abs()).sum();
-            if column == 0.0 || row == 0.0 {
-                continue;
-            }
-            let (mut c, mut scale) = (column, 1.0);
-            while c < row / 2.0 {
-                c *= 4.0;
-                scale *= 2.0;
-            }
-            while c >= 2.0 * row {
-                c /= 4.0;
-                scale /= 2.0;
-            }
-            if (c + row / (scale * scale)) * scale < 0.95 * (column + row) {
+            if let Some(scale) = balancing_scale(column, row) {
                 converged = false;
                 // x_i = scale x~_i: row i over scale, column i times scale.
                 for j in 0..n {
@@ -47,6 +35,25 @@ pub fn balance(a: &DMatrix<f64>) -> (DMatrix<f64>, DVector<f64>) {
         }
     }
     (m, d)
+}
+
+/// The power of two that balances a state whose column and row (off the diagonal)
+/// have these sums, when it pays (Parlett and Reinsch's test); `None` for a state
+/// with an empty row or column, or one already balanced.
+pub fn balancing_scale(column: f64, row: f64) -> Option<f64> {
+    if column == 0.0 || row == 0.0 {
+        return None;
+    }
+    let (mut c, mut scale) = (column, 1.0);
+    while c < row / 2.0 {
+        c *= 4.0;
+        scale *= 2.0;
+    }
+    while c >= 2.0 * row {
+        c /= 4.0;
+        scale /= 2.0;
+    }
+    ((c + row / (scale * scale)) * scale < 0.95 * (column + row)).then_some(scale)
 }
 
 /// Eigenvalues of a square matrix, conjugate pairs adjacent, ordered by increasing

@@ -16,7 +16,7 @@
 pub mod events;
 pub mod quadratic;
 
-use crate::numerics::expm::expm_row_major;
+use crate::numerics::expm::expm_balanced_row_major;
 use nalgebra::DMatrix;
 use std::fmt;
 
@@ -107,7 +107,7 @@ fn exponential_rows(
             augmented[(n + j) * k + n + m + j] = h;
         }
     }
-    let mut exponential = expm_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
+    let mut exponential = expm_balanced_row_major(k, &augmented).ok_or(SolverError::NonFinite)?;
     exponential.truncate(n * k);
     Ok(exponential)
 }
@@ -159,7 +159,10 @@ impl StepMatrices {
             return Err(SolverError::Shape);
         }
         let k = if ramped { n + 2 * m } else { n + m };
-        let held = |i: usize| a.row(i).iter().chain(b.row(i).iter()).all(|&v| v == 0.0);
+        let held_rows: Vec<bool> = (0..n)
+            .map(|i| (0..n).all(|j| a[(i, j)] == 0.0) && (0..m).all(|j| b[(i, j)] == 0.0))
+            .collect();
+        let held = |i: usize| held_rows[i];
         let lead = match n.checked_sub(weightings) {
             Some(plant) if weightings > 0 && plant > 0 && feeds_none_before(a, plant) => {
                 Some(plant)
