@@ -105,12 +105,7 @@ pub struct SubIntervals {
     transitions: Vec<(u64, DMatrix<f64>)>,
     start: DVector<f64>,
     end: DVector<f64>,
-    carried: Carried,
 }
-
-/// M^j w and M^(j+1) w of a search for a maximum, kept so that it allocates nothing.
-#[derive(Debug, Clone, Default)]
-pub struct Carried(DVector<f64>, DVector<f64>);
 
 /// The sub-intervals of [`MaximaRows::raise`] over a step of `h` (|M| t <= 2 each), or
 /// the error that says the step is too long for them.
@@ -265,7 +260,6 @@ pub fn stretch_series(
         return Ok(None);
     }
     maxima.raise_at(w0, largest);
-    let mut carried = Carried::default();
     let totals = integrate_by_series(
         (m, norm),
         &maxima.rows,
@@ -274,7 +268,7 @@ pub fn stretch_series(
         |j, start, end| {
             // The last sub-interval ends at the known w1.
             let end = if j + 1 == count { w1 } else { end };
-            maxima.raise_inside(m, (start, end), width, largest, &mut carried);
+            maxima.raise_inside((start, end), width, largest);
         },
     )?;
     Ok(Some(totals))
@@ -413,14 +407,14 @@ impl Propagator {
     }
 }
 
-/// The first Taylor coefficients' rows of output c: c, c M, c M^2, c M^3 (as columns
-/// (M')^j c'), in one buffer, term j at j n: the cubic that bounds y over a
-/// sub-interval costs four dot products at any w.
+/// The Taylor coefficients' rows of output c: c, c M, c M^2, ... (as columns (M')^j c'),
+/// TAYLOR_TERMS of them in one buffer, term j at j n: then y's coefficients at any w are
+/// dot products, and locating a maximum costs no product by M.
 pub fn row_powers(m: &DMatrix<f64>, c: &DVector<f64>) -> Vec<f64> {
     let n = c.len();
-    let mut list = Vec::with_capacity(BOUND_TERMS * n);
+    let mut list = Vec::with_capacity(TAYLOR_TERMS * n);
     let mut row = c.clone();
-    for _ in 0..BOUND_TERMS {
+    for _ in 0..TAYLOR_TERMS {
         list.extend(row.iter());
         row = m.tr_mul(&row);
     }
@@ -475,11 +469,10 @@ impl MaximaRows {
         let tails = powers
             .iter()
             .map(|p| {
-                let Some(cubic) = p.get((BOUND_TERMS - 1) * n..BOUND_TERMS * n) else {
+                let Some(row) = p.get(BOUND_TERMS * n..(BOUND_TERMS + 1) * n) else {
                     return Vec::new();
                 };
-                let row = m.tr_mul(&DVector::from_column_slice(cubic));
-                let mut term = row.map(f64::abs);
+                let mut term = DVector::from_iterator(n, row.iter().map(|v| v.abs()));
                 let mut sum = term.clone();
                 for j in 1..TAYLOR_TERMS {
                     term = magnitudes.tr_mul(&term) / j as f64;
@@ -519,7 +512,7 @@ impl MaximaRows {
         let width = h / count as f64;
         self.raise_at(w0, largest);
         if count == 1 {
-            self.raise_inside(&system.dense, (w0, w1), width, largest, &mut across.carried);
+            self.raise_inside((w0, w1), width, largest);
             return Ok(());
         }
         // Each sub-interval is short against the dynamics: one exponential of its width,
@@ -528,7 +521,6 @@ impl MaximaRows {
             transitions,
             start,
             end,
-            carried,
         } = across;
         let slot = match transitions
             .iter()
@@ -556,7 +548,7 @@ impl MaximaRows {
             } else {
                 end.gemv(1.0, transition, start, 0.0);
             }
-            self.raise_inside(&system.dense, (start, end), width, largest, carried);
+            self.raise_inside((start, end), width, largest);
             std::mem::swap(start, end);
         }
         Ok(())
@@ -574,11 +566,9 @@ impl MaximaRows {
     /// [`MaximaRows::raise`] over one sub-interval of `width` from w to next.
     fn raise_inside(
         &self,
-        system: &DMatrix<f64>,
         (w, next): (&DVector<f64>, &DVector<f64>),
         width: f64,
         largest: &mut [f64],
-        carried: &mut Carried,
     ) {
         let n = w.len();
         let (ws, nexts) = (w.as_slice(), next.as_slice());
@@ -606,20 +596,10 @@ impl MaximaRows {
             if bound < largest[k] {
                 continue;
             }
-            // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!, a_j = c M^j w,
-            // with M^j w carried through M (a search is rare: the rows of the higher
-            // powers are not kept).
+            // y(t) = sum a_j t^j / j!, y'(t) = sum a_(j+1) t^j / j!, a_j = c M^j w.
             let mut a = [0.0; TAYLOR_TERMS];
-            let Carried(v, product) = carried;
-            if v.len() != n {
-                *v = DVector::zeros(n);
-                *product = DVector::zeros(n);
-            }
-            v.copy_from(w);
-            for aj in a.iter_mut() {
-                *aj = dot(c.as_slice(), v.as_slice());
-                product.gemv(1.0, system, v, 0.0);
-                std::mem::swap(v, product);
+            for (aj, row) in a.iter_mut().zip(powers.chunks_exact(n)) {
+                *aj = dot(row, ws);
             }
             // As polynomials in t (a_(j+from) / j!), evaluated by Horner's rule.
             let polynomial = |from: usize| {
