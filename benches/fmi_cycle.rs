@@ -624,7 +624,7 @@ fn main() {
         .collect();
 
     println!();
-    println!("ratios (the issue's targets in brackets):");
+    println!("ratios (issue 16's targets in brackets; issue 28's are at the end):");
     println!(
         "  QuarterCar cycle / floor of 4 states          {:>8.2}",
         cycle / floor4
