@@ -238,10 +238,12 @@ fn off_diagonal_sums(a: &Square, i: usize) -> (f64, f64) {
 /// e^A for the k x k matrix A given row-major, as a row-major vector; `None` when A
 /// is not finite, not square, or the Padé denominator is singular.
 pub fn expm_row_major(k: usize, matrix: &[f64]) -> Option<Vec<f64>> {
-    if matrix.len() != k * k || matrix.iter().any(|v| !v.is_finite()) {
-        return None;
-    }
-    scaling_and_squaring(Square {
+    scaling_and_squaring(square(k, matrix)?)
+}
+
+/// The k x k matrix given row-major, if it is that and finite.
+fn square(k: usize, matrix: &[f64]) -> Option<Square> {
+    (matrix.len() == k * k && matrix.iter().all(|v| v.is_finite())).then(|| Square {
         k,
         data: matrix.to_vec(),
     })
@@ -253,13 +255,7 @@ pub fn expm_row_major(k: usize, matrix: &[f64]) -> Option<Vec<f64>> {
 /// 13 with one. (The statistics keep the plain one: their rows of a plant before its
 /// weightings are then the same bits whether the weightings run or not.)
 pub fn expm_balanced_row_major(k: usize, matrix: &[f64]) -> Option<Vec<f64>> {
-    if matrix.len() != k * k || matrix.iter().any(|v| !v.is_finite()) {
-        return None;
-    }
-    let mut a = Square {
-        k,
-        data: matrix.to_vec(),
-    };
+    let mut a = square(k, matrix)?;
     let d = balance(&mut a);
     let mut e = scaling_and_squaring(a)?;
     for (row, &scale) in e.chunks_exact_mut(k).zip(&d) {

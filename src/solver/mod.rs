@@ -159,10 +159,9 @@ impl StepMatrices {
             return Err(SolverError::Shape);
         }
         let k = if ramped { n + 2 * m } else { n + m };
-        let held_rows: Vec<bool> = (0..n)
+        let held: Vec<bool> = (0..n)
             .map(|i| (0..n).all(|j| a[(i, j)] == 0.0) && (0..m).all(|j| b[(i, j)] == 0.0))
             .collect();
-        let held = |i: usize| held_rows[i];
         let lead = match n.checked_sub(weightings) {
             Some(plant) if weightings > 0 && plant > 0 && feeds_none_before(a, plant) => {
                 Some(plant)
@@ -172,12 +171,13 @@ impl StepMatrices {
         // Dense rows of [Phi G0 G1], `k` entries each.
         let mut full = match lead {
             // A plant before weightings that are all held: the plant's exponential alone.
-            Some(lead) if (lead..n).all(held) => vec![0.0; n * k],
+            Some(lead) if held[lead..].iter().all(|&h| h) => vec![0.0; n * k],
             _ => exponential_rows(a, b, h, ramped)?,
         };
         // The leading block (the plant before the weightings it drives) takes its rows
-        // from its own exponential: the whole one's scaling suits its fastest part and
-        // would cost the slower plant accuracy. The weightings keep the whole one's.
+        // from its own exponential: they are then the same bits whether the weightings
+        // run or are held, and the whole one's scaling, which suits its fastest part,
+        // costs them nothing. The weightings keep the whole one's.
         if let Some(lead) = lead {
             let sub = a.view((0, 0), (lead, lead)).into_owned();
             let sub_b = b.rows(0, lead).into_owned();
@@ -189,7 +189,7 @@ impl StepMatrices {
                 row[n..].copy_from_slice(&own_row[lead..]);
             }
         }
-        let moving: Vec<usize> = (0..n).filter(|&i| !held(i)).collect();
+        let moving: Vec<usize> = (0..n).filter(|&i| !held[i]).collect();
         let mut read: Vec<usize> = (0..k)
             .filter(|&j| moving.iter().any(|&i| full[i * k + j] != 0.0))
             .collect();

@@ -229,14 +229,27 @@ pub fn stretch_integrals(
     h: f64,
 ) -> Result<Vec<f64>, SolverError> {
     let n = m.nrows();
-    halving(m, h, w0.len() == n && rows.iter().all(|c| c.len() == n))?;
+    let fits = w0.len() == n && rows.iter().all(|c| c.len() == n);
+    match series_intervals((m, norm), h, fits)? {
+        Some(intervals) => integrate_by_series((m, norm), rows, w0, intervals, |_, _, _| {}),
+        None => {
+            let w = gramian(m, w0, h)?;
+            Ok(rows.iter().map(|c| c.dot(&(&w * c)).max(0.0)).collect())
+        }
+    }
+}
+
+/// The sub-intervals (count, width) of a stretch of `h` on the Taylor series, after
+/// the checks of a step; `None` when it is too long for the series.
+fn series_intervals(
+    (m, norm): (&DMatrix<f64>, f64),
+    h: f64,
+    fits: bool,
+) -> Result<Option<(usize, f64)>, SolverError> {
+    halving(m, h, fits)?;
     let count = sub_intervals(norm, h);
     let width = h / count as f64;
-    if !series_converges(norm, width) {
-        let w = gramian(m, w0, h)?;
-        return Ok(rows.iter().map(|c| c.dot(&(&w * c)).max(0.0)).collect());
-    }
-    integrate_by_series((m, norm), rows, w0, (count, width), |_, _, _| {})
+    Ok(series_converges(norm, width).then_some((count, width)))
 }
 
 /// The integrals of [`stretch_integrals`] and the peaks of [`MaximaRows::raise`] over
@@ -253,12 +266,9 @@ pub fn stretch_series(
     let (m, norm) = (&system.dense, system.norm);
     let n = m.nrows();
     let fits = w0.len() == n && w1.len() == n && maxima.rows.iter().all(|c| c.len() == n);
-    halving(m, h, fits)?;
-    let count = sub_intervals(norm, h);
-    let width = h / count as f64;
-    if !series_converges(norm, width) {
+    let Some((count, width)) = series_intervals((m, norm), h, fits)? else {
         return Ok(None);
-    }
+    };
     maxima.raise_at(w0, largest);
     let totals = integrate_by_series(
         (m, norm),
