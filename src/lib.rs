@@ -5,7 +5,8 @@
 //! plant keeps (variable table, roles, GUID, [`fmu::Model`]); [`plant`], the engines
 //! that know no vehicle; [`vehicle`], the kit of corners, bodies, effects and roads;
 //! [`models`], one folder per FMU and the registry; [`systems`] of several FMUs;
-//! [`runtime`], the generic instance; [`description`] and [`pack`], which derive the
+//! [`runtime`], the generic instance; [`simulation`], native runs of it;
+//! [`description`] and [`pack`], which derive the
 //! model description and write the archives; [`abi`], the C ABIs, the only `unsafe`;
 //! [`analysis`] and [`cli`], the tools.
 
@@ -26,6 +27,7 @@ pub mod numerics;
 pub mod pack;
 pub mod plant;
 pub mod runtime;
+pub mod simulation;
 pub mod solver;
 pub mod systems;
 pub mod vehicle;

@@ -43,6 +43,8 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("description", &["fmu", "models", "plant", "systems"]),
     // The .fmu and .ssp archives.
     ("pack", &["description", "fmu", "systems"]),
+    // Native runs: the generic instance driven as a Co-Simulation master drives it.
+    ("simulation", &["fmu", "models", "runtime"]),
     // The C ABIs: the only unsafe code.
     ("abi", &["fmu", "models", "runtime"]),
     // The analyses of a linear plant: modes, responses, random road, LQR, sweeps.

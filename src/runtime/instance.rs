@@ -57,6 +57,9 @@ pub struct Instance {
     /// Boxed so that their addresses stay put when the list grows.
     #[allow(clippy::vec_box)]
     owned_states: Vec<Box<Snapshot>>,
+    /// The model's last refusal, for callers that report it by name rather than by the
+    /// logged message (the native runs of the simulation layer).
+    refusal: Option<ModelError>,
 }
 
 /// The outcome of checking one value reference for a get or set.
@@ -93,6 +96,7 @@ impl Instance {
                 .collect(),
             slopes_active: false,
             owned_states: Vec::new(),
+            refusal: None,
         }
     }
 
@@ -134,7 +138,14 @@ impl Instance {
     }
 
     fn fail_model(&mut self, function: impl Display, error: ModelError) -> Status {
-        self.fail(format!("{function}: {error}"))
+        let status = self.fail(format!("{function}: {error}"));
+        self.refusal = Some(error);
+        status
+    }
+
+    /// The model's refusal since this was last asked (what it named and why).
+    pub fn take_refusal(&mut self) -> Option<ModelError> {
+        self.refusal.take()
     }
 
     /// Log a fatal error (a caught panic) and move to the fatal state.
