@@ -19,6 +19,7 @@ import script_cli
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 WORK = ROOT / "target" / "mutants"
 TREE = WORK / "tree"
+VENV_PIP = ROOT / ".venv" / "bin" / "pip"
 
 
 def fail(message):
@@ -85,6 +86,12 @@ def build():
     result = run(["cargo", "build", "--profile", "quick", "--locked", "--quiet"])
     if result.returncode == 0:
         result = run(["target/quick/suspension", "pack", "--out", "target/quick/fmu", "--ssp-out", "target/quick/ssp"])
+    if result.returncode == 0:
+        # The Python package of the mutated tree, where its tests import it from.
+        shutil.rmtree(TREE / "target" / "quick" / "python", ignore_errors=True)
+        result = run([str(VENV_PIP), "install", "--quiet", "--no-deps", "--no-build-isolation",
+                      "--target", "target/quick/python", "."],
+                     env=dict(os.environ, SUSPENSION_WHEEL_PROFILE="quick"))
     return result
 
 

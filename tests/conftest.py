@@ -23,9 +23,15 @@ QUARTER_CAR_FMU = FMU_DIR / "QuarterCar.fmu"
 LIBRARY = BINARIES / "libsuspension_fmu.so"
 SUSPENSION = BINARIES / "suspension"
 HEADERS = ROOT / "fmi-headers"
+# The Python package built from this tree (scripts/test installs it there with
+# `pip install --target`): first on the path of the tests and of the processes they
+# start (Dask's workers), so that a test always sees this tree's build.
+PACKAGE_DIR = BINARIES / "python"
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-os.environ.update(SUSPENSION_FMU_DIR=str(FMU_DIR), SUSPENSION_SSP_DIR=str(SSP_DIR), SUSPENSION_BIN=str(SUSPENSION))
+sys.path.insert(0, str(PACKAGE_DIR))
+os.environ.update(SUSPENSION_FMU_DIR=str(FMU_DIR), SUSPENSION_SSP_DIR=str(SSP_DIR), SUSPENSION_BIN=str(SUSPENSION),
+                  PYTHONPATH=os.pathsep.join(filter(None, [str(PACKAGE_DIR), os.environ.get("PYTHONPATH")])))
 
 
 def pytest_configure(config):

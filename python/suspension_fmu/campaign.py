@@ -1,0 +1,232 @@
+"""Design campaigns on Dask: many nonlinear time-domain runs, spread over a cluster.
+
+Every design is checked on the client before any task is sent (its names, its
+values, the model's own initialization checks), so a bad row stops the campaign
+naming the row and the parameter, and nothing runs. The designs are then grouped
+into tasks, each a few hundred native runs (about a second of work), that any Dask
+worker runs with this package installed. A design that fails at run time is
+recorded with its reason; the others complete.
+
+Results: one row per (design, road) with the design's id, its parameters, the
+figures of :func:`suspension_fmu._native.design_metrics` and a ``status``, written as
+a Parquet dataset partitioned by road (``<out>/road=<k>/task-<n>.parquet``), and
+returned as one DataFrame sorted by design and road. A task's file is named by the
+task, so a task that Dask reruns after losing a worker rewrites its own file and no
+design is counted twice."""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import sys
+import time
+from typing import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from . import _native
+from ._core import _finite, _pairs, iso_road
+from ._errors import SuspensionError
+
+#: Seconds of work a task aims at: far above Dask's overhead per task (about 1 ms
+#: on the scheduler), short enough that a lost worker costs little.
+TASK_SECONDS = 1.0
+#: Tasks per worker thread at least, so that the last tasks balance.
+TASKS_PER_THREAD = 4
+STATUS_OK = "ok"
+
+
+def _road_parameters(road) -> dict[str, float]:
+    """One road as the road model's parameters: ``"iso:C"``, ``"iso:C:7"`` (seed 7),
+    or a dict of the road model's parameters."""
+    if isinstance(road, str):
+        parts = road.split(":")
+        if parts[0] != "iso" or len(parts) not in (2, 3):
+            raise SuspensionError(f"road {road!r}: expected \"iso:CLASS\" or \"iso:CLASS:SEED\" or a dict", "roads")
+        seed = 1
+        if len(parts) == 3:
+            try:
+                seed = int(parts[2])
+            except ValueError:
+                raise SuspensionError(f"road {road!r}: the seed {parts[2]!r} is not an integer", "roads") from None
+        return iso_road(parts[1], seed=seed, speed=20.0)
+    if isinstance(road, Mapping):
+        return dict(_pairs(road, "roads"))
+    raise SuspensionError(f"road {road!r}: expected \"iso:CLASS[:SEED]\" or a dict of road parameters", "roads")
+
+
+def _design_rows(designs: pd.DataFrame) -> tuple[list[int], list[str], np.ndarray]:
+    if not isinstance(designs, pd.DataFrame):
+        raise SuspensionError("designs must be a pandas DataFrame, one row per design", "designs")
+    if len(designs) == 0:
+        raise SuspensionError("designs has no rows", "designs")
+    frame = designs
+    if "design_id" in frame.columns:
+        ids = frame["design_id"]
+        frame = frame.drop(columns=["design_id"])
+    else:
+        ids = pd.Series(frame.index)
+    try:
+        ids = [int(i) for i in ids]
+    except (TypeError, ValueError):
+        raise SuspensionError("the design ids (column design_id, or the index) must be integers", "design_id") from None
+    if len(set(ids)) != len(ids):
+        raise SuspensionError("the design ids (column design_id, or the index) repeat", "design_id")
+    names = [str(c) for c in frame.columns]
+    try:
+        values = frame.to_numpy(dtype=np.float64)
+    except (TypeError, ValueError):
+        raise SuspensionError("every design column must be numeric", "designs") from None
+    return ids, names, values
+
+
+def _times(duration: float, step: float) -> list[float]:
+    duration = _finite(duration, "duration")
+    step = _finite(step, "step")
+    if duration <= 0 or step <= 0:
+        raise SuspensionError("duration and step must be positive", "duration" if duration <= 0 else "step")
+    count = int(round(duration / step))
+    if count < 1 or count > 10_000_000:
+        raise SuspensionError(f"duration / step = {duration / step:g} steps; give 1 to 10^7", "step")
+    return [k * step for k in range(count + 1)]
+
+
+def validate(model: str, designs: pd.DataFrame, roads: Sequence, duration: float, step: float = 1e-3):
+    """Check every design and road as the campaign would, raising
+    :class:`SuspensionError` for the first bad row (naming the row and the parameter);
+    returns what the campaign runs: (ids, names, values, road parameters, times)."""
+    ids, names, values = _design_rows(designs)
+    if isinstance(roads, (str, Mapping)):
+        roads = [roads]
+    road_parameters = [_road_parameters(road) for road in roads]
+    if not road_parameters:
+        raise SuspensionError("roads is empty", "roads")
+    times = _times(duration, step)
+    check = [times[0], times[1]]
+    for k, road in enumerate(road_parameters):
+        try:
+            _native.check_run(model, [], list(road.items()), check)
+        except SuspensionError as error:
+            raise SuspensionError(f"road {k}: {error.reason}", f"road.{error.parameter}") from None
+    for row, design_id in enumerate(ids):
+        pairs = list(zip(names, values[row].tolist()))
+        try:
+            _native.check_run(model, pairs, list(road_parameters[0].items()), check)
+        except SuspensionError as error:
+            raise SuspensionError(f"design {design_id} (row {row}): {error.reason}", error.parameter) from None
+    return ids, names, values, road_parameters, times
+
+
+def run_task(model, ids, names, values, roads, times) -> pd.DataFrame:
+    """One task on a worker: each design on each road, natively. A design that the
+    model refuses at run time gets status ``failed: <reason>`` and NaN figures."""
+    records = []
+    for design_id, row in zip(ids, values):
+        pairs = list(zip(names, row))
+        for road_index, road in enumerate(roads):
+            record = {"design_id": design_id, "road": road_index}
+            record.update(zip(names, row))
+            try:
+                figures = _native.design_metrics(model, pairs, list(road.items()), times)
+                record.update(figures)
+                record["status"] = STATUS_OK
+            except SuspensionError as error:
+                record["status"] = f"failed: {error}"
+            records.append(record)
+    return pd.DataFrame.from_records(records)
+
+
+def task_size(designs: int, threads: int, seconds_per_design: float) -> int:
+    """Designs per task: about :data:`TASK_SECONDS` of work, and at least
+    :data:`TASKS_PER_THREAD` tasks per worker thread."""
+    by_time = max(1, int(TASK_SECONDS / max(seconds_per_design, 1e-9)))
+    by_balance = max(1, math.ceil(designs / (threads * TASKS_PER_THREAD)))
+    return min(by_time, by_balance)
+
+
+def _write(out: pathlib.Path, task: int, frame: pd.DataFrame):
+    for road, part in frame.groupby("road"):
+        folder = out / f"road={road}"
+        folder.mkdir(parents=True, exist_ok=True)
+        scratch = folder / f".task-{task:06d}.parquet.partial"
+        part.drop(columns=["road"]).to_parquet(scratch, index=False)
+        os.replace(scratch, folder / f"task-{task:06d}.parquet")
+
+
+def campaign(
+    designs: pd.DataFrame,
+    roads,
+    duration: float,
+    out: str | os.PathLike,
+    client=None,
+    *,
+    model: str = "QuarterCar",
+    step: float = 1e-3,
+    designs_per_task: int | None = None,
+    progress: bool | None = None,
+) -> pd.DataFrame:
+    """Run every design of ``designs`` (one row per design, columns named as the
+    model's parameters; the ``design_id`` column or else the index is the id) on every
+    road of ``roads`` (``"iso:C"``, ``"iso:C:SEED"`` or dicts of road parameters) for
+    ``duration`` [s] in steps of ``step`` [s], on the Dask ``client`` (without one,
+    a LocalCluster of processes on this machine). Writes the Parquet dataset ``out``
+    and returns the summary DataFrame.
+
+    ``progress`` shows Dask's progress bar (default: when stderr is a terminal)."""
+    started = time.perf_counter()
+    ids, names, values, road_parameters, times = validate(model, designs, roads, duration, step)
+    out = pathlib.Path(out)
+    if out.exists() and any(out.iterdir()):
+        raise SuspensionError(f"{out} exists and is not empty; give a new folder", "out")
+    # One design run here times the work per design (and proves the pipeline).
+    probe = time.perf_counter()
+    run_task(model, ids[:1], names, values[:1].tolist(), road_parameters, times)
+    seconds_per_design = time.perf_counter() - probe
+    own_cluster = None
+    if client is None:
+        from distributed import Client, LocalCluster
+
+        own_cluster = LocalCluster(n_workers=os.cpu_count() or 2, threads_per_worker=1, processes=True,
+                                   host="127.0.0.1", dashboard_address=None)
+        client = Client(own_cluster)
+    try:
+        threads = sum(client.nthreads().values()) or 1
+        size = designs_per_task or task_size(len(ids), threads, seconds_per_design)
+        chunks = [(start, min(start + size, len(ids))) for start in range(0, len(ids), size)]
+        roads_future = client.scatter(road_parameters, broadcast=True)
+        futures = [
+            client.submit(run_task, model, ids[a:b], names, values[a:b].tolist(), roads_future, times,
+                          key=f"suspension-campaign-{os.getpid()}-{started}-{task}", pure=False)
+            for task, (a, b) in enumerate(chunks)
+        ]
+        task_of = {future.key: task for task, future in enumerate(futures)}
+        if progress if progress is not None else sys.stderr.isatty():
+            from distributed import progress as show_progress
+
+            show_progress(futures, notebook=False)
+        from distributed import as_completed
+
+        frames = []
+        for future in as_completed(futures):
+            frame = future.result()
+            _write(out, task_of[future.key], frame)
+            frames.append(frame)
+    finally:
+        if own_cluster is not None:
+            client.close()
+            own_cluster.close()
+    summary = pd.concat(frames, ignore_index=True).sort_values(["design_id", "road"], ignore_index=True)
+    summary.attrs["designs_per_task"] = size
+    summary.attrs["tasks"] = len(chunks)
+    summary.attrs["seconds"] = time.perf_counter() - started
+    return summary
+
+
+def serial(designs: pd.DataFrame, roads, duration: float, *, model: str = "QuarterCar", step: float = 1e-3) -> pd.DataFrame:
+    """The campaign's summary computed in this process, one design after another:
+    what :func:`campaign` returns, without Dask (for small studies and for checks)."""
+    ids, names, values, road_parameters, times = validate(model, designs, roads, duration, step)
+    frame = run_task(model, ids, names, values.tolist(), road_parameters, times)
+    return frame.sort_values(["design_id", "road"], ignore_index=True)

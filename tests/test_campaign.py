@@ -1,0 +1,201 @@
+"""Campaigns on Dask with real parts: a `dask scheduler` and two `dask worker`
+processes on 127.0.0.1, a worker killed by its pid in the middle, and the results
+against the serial run, bit for bit and by id."""
+
+import os
+import signal
+import socket
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import ROOT
+
+import suspension_fmu as sf  # scripts/test builds it into target/<build>/python
+from suspension_fmu.campaign import serial
+
+DASK = ROOT / ".venv" / "bin" / "dask"
+ROADS = ["iso:D:1", {"profile": 2, "bump_height": 0.08, "bump_start": 0.05, "speed": 12.0}]
+NONLINEAR = {"tire_lift_off": 1.0, "end_stops": 1.0, "bump_clearance": 0.03, "rebound_clearance": 0.03}
+
+
+def designs(count, seed=11):
+    rng = np.random.default_rng(seed)
+    frame = pd.DataFrame({
+        "Ms": rng.uniform(200.0, 400.0, count),
+        "Ks": rng.uniform(12e3, 30e3, count),
+        "Bs": rng.uniform(500.0, 4000.0, count),
+    })
+    for name, value in NONLINEAR.items():
+        frame[name] = value
+    return frame
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Cluster:
+    """A scheduler and two single-thread workers, each its own process on 127.0.0.1
+    (without a nanny: a killed worker stays dead, and the other must finish)."""
+
+    def __init__(self, tmp_path):
+        self.port = free_port()
+        self.address = f"tcp://127.0.0.1:{self.port}"
+        self.logs = tmp_path
+        self.scheduler = self._start("scheduler", [str(DASK), "scheduler", "--host", "127.0.0.1", "--port",
+                                                   str(self.port), "--no-dashboard"])
+        self.workers = [
+            self._start(f"worker{k}", [str(DASK), "worker", self.address, "--host", "127.0.0.1", "--nworkers", "1",
+                                       "--nthreads", "1", "--no-nanny", "--no-dashboard", "--name", f"w{k}"])
+            for k in range(2)
+        ]
+
+    def _start(self, name, command):
+        log = open(self.logs / f"{name}.log", "w")
+        return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+
+    def client(self):
+        from distributed import Client
+
+        client = Client(self.address, timeout=60)
+        client.wait_for_workers(2, timeout=60)
+        return client
+
+    def worker_pids(self, client):
+        """The pid of each worker process the scheduler knows."""
+        return client.run(os.getpid)
+
+    def close(self):
+        for process in [*self.workers, self.scheduler]:
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGTERM)
+        for process in [*self.workers, self.scheduler]:
+            try:
+                process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+
+
+@pytest.fixture
+def cluster(tmp_path):
+    cluster = Cluster(tmp_path)
+    try:
+        yield cluster
+    finally:
+        cluster.close()
+
+
+def read_dataset(folder):
+    frame = pd.read_parquet(folder)
+    frame["road"] = frame["road"].astype(int)
+    return frame
+
+
+def assert_same_rows(left, right):
+    left = left.sort_values(["design_id", "road"], ignore_index=True)
+    right = right.sort_values(["design_id", "road"], ignore_index=True)[list(left.columns)]
+    assert list(left["design_id"]) == list(right["design_id"])
+    for column in left.columns:
+        if left[column].dtype.kind == "f":
+            assert np.array_equal(left[column].to_numpy().view(np.uint64), right[column].to_numpy().view(np.uint64)), column
+        else:
+            assert list(left[column]) == list(right[column]), column
+
+
+@pytest.mark.slow
+def test_a_campaign_on_a_scheduler_and_two_workers_equals_the_serial_run_and_survives_a_killed_worker(cluster, tmp_path):
+    frame = designs(300)
+    expected = serial(frame, ROADS, duration=0.6)
+    assert set(expected.status) == {"ok"}
+    assert (expected.stop_hits > 0).any() and (expected.time_in_air > 0).any()
+    client = cluster.client()
+    try:
+        # The first campaign, untouched.
+        first = sf.campaign(frame, ROADS, 0.6, tmp_path / "first", client=client, designs_per_task=10)
+        assert_same_rows(first, expected)
+        assert_same_rows(read_dataset(tmp_path / "first"), expected)
+
+        # The second: a worker is killed by its pid once some tasks are written.
+        pids = cluster.worker_pids(client)
+        victim = sorted(pids.values())[0]
+        out = tmp_path / "second"
+        done = {}
+        runner = threading.Thread(target=lambda: done.update(
+            frame=sf.campaign(frame, ROADS, 0.6, out, client=client, designs_per_task=5)))
+        runner.start()
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and len(list(out.glob("road=0/task-*.parquet"))) < 3:
+            time.sleep(0.01)
+        os.kill(victim, signal.SIGKILL)
+        killed_at = len(list(out.glob("road=0/task-*.parquet")))
+        runner.join(timeout=600)
+        assert not runner.is_alive()
+        tasks = -(-len(frame) // 5)
+        assert killed_at < tasks, "the campaign ended before the worker was killed"
+        assert victim not in cluster.worker_pids(client).values()
+        second = done["frame"]
+        assert len(second) == len(frame) * len(ROADS)
+        assert not second.duplicated(["design_id", "road"]).any()
+        assert_same_rows(second, expected)
+        assert_same_rows(read_dataset(out), expected)
+    finally:
+        client.close()
+
+
+@pytest.mark.slow
+def test_a_campaign_without_a_client_runs_on_an_embedded_local_cluster(tmp_path):
+    frame = designs(12, seed=3)
+    summary = sf.campaign(frame, "iso:C:2", 0.3, tmp_path / "out")
+    assert_same_rows(summary, serial(frame, "iso:C:2", duration=0.3))
+
+
+def test_the_figures_are_the_fmus_own_statistics_and_count_what_they_say():
+    """A design's figures against a native run of the same design read every step."""
+    frame = designs(1, seed=5)
+    row = serial(frame, ROADS[1], duration=0.6).iloc[0]
+    params = frame.iloc[0].to_dict()
+    run = sf.simulate("QuarterCar", params, t=np.arange(601) * 1e-3, road=ROADS[1])
+    for name in ("rms_acc_s_wk", "rms_tire_force", "rms_susp_defl", "max_susp_defl"):
+        assert row[name] == run[name].iloc[-1], name
+    air = np.sum((2.0 - run.contact.to_numpy()[1:] - run.contact.to_numpy()[:-1]) / 2.0 * np.diff(run.time))
+    assert row.time_in_air == pytest.approx(air, rel=1e-12)
+    assert row.time_in_air > 0
+    defl = run.susp_defl.to_numpy()
+    side = np.where(-defl > 0.03, -1, np.where(defl > 0.03, 1, 0))
+    hits = np.sum((side[1:] != 0) & (side[1:] != side[:-1]))
+    assert row.stop_hits == hits and hits > 0
+
+
+@pytest.mark.parametrize("change, parameter, words", [
+    (lambda f: f.assign(Ms=f.Ms.where(f.index != 7, -5.0)), "Ms", "design 7 (row 7)"),
+    (lambda f: f.assign(Mass=1.0), "Mass", "no parameter"),
+    (lambda f: f.assign(Bs=f.Bs.where(f.index != 3, np.nan)), "Bs", "design 3"),
+    (lambda f: f.assign(tire_lift_off=0.5), "tire_lift_off", "Boolean"),
+])
+def test_a_bad_row_is_refused_by_row_and_parameter_before_anything_runs(tmp_path, change, parameter, words):
+    out = tmp_path / "out"
+    with pytest.raises(sf.SuspensionError) as caught:
+        sf.campaign(change(designs(10)), ROADS, 0.2, out, client="never used: validation comes first")
+    assert caught.value.parameter == parameter
+    assert words in str(caught.value)
+    assert not out.exists()
+
+
+def test_bad_campaign_arguments_are_refused(tmp_path):
+    for call, parameter in [
+        (lambda: sf.campaign(designs(2), "iso:Q", 0.2, tmp_path / "a"), "road_class"),
+        (lambda: sf.campaign(designs(2), ROADS, -1.0, tmp_path / "b"), "duration"),
+        (lambda: sf.campaign(designs(2), [], 0.2, tmp_path / "c"), "roads"),
+        (lambda: sf.campaign([1, 2], ROADS, 0.2, tmp_path / "d"), "designs"),
+        (lambda: sf.campaign(designs(2), [{"iso_class": 11, "profile": 5}], 0.2, tmp_path / "e"), "road.iso_class"),
+    ]:
+        with pytest.raises(sf.SuspensionError) as caught:
+            call()
+        assert caught.value.parameter == parameter
