@@ -149,11 +149,34 @@ def test_a_campaign_on_a_scheduler_and_two_workers_equals_the_serial_run_and_sur
         client.close()
 
 
+def with_a_design_that_fails_while_it_runs(frame):
+    """A linear design with Kt = 1e11 passes initialization, but a 0.5 s step spans
+    more of its time scales than the running maxima locate: the first step is refused."""
+    frame = frame.copy()
+    frame["Kt"] = 160000.0
+    frame.loc[4, ["Kt", "tire_lift_off", "end_stops"]] = [1e11, 0.0, 0.0]
+    return frame
+
+
+def assert_only_the_stiff_design_failed(summary):
+    failed = summary[summary.status != "ok"]
+    assert list(failed.design_id) == [4]
+    assert failed.status.iloc[0].startswith("failed: ") and "take shorter steps" in failed.status.iloc[0]
+    assert failed.rms_tire_force.isna().all()
+    assert summary[summary.status == "ok"].rms_tire_force.notna().all()
+
+
+def test_a_design_that_fails_while_it_runs_is_recorded_and_the_others_complete():
+    summary = serial(with_a_design_that_fails_while_it_runs(designs(8)), "iso:C:2", duration=2.0, step=0.5)
+    assert_only_the_stiff_design_failed(summary)
+
+
 @pytest.mark.slow
 def test_a_campaign_without_a_client_runs_on_an_embedded_local_cluster(tmp_path):
-    frame = designs(12, seed=3)
-    summary = sf.campaign(frame, "iso:C:2", 0.3, tmp_path / "out")
-    assert_same_rows(summary, serial(frame, "iso:C:2", duration=0.3))
+    frame = with_a_design_that_fails_while_it_runs(designs(12, seed=3))
+    summary = sf.campaign(frame, "iso:C:2", 2.0, tmp_path / "out", step=0.5)
+    assert_same_rows(summary, serial(frame, "iso:C:2", duration=2.0, step=0.5))
+    assert_only_the_stiff_design_failed(summary)
 
 
 def test_the_figures_are_the_fmus_own_statistics_and_count_what_they_say():

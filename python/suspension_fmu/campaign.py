@@ -19,7 +19,9 @@ from __future__ import annotations
 import math
 import os
 import pathlib
+import shutil
 import sys
+import tempfile
 import time
 from typing import Mapping, Sequence
 
@@ -188,8 +190,13 @@ def campaign(
     if client is None:
         from distributed import Client, LocalCluster
 
+        # The workers' scratch space is the campaign's own, removed when it ends.
+        scratch = tempfile.mkdtemp(prefix="suspension-campaign-")
+        import dask
+
+        scratch_config = dask.config.set({"temporary-directory": scratch})
         own_cluster = LocalCluster(n_workers=os.cpu_count() or 2, threads_per_worker=1, processes=True,
-                                   host="127.0.0.1", dashboard_address=None)
+                                   host="127.0.0.1", dashboard_address=None, local_directory=scratch)
         client = Client(own_cluster)
     try:
         threads = sum(client.nthreads().values()) or 1
@@ -217,6 +224,8 @@ def campaign(
         if own_cluster is not None:
             client.close()
             own_cluster.close()
+            scratch_config.__exit__(None, None, None)  # the caller's setting back
+            shutil.rmtree(scratch, ignore_errors=True)
     summary = pd.concat(frames, ignore_index=True).sort_values(["design_id", "road"], ignore_index=True)
     summary.attrs["designs_per_task"] = size
     summary.attrs["tasks"] = len(chunks)
