@@ -1,5 +1,6 @@
 """The figures of scripts/bench-campaign (see its --help)."""
 
+import argparse
 import os
 import shutil
 import tempfile
@@ -87,11 +88,14 @@ def main():
     parser = Parser(prog="bench-campaign", description="Designs per second of a campaign.")
     parser.add_argument("--designs", type=int, default=200)
     parser.add_argument("--duration", type=float, default=1.0)
+    parser.add_argument("--check-arguments", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.designs < 10:
         script_cli.fail("bench-campaign", "--designs must be at least 10")
     if not 0.01 <= args.duration <= 60:
         script_cli.fail("bench-campaign", "--duration must be between 0.01 and 60 s")
+    if args.check_arguments:
+        return
 
     import suspension_fmu as sf
     from distributed import Client, LocalCluster

@@ -218,7 +218,34 @@ def test_bad_campaign_arguments_are_refused(tmp_path):
         (lambda: sf.campaign(designs(2), [], 0.2, tmp_path / "c"), "roads"),
         (lambda: sf.campaign([1, 2], ROADS, 0.2, tmp_path / "d"), "designs"),
         (lambda: sf.campaign(designs(2), [{"iso_class": 11, "profile": 5}], 0.2, tmp_path / "e"), "road.iso_class"),
+        (lambda: sf.campaign(designs(2), ROADS, 0.2, tmp_path / "f", designs_per_task=0), "designs_per_task"),
+        (lambda: sf.campaign(designs(2), ROADS, 0.2, ROOT / "README.md"), "out"),
     ]:
         with pytest.raises(sf.SuspensionError) as caught:
             call()
         assert caught.value.parameter == parameter
+
+
+def test_the_task_size_is_a_second_of_work_four_tasks_per_thread_and_never_too_many_tasks():
+    from suspension_fmu.campaign import task_size
+
+    assert task_size(designs=10_000, threads=2, seconds_per_design=0.01) == 100  # one second of work
+    assert task_size(designs=100, threads=2, seconds_per_design=0.01) == 13  # four tasks per thread
+    assert task_size(designs=10, threads=8, seconds_per_design=5.0) == 1
+    # 10^6 designs of 0.33 s on 100 workers: 3 by time, but at most 50,000 tasks.
+    assert task_size(designs=1_000_000, threads=100, seconds_per_design=0.33) == 20
+
+
+def test_a_measured_profile_is_a_road_too():
+    times = np.arange(501) * 1e-3
+    heights = 0.02 * np.sin(2 * np.pi * 3.0 * times) * (times > 0.1)
+    frame = designs(3, seed=8)
+    summary = serial(frame, [{"zr": heights}], duration=0.5)
+    for k in range(3):
+        run = sf.simulate("QuarterCar", frame.iloc[k].to_dict(), t=times, inputs={"zr": heights},
+                          outputs=["rms_tire_force", "max_susp_defl"])
+        assert summary.rms_tire_force[k] == run.rms_tire_force.iloc[-1]
+        assert summary.max_susp_defl[k] == run.max_susp_defl.iloc[-1]
+    with pytest.raises(sf.SuspensionError, match="501") as caught:
+        serial(frame, [{"zr": heights[:-1]}], duration=0.5)
+    assert caught.value.parameter == "roads"

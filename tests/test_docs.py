@@ -5,6 +5,7 @@ import re
 import runpy
 
 import documents
+import pytest
 from conftest import FMU_DIR, QUARTER_CAR_FMU, ROOT, SSP_DIR
 
 
@@ -61,3 +62,21 @@ def test_readme_ssp_example_runs(tmp_path, monkeypatch, capsys):
     printed = run(example("simulate_ssp"), tmp_path, monkeypatch, capsys)
     roll_max = float(printed.out.split()[-1])
     assert 1e-3 < roll_max < 1e-2  # a one-sided 5 cm bump rolls the body by a few mrad
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("needle", ["sf.sweep(", "groupby(\"design_id\")"])
+def test_the_python_package_examples_run(needle, tmp_path, monkeypatch, capsys):
+    """The README's ten lines and docs/python.md's campaign, in a folder of their own
+    (they write campaign.parquet where they run)."""
+    monkeypatch.chdir(tmp_path)
+    runpy.run_path(str(_saved(example(needle), tmp_path)))
+    printed = capsys.readouterr().out
+    assert (tmp_path / "campaign.parquet").is_dir()
+    assert "rms_acc_s_wk" in printed or "design_id" in printed, printed
+
+
+def _saved(code, folder):
+    script = folder / "example.py"
+    script.write_text(code)
+    return script

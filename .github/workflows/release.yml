@@ -63,4 +63,39 @@ jobs:
           name: fmus
           path: |
             target/fmu/*.fmu
+            target/fmu/fmi3/*.fmu
             target/ssp/*.ssp
+
+  # The Python package: one abi3 wheel per platform, each carrying the FMUs of every
+  # platform that the pack job made. `maturin build` packs what python/suspension_fmu/fmus
+  # holds (pyproject.toml's include); `pip install .` packs them itself instead.
+  wheels:
+    needs: pack
+    strategy:
+      matrix:
+        os: [ubuntu-22.04, ubuntu-22.04-arm, windows-2022, macos-13, macos-14]
+    runs-on: ${{ matrix.os }}
+    steps:
+      - uses: actions/checkout@v4
+      - uses: actions/setup-python@v5
+        with:
+          python-version: "3.11"
+      - uses: actions/download-artifact@v4
+        with:
+          name: fmus
+          path: downloaded
+      - name: Put the FMUs into the package
+        shell: bash
+        run: |
+          mkdir -p python/suspension_fmu/fmus/fmi3
+          cp downloaded/fmu/*.fmu python/suspension_fmu/fmus/
+          cp downloaded/fmu/fmi3/*.fmu python/suspension_fmu/fmus/fmi3/
+      - name: Build the wheel
+        shell: bash
+        run: |
+          python -m pip install maturin==1.16.0
+          maturin build --release --locked --out dist
+      - uses: actions/upload-artifact@v4
+        with:
+          name: wheel-${{ matrix.os }}
+          path: dist/*.whl

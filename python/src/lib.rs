@@ -141,19 +141,22 @@ fn simulate(
     Ok(table_bytes(py, table.columns, &table.values))
 }
 
-/// A campaign's run: one design on one road, every output left unrecorded.
+/// A campaign's run: one design on one road (the road model's parameters, or a
+/// profile given as sampled road inputs), every output left unrecorded.
 fn on_road(
     model: String,
     parameters: Vec<(String, f64)>,
-    road: Vec<(String, f64)>,
+    road: Option<Vec<(String, f64)>>,
+    inputs: Vec<(String, Vec<f64>)>,
     times: Vec<f64>,
 ) -> Experiment {
     Experiment {
         model,
         parameters,
-        road: Some(road),
+        road,
+        inputs,
         times,
-        ..Experiment::default()
+        outputs: Vec::new(),
     }
 }
 
@@ -164,10 +167,11 @@ fn check_run(
     py: Python<'_>,
     model: String,
     parameters: Vec<(String, f64)>,
-    road: Vec<(String, f64)>,
+    road: Option<Vec<(String, f64)>>,
+    inputs: Vec<(String, Vec<f64>)>,
     times: Vec<f64>,
 ) -> PyResult<()> {
-    let experiment = on_road(model, parameters, road, times);
+    let experiment = on_road(model, parameters, road, inputs, times);
     guarded(py, || {
         simulation::Simulation::start(&experiment)?;
         Ok(())
@@ -180,10 +184,11 @@ fn design_metrics<'py>(
     py: Python<'py>,
     model: String,
     parameters: Vec<(String, f64)>,
-    road: Vec<(String, f64)>,
+    road: Option<Vec<(String, f64)>>,
+    inputs: Vec<(String, Vec<f64>)>,
     times: Vec<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let experiment = on_road(model, parameters, road, times);
+    let experiment = on_road(model, parameters, road, inputs, times);
     let figures = guarded(py, || Ok(metrics::measure(&experiment)?))?;
     let dict = PyDict::new(py);
     for (name, value) in figures {

@@ -37,12 +37,17 @@ from ._errors import SuspensionError
 TASK_SECONDS = 1.0
 #: Tasks per worker thread at least, so that the last tasks balance.
 TASKS_PER_THREAD = 4
+#: Tasks per campaign at most: Dask's scheduler spends about 1 ms on each, and its
+#: documentation warns against graphs of millions of tasks.
+MOST_TASKS = 50_000
 STATUS_OK = "ok"
 
 
-def _road_parameters(road) -> dict[str, float]:
-    """One road as the road model's parameters: ``"iso:C"``, ``"iso:C:7"`` (seed 7),
-    or a dict of the road model's parameters."""
+def _road(road, times: list[float]) -> tuple:
+    """One road as (the road model's parameters, sampled road inputs): ``"iso:C"`` or
+    ``"iso:C:7"`` (seed 7, at 20 m/s), a dict of the road model's parameters, or a
+    measured profile, a dict of road inputs to their values at the campaign's times
+    (``{"zr": heights}``, one per step and one for the start)."""
     if isinstance(road, str):
         parts = road.split(":")
         if parts[0] != "iso" or len(parts) not in (2, 3):
@@ -53,10 +58,23 @@ def _road_parameters(road) -> dict[str, float]:
                 seed = int(parts[2])
             except ValueError:
                 raise SuspensionError(f"road {road!r}: the seed {parts[2]!r} is not an integer", "roads") from None
-        return iso_road(parts[1], seed=seed, speed=20.0)
+        return list(iso_road(parts[1], seed=seed, speed=20.0).items()), []
     if isinstance(road, Mapping):
-        return dict(_pairs(road, "roads"))
-    raise SuspensionError(f"road {road!r}: expected \"iso:CLASS[:SEED]\" or a dict of road parameters", "roads")
+        sampled = {name: values for name, values in road.items() if np.ndim(values) > 0}
+        if not sampled:
+            return _pairs(road, "roads"), []
+        if len(sampled) != len(road):
+            raise SuspensionError("a road is either the road model's parameters or sampled inputs, not both", "roads")
+        profile = []
+        for name, values in sampled.items():
+            values = np.asarray(values, dtype=np.float64).ravel()
+            if len(values) != len(times):
+                raise SuspensionError(f"the profile of {name} has {len(values)} values; the campaign's times are "
+                                      f"{len(times)} (duration / step + 1)", "roads")
+            profile.append((str(name), values.tolist()))
+        return None, profile
+    raise SuspensionError(f"road {road!r}: expected \"iso:CLASS[:SEED]\", a dict of road parameters or a profile",
+                          "roads")
 
 
 def _design_rows(designs: pd.DataFrame) -> tuple[list[int], list[str], np.ndarray]:
@@ -102,23 +120,25 @@ def validate(model: str, designs: pd.DataFrame, roads: Sequence, duration: float
     ids, names, values = _design_rows(designs)
     if isinstance(roads, (str, Mapping)):
         roads = [roads]
-    road_parameters = [_road_parameters(road) for road in roads]
-    if not road_parameters:
-        raise SuspensionError("roads is empty", "roads")
     times = _times(duration, step)
-    check = [times[0], times[1]]
-    for k, road in enumerate(road_parameters):
+    road_list = [_road(road, times) for road in roads]
+    if not road_list:
+        raise SuspensionError("roads is empty", "roads")
+    for k, (parameters, profile) in enumerate(road_list):
         try:
-            _native.check_run(model, [], list(road.items()), check)
+            _native.check_run(model, [], parameters, profile, times)
         except SuspensionError as error:
             raise SuspensionError(f"road {k}: {error.reason}", f"road.{error.parameter}") from None
+    # A design is checked on the first road, over the first step's times only.
+    parameters, profile = road_list[0]
+    first = [(name, samples[:2]) for name, samples in profile]
     for row, design_id in enumerate(ids):
         pairs = list(zip(names, values[row].tolist()))
         try:
-            _native.check_run(model, pairs, list(road_parameters[0].items()), check)
+            _native.check_run(model, pairs, parameters, first, times[:2])
         except SuspensionError as error:
             raise SuspensionError(f"design {design_id} (row {row}): {error.reason}", error.parameter) from None
-    return ids, names, values, road_parameters, times
+    return ids, names, values, road_list, times
 
 
 def run_task(model, ids, names, values, roads, times) -> pd.DataFrame:
@@ -127,11 +147,11 @@ def run_task(model, ids, names, values, roads, times) -> pd.DataFrame:
     records = []
     for design_id, row in zip(ids, values):
         pairs = list(zip(names, row))
-        for road_index, road in enumerate(roads):
+        for road_index, (parameters, profile) in enumerate(roads):
             record = {"design_id": design_id, "road": road_index}
             record.update(zip(names, row))
             try:
-                figures = _native.design_metrics(model, pairs, list(road.items()), times)
+                figures = _native.design_metrics(model, pairs, parameters, profile, times)
                 record.update(figures)
                 record["status"] = STATUS_OK
             except SuspensionError as error:
@@ -142,10 +162,11 @@ def run_task(model, ids, names, values, roads, times) -> pd.DataFrame:
 
 def task_size(designs: int, threads: int, seconds_per_design: float) -> int:
     """Designs per task: about :data:`TASK_SECONDS` of work, and at least
-    :data:`TASKS_PER_THREAD` tasks per worker thread."""
+    :data:`TASKS_PER_THREAD` tasks per worker thread, but no more than
+    :data:`MOST_TASKS` tasks in all."""
     by_time = max(1, int(TASK_SECONDS / max(seconds_per_design, 1e-9)))
     by_balance = max(1, math.ceil(designs / (threads * TASKS_PER_THREAD)))
-    return min(by_time, by_balance)
+    return max(min(by_time, by_balance), math.ceil(designs / MOST_TASKS))
 
 
 def _write(out: pathlib.Path, task: int, frame: pd.DataFrame):
@@ -168,23 +189,29 @@ def campaign(
     step: float = 1e-3,
     designs_per_task: int | None = None,
     progress: bool | None = None,
+    dashboard: bool = False,
 ) -> pd.DataFrame:
     """Run every design of ``designs`` (one row per design, columns named as the
     model's parameters; the ``design_id`` column or else the index is the id) on every
-    road of ``roads`` (``"iso:C"``, ``"iso:C:SEED"`` or dicts of road parameters) for
+    road of ``roads`` (``"iso:C"``, ``"iso:C:SEED"``, dicts of road parameters, or
+    measured profiles: dicts of road inputs to their heights at every time) for
     ``duration`` [s] in steps of ``step`` [s], on the Dask ``client`` (without one,
     a LocalCluster of processes on this machine). Writes the Parquet dataset ``out``
     and returns the summary DataFrame.
 
-    ``progress`` shows Dask's progress bar (default: when stderr is a terminal)."""
+    ``progress`` shows Dask's progress bar (default: when stderr is a terminal);
+    ``dashboard`` gives the embedded cluster Dask's dashboard on 127.0.0.1 (it needs
+    bokeh) and prints its address. A cluster of your own shows its dashboard as usual."""
     started = time.perf_counter()
-    ids, names, values, road_parameters, times = validate(model, designs, roads, duration, step)
+    ids, names, values, road_list, times = validate(model, designs, roads, duration, step)
+    if designs_per_task is not None and (not isinstance(designs_per_task, int) or designs_per_task < 1):
+        raise SuspensionError(f"designs_per_task = {designs_per_task!r} must be a whole number >= 1", "designs_per_task")
     out = pathlib.Path(out)
-    if out.exists() and any(out.iterdir()):
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
         raise SuspensionError(f"{out} exists and is not empty; give a new folder", "out")
     # One design run here times the work per design (and proves the pipeline).
     probe = time.perf_counter()
-    run_task(model, ids[:1], names, values[:1].tolist(), road_parameters, times)
+    run_task(model, ids[:1], names, values[:1].tolist(), road_list, times)
     seconds_per_design = time.perf_counter() - probe
     own_cluster = None
     if client is None:
@@ -196,13 +223,18 @@ def campaign(
 
         scratch_config = dask.config.set({"temporary-directory": scratch})
         own_cluster = LocalCluster(n_workers=os.cpu_count() or 2, threads_per_worker=1, processes=True,
-                                   host="127.0.0.1", dashboard_address=None, local_directory=scratch)
+                                   host="127.0.0.1", dashboard_address="127.0.0.1:0" if dashboard else None,
+                                   local_directory=scratch)
         client = Client(own_cluster)
+        if dashboard:
+            print(f"campaign: Dask's dashboard at {client.dashboard_link}", file=sys.stderr)
     try:
         threads = sum(client.nthreads().values()) or 1
         size = designs_per_task or task_size(len(ids), threads, seconds_per_design)
         chunks = [(start, min(start + size, len(ids))) for start in range(0, len(ids), size)]
-        roads_future = client.scatter(road_parameters, broadcast=True)
+        # A key of its own (not the data's hash): another campaign on this client that
+        # scatters the same roads must not release this one's.
+        roads_future = client.scatter(road_list, broadcast=True, hash=False)
         futures = [
             client.submit(run_task, model, ids[a:b], names, values[a:b].tolist(), roads_future, times,
                           key=f"suspension-campaign-{os.getpid()}-{started}-{task}", pure=False)
@@ -236,6 +268,6 @@ def campaign(
 def serial(designs: pd.DataFrame, roads, duration: float, *, model: str = "QuarterCar", step: float = 1e-3) -> pd.DataFrame:
     """The campaign's summary computed in this process, one design after another:
     what :func:`campaign` returns, without Dask (for small studies and for checks)."""
-    ids, names, values, road_parameters, times = validate(model, designs, roads, duration, step)
-    frame = run_task(model, ids, names, values.tolist(), road_parameters, times)
+    ids, names, values, road_list, times = validate(model, designs, roads, duration, step)
+    frame = run_task(model, ids, names, values.tolist(), road_list, times)
     return frame.sort_values(["design_id", "road"], ignore_index=True)
