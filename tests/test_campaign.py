@@ -249,3 +249,20 @@ def test_a_measured_profile_is_a_road_too():
     with pytest.raises(sf.SuspensionError, match="501") as caught:
         serial(frame, [{"zr": heights[:-1]}], duration=0.5)
     assert caught.value.parameter == "roads"
+
+
+def test_a_full_car_campaign_reports_every_corner_with_its_axle_clearances():
+    frame = pd.DataFrame({"Ms": [1200.0, 1500.0], "end_stops": 1.0, "tire_lift_off": 1.0,
+                          "bump_clearance_f": 0.01, "rebound_clearance_f": 0.01,
+                          "bump_clearance_r": 0.2, "rebound_clearance_r": 0.2})
+    road = {"profile": 2, "bump_height": 0.1, "bump_start": 0.05, "speed": 15.0}
+    summary = serial(frame, [road], duration=0.8, model="FullCar")
+    for corner in ("fl", "fr", "rl", "rr"):
+        assert f"time_in_air_{corner}" in summary and f"stop_hits_{corner}" in summary
+    run = sf.simulate("FullCar", frame.iloc[0].to_dict(), t=np.arange(801) * 1e-3, road=road)
+    for corner, clearance in (("fl", 0.01), ("rr", 0.2)):
+        defl = run[f"susp_defl_{corner}"].to_numpy()
+        side = np.where(-defl > clearance, -1, np.where(defl > clearance, 1, 0))
+        hits = np.sum((side[1:] != 0) & (side[1:] != side[:-1]))
+        assert summary[f"stop_hits_{corner}"].iloc[0] == hits
+    assert summary.stop_hits_fl.iloc[0] > 0 and summary.stop_hits_rr.iloc[0] == 0

@@ -261,3 +261,11 @@ def test_bad_input_raises_a_value_error_naming_the_parameter(call, parameter, wo
     assert isinstance(caught.value, ValueError)
     assert caught.value.parameter == parameter
     assert words in str(caught.value)
+
+
+def test_a_panic_in_the_core_comes_back_as_a_runtime_error_not_a_panic():
+    from suspension_fmu import _native
+
+    with pytest.raises(RuntimeError, match="internal error .*the panic boundary's own test"):
+        _native.panic_inside_the_boundary()
+    assert sf.models()  # the module still works afterwards

@@ -398,6 +398,14 @@ fn sweep_grid(
     Ok(table_bytes(py, columns, &values))
 }
 
+/// A panic inside the boundary: the test that no panic crosses into Python calls it.
+#[pyfunction]
+fn panic_inside_the_boundary(py: Python<'_>) -> PyResult<()> {
+    guarded(py, || -> Outcome<()> {
+        panic!("the panic boundary's own test")
+    })
+}
+
 #[pymodule]
 fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(models, module)?)?;
@@ -408,5 +416,6 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(analyze_json, module)?)?;
     module.add_function(wrap_pyfunction!(frequency_response, module)?)?;
     module.add_function(wrap_pyfunction!(sweep_grid, module)?)?;
+    module.add_function(wrap_pyfunction!(panic_inside_the_boundary, module)?)?;
     Ok(())
 }
