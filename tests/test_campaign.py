@@ -266,3 +266,19 @@ def test_a_full_car_campaign_reports_every_corner_with_its_axle_clearances():
         hits = np.sum((side[1:] != 0) & (side[1:] != side[:-1]))
         assert summary[f"stop_hits_{corner}"].iloc[0] == hits
     assert summary.stop_hits_fl.iloc[0] > 0 and summary.stop_hits_rr.iloc[0] == 0
+
+
+@pytest.mark.slow
+def test_a_worker_with_another_build_is_refused_before_any_task(tmp_path, monkeypatch):
+    from distributed import Client, LocalCluster
+
+    from suspension_fmu import _native
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None, local_directory=str(tmp_path / "scratch")) as cluster, \
+            Client(cluster) as client:
+        # This process now sees another file as its native library; the worker does not.
+        monkeypatch.setattr(_native, "__file__", str(ROOT / "README.md"))
+        with pytest.raises(RuntimeError, match="another build of suspension_fmu"):
+            sf.campaign(designs(4), ROADS, 0.1, tmp_path / "out", client=client)
+    assert not list((tmp_path / "out").glob("road=*"))

@@ -160,6 +160,28 @@ def run_task(model, ids, names, values, roads, times) -> pd.DataFrame:
     return pd.DataFrame.from_records(records)
 
 
+def build_fingerprint() -> str:
+    """The SHA-256 of this process's native library: the same on every worker, or a
+    campaign's results would depend on where each task ran."""
+    import hashlib
+
+    return hashlib.sha256(pathlib.Path(_native.__file__).read_bytes()).hexdigest()
+
+
+def _check_workers(client):
+    """Every worker must run this very build of the package."""
+    try:
+        found = client.run(build_fingerprint)
+    except Exception as error:  # a worker without the package cannot unpickle the call
+        raise RuntimeError(f"the Dask workers cannot run suspension_fmu ({error}); install this package on them") \
+            from None
+    mine = build_fingerprint()
+    others = sorted(worker for worker, fingerprint in found.items() if fingerprint != mine)
+    if others:
+        raise RuntimeError(f"the workers {', '.join(others)} run another build of suspension_fmu than this client; "
+                           "install the same one everywhere (the results must not depend on where a task ran)")
+
+
 def task_size(designs: int, threads: int, seconds_per_design: float) -> int:
     """Designs per task: about :data:`TASK_SECONDS` of work, and at least
     :data:`TASKS_PER_THREAD` tasks per worker thread, but no more than
@@ -229,6 +251,7 @@ def campaign(
         if dashboard:
             print(f"campaign: Dask's dashboard at {client.dashboard_link}", file=sys.stderr)
     try:
+        _check_workers(client)
         threads = sum(client.nthreads().values()) or 1
         size = designs_per_task or task_size(len(ids), threads, seconds_per_design)
         chunks = [(start, min(start + size, len(ids))) for start in range(0, len(ids), size)]
