@@ -175,7 +175,7 @@ impl Corner {
         if effects.lift_off {
             let contact = Element::Contact {
                 wheel: wheel.clone(),
-                road,
+                road: Some(road),
                 k: self.kt,
                 c: self.bt,
                 load: at.static_load,

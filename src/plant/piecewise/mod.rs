@@ -79,14 +79,15 @@ impl Travel {
 /// equilibrium of the plant with every element in its first state.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Element {
-    /// A tire on `wheel` (its contact point) over the road input `road`, stiffness `k`
-    /// and damping `c`, carrying `load` at rest. States: on the ground (the tire as a
+    /// A tire on `wheel` (its contact point) over the road input `road` (`None`: the
+    /// fixed frame, as a rig's plate on its seat), stiffness `k` and damping `c`,
+    /// carrying `load` at rest. States: on the ground (the tire as a
     /// linear spring and damper) and in the air (no tire; the static load it carried
     /// is missing). It lifts off when its total force `load + dynamic force` would pull,
     /// and lands when the wheel comes back down to where that force is zero.
     Contact {
         wheel: Coordinate,
-        road: usize,
+        road: Option<usize>,
         k: f64,
         c: f64,
         load: f64,
@@ -137,8 +138,16 @@ impl Element {
                 load,
             } => {
                 if state == GROUND {
-                    mechanism.spring_to_input(wheel, *road, *k);
-                    mechanism.damper_to_input(wheel, *road, *c);
+                    match road {
+                        Some(road) => {
+                            mechanism.spring_to_input(wheel, *road, *k);
+                            mechanism.damper_to_input(wheel, *road, *c);
+                        }
+                        None => {
+                            mechanism.spring(wheel, *k);
+                            mechanism.damper(wheel, *c);
+                        }
+                    }
                 } else {
                     // In the air the static load the tire carried is missing.
                     mechanism.force(&wheel.scaled(-load), unity);
@@ -208,16 +217,35 @@ impl Element {
                     // load + k (u - g q) + c (u' - g q') >= 0
                     vec![row(&|r| {
                         first_order.input(r, unity, *load);
-                        first_order.input(r, *road, *k);
+                        if let Some(road) = *road {
+                            first_order.input(r, road, *k);
+                            first_order.input_rate(r, road, *c);
+                        }
                         first_order.position(r, wheel, -k);
-                        first_order.input_rate(r, *road, *c);
                         first_order.velocity(r, wheel, -c);
+                    })]
+                } else if *c != 0.0 {
+                    // Flying while a touching tire would pull: -(load + k (u - g q) +
+                    // c (u' - g q')) >= 0. A damped tire leaves before its spring is
+                    // unloaded and lands as its damper starts to push, so its force is
+                    // continuous at both switches (a rule by position alone would land
+                    // at once after every lift-off).
+                    vec![row(&|r| {
+                        first_order.input(r, unity, -load);
+                        if let Some(road) = *road {
+                            first_order.input(r, road, -k);
+                            first_order.input_rate(r, road, -c);
+                        }
+                        first_order.position(r, wheel, *k);
+                        first_order.velocity(r, wheel, *c);
                     })]
                 } else {
                     // Flying while g q - u - load / k >= 0: above where the tire touches.
                     vec![row(&|r| {
                         first_order.position(r, wheel, 1.0);
-                        first_order.input(r, *road, -1.0);
+                        if let Some(road) = *road {
+                            first_order.input(r, road, -1.0);
+                        }
                         first_order.input(r, unity, -load / k);
                     })]
                 }
@@ -307,9 +335,11 @@ impl Element {
                 load,
             } => {
                 if state == GROUND {
-                    fo.input(&mut r, *road, *k);
+                    if let Some(road) = *road {
+                        fo.input(&mut r, road, *k);
+                        fo.input_rate(&mut r, road, *c);
+                    }
                     fo.position(&mut r, wheel, -k);
-                    fo.input_rate(&mut r, *road, *c);
                     fo.velocity(&mut r, wheel, -c);
                 } else {
                     fo.input(&mut r, unity, -load);
@@ -829,7 +859,7 @@ mod tests {
         base.force(&travel, 1);
         let mut all = vec![Element::Contact {
             wheel,
-            road: 0,
+            road: Some(0),
             k: KT,
             c: 0.0,
             load: (MS + MU) * G,
@@ -925,6 +955,69 @@ mod tests {
         assert!(peak > 0.04);
         // RK4 at 1 us gives 1e-11 here: the switches fall on the located times.
         assert!(worst <= 1e-9, "worst {worst:e} against peak {peak}");
+    }
+
+    /// A mass on a damped seat (the fixed frame), pushed up past its weight and let go:
+    /// it lifts off where the seat's force max(0, W - k z - c z') reaches zero, flies and
+    /// lands again, each switch once (a landing rule by position alone would land at
+    /// once after the lift-off, the seat's damper still pulling, and chatter).
+    #[test]
+    fn a_damped_seat_releases_and_lands_where_its_force_is_zero() {
+        let (m, k, c, weight) = (2.0, 2.0e5, 800.0, 2.0 * G);
+        let mut base = Mechanism::new(&[("z", "v", m)], 2);
+        base.force(&Coordinate::dof(0), 0);
+        let seat = Element::Contact {
+            wheel: Coordinate::dof(0),
+            road: None,
+            k,
+            c,
+            load: weight,
+        };
+        let mut plant = Piecewise::new(base, vec![seat]).expect("valid mass");
+        // Pushed for the first 50 steps of 1 ms.
+        let push = |step: usize| if step < 50 { 1.5 * weight } else { 0.0 };
+        let mut x = vec![0.0; 2];
+        let mut mode = plant
+            .consistent_mode(&x, &[0.0, 1.0], &[0.0; 2])
+            .expect("modes");
+        assert_eq!(plant.states_of(mode)[0], GROUND);
+        // RK4 of m z'' = max(0, W - k z - c z') - W + F(t), finely.
+        let dt = 1e-6;
+        let rate = |force: f64, s: [f64; 2]| {
+            let seat = (weight - k * s[0] - c * s[1]).max(0.0);
+            [s[1], (seat - weight + force) / m]
+        };
+        let (h, steps) = (1e-3, 200);
+        let mut expected = vec![[0.0, 0.0]];
+        let mut s = [0.0, 0.0];
+        for i in 0..(steps * 1000) {
+            let f = push(i / 1000);
+            let k1 = rate(f, s);
+            let k2 = rate(f, [s[0] + dt / 2.0 * k1[0], s[1] + dt / 2.0 * k1[1]]);
+            let k3 = rate(f, [s[0] + dt / 2.0 * k2[0], s[1] + dt / 2.0 * k2[1]]);
+            let k4 = rate(f, [s[0] + dt * k3[0], s[1] + dt * k3[1]]);
+            for j in 0..2 {
+                s[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+            if (i + 1) % 1000 == 0 {
+                expected.push(s);
+            }
+        }
+        let (mut switches, mut worst, mut flew) = (0, 0.0f64, false);
+        for (step, want) in expected.iter().enumerate().skip(1) {
+            let u = [push(step - 1), 1.0];
+            let report = held_step(&mut plant, &mut mode, &mut x, &u, h);
+            switches += report.event_times.len();
+            flew |= plant.states_of(mode)[0] == AIR;
+            worst = worst.max((x[0] - want[0]).abs());
+        }
+        let peak = expected.iter().map(|s| s[0]).fold(0.0, f64::max);
+        assert!(flew && peak > 1e-3, "peak {peak}");
+        assert!(switches <= 12, "{switches} switches: it chatters");
+        assert!(
+            worst <= 1e-9 * peak.max(1e-3) * 1e3,
+            "worst {worst:e} against peak {peak}"
+        );
     }
 
     #[test]
