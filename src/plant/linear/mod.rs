@@ -204,6 +204,8 @@ pub enum TermOf<C> {
     InState(usize, usize, f64),
     /// factor times the output of the mechanism's appended weighting `index`.
     Weighted(usize, f64),
+    /// factor times the state of the mechanism's lag `index` (a cylinder's pressure).
+    Lagged(usize, f64),
 }
 
 /// A term as a model writes it.
@@ -225,6 +227,7 @@ impl OwnedTerm {
             ElementForce(e, f) => ElementForce(e, f),
             InState(e, state, f) => InState(e, state, f),
             Weighted(w, f) => Weighted(w, f),
+            Lagged(l, f) => Lagged(l, f),
         }
     }
 }
@@ -234,6 +237,11 @@ pub(crate) fn no_weighting(vr: usize, index: usize) -> ModelError {
     ModelError::new(format!(
         "output {vr}: the mechanism has no weighting {index}"
     ))
+}
+
+/// Output `vr` asks for a lag the mechanism does not have.
+pub(crate) fn no_lag(vr: usize, index: usize) -> ModelError {
+    ModelError::new(format!("output {vr}: the mechanism has no lag {index}"))
 }
 
 /// Builds the [`Realisation`] of a [`Mechanism`], output by output.
@@ -298,6 +306,11 @@ impl MechanicalOutputs {
                 Term::Weighted(w, f) => {
                     if !fo.weighted(&mut row, w, f) {
                         return Err(no_weighting(vr, w));
+                    }
+                }
+                Term::Lagged(l, f) => {
+                    if !fo.lagged(&mut row, l, f) {
+                        return Err(no_lag(vr, l));
                     }
                 }
                 Term::Constant(f) | Term::InState(_, 0, f) => constant += f,
@@ -371,6 +384,7 @@ impl MechanicalOutputs {
                 [position.to_string(), velocity]
             })
             .collect();
+        state_names.extend(first_order.lags.iter().map(|(_, lag)| lag.name.to_string()));
         for (_, w) in &first_order.weighted {
             state_names.extend((1..=w.filter.order()).map(|k| format!("{}{k}", w.name)));
         }

@@ -63,6 +63,11 @@ fn add_term(
                 )));
             }
         }
+        OwnedTerm::Lagged(l, f) => {
+            if !fo.lagged(row, *l, *f) {
+                return Err(ModelError::new(format!("the mechanism has no lag {l}")));
+            }
+        }
         OwnedTerm::InState(element, state, f) => {
             if states.get(*element) == Some(state) {
                 fo.input(row, unity, *f);

@@ -98,8 +98,27 @@ pub struct Mechanism {
     /// Whether each degree of freedom is a vertical displacement (gravity acts on it)
     /// rather than a rotation.
     pub vertical: Vec<bool>,
-    /// Weightings driven by coordinates, their states after the degrees of freedom's.
+    /// First-order lags driven by inputs that push on coordinates (a pneumatic
+    /// cylinder's pressure), their states after the degrees of freedom's.
+    pub lags: Vec<Lag>,
+    /// Weightings driven by coordinates, their states after the lags'.
     pub weighted: Vec<Weighted>,
+}
+
+/// A first-order lag s' = (gain u - s) / time_constant of input `input`, whose state
+/// pushes along `coordinate` with `force_per_unit` times s: a cylinder's chamber
+/// pressure filling through its valve (s in Pa, force_per_unit the piston area). It
+/// starts at 0: the chamber vented.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lag {
+    /// The name of its state.
+    pub name: &'static str,
+    pub input: usize,
+    pub gain: f64,
+    /// [s], > 0.
+    pub time_constant: f64,
+    pub coordinate: Coordinate,
+    pub force_per_unit: f64,
 }
 
 /// A weighting of a coordinate's acceleration, appended to a mechanism.
@@ -124,6 +143,7 @@ impl Mechanism {
             input_stiffness: DMatrix::zeros(n, inputs),
             input_damping: DMatrix::zeros(n, inputs),
             vertical: vec![true; n],
+            lags: Vec::new(),
             weighted: Vec::new(),
         }
     }
@@ -142,6 +162,12 @@ impl Mechanism {
             filter,
         });
         self.weighted.len() - 1
+    }
+
+    /// Append a lag; its state is [`FirstOrder::lagged`] with the index this returns.
+    pub fn lag(&mut self, lag: Lag) -> usize {
+        self.lags.push(lag);
+        self.lags.len() - 1
     }
 
     /// Mark these degrees of freedom as rotations (pitch, roll): gravity does not act
@@ -234,7 +260,7 @@ impl Mechanism {
     }
 
     /// The first-order realisation x' = A x + B u with x = (q_1, w_1, q_2, w_2, ...,
-    /// the weightings' states), w = q' - beta u and beta = M^-1 Cu.
+    /// the lags' states, the weightings' states), w = q' - beta u and beta = M^-1 Cu.
     pub fn realise(&self) -> Result<FirstOrder, ModelError> {
         let (n, m) = (self.dofs(), self.inputs());
         if let Some(i) = self
@@ -248,7 +274,18 @@ impl Mechanism {
             )));
         }
         let beta = DMatrix::from_fn(n, m, |i, k| self.input_damping[(i, k)] / self.masses[i]);
+        if let Some(lag) = self
+            .lags
+            .iter()
+            .find(|lag| !(lag.time_constant > 0.0 && lag.time_constant.is_finite()))
+        {
+            return Err(ModelError::new(format!(
+                "the time constant of {} is {}, not a positive finite number",
+                lag.name, lag.time_constant
+            )));
+        }
         let total = 2 * n
+            + self.lags.len()
             + self
                 .weighted
                 .iter()
@@ -275,7 +312,17 @@ impl Mechanism {
                 b[(w, k)] = (self.input_stiffness[(i, k)] - damper_share) / mass;
             }
         }
-        let mut offset = 2 * n;
+        let mut lags = Vec::with_capacity(self.lags.len());
+        for (j, lag) in self.lags.iter().enumerate() {
+            let state = 2 * n + j;
+            a[(state, state)] = -1.0 / lag.time_constant;
+            b[(state, lag.input)] = lag.gain / lag.time_constant;
+            for &(dof, c) in &lag.coordinate.0 {
+                a[(2 * dof + 1, state)] += c * lag.force_per_unit / self.masses[dof];
+            }
+            lags.push((state, lag.clone()));
+        }
+        let mut offset = 2 * n + self.lags.len();
         let mut weighted = Vec::with_capacity(self.weighted.len());
         for w in &self.weighted {
             let order = w.filter.order();
@@ -297,6 +344,7 @@ impl Mechanism {
             a,
             b,
             beta,
+            lags,
             weighted,
         })
     }
@@ -310,6 +358,8 @@ pub struct FirstOrder {
     pub b: DMatrix<f64>,
     /// M^-1 Cu: how much q' jumps per unit jump of each input.
     pub beta: DMatrix<f64>,
+    /// Each lag and the index of its state.
+    pub lags: Vec<(usize, Lag)>,
     /// Each appended weighting and the index of its first state.
     pub weighted: Vec<(usize, Weighted)>,
 }
@@ -390,6 +440,15 @@ impl FirstOrder {
         true
     }
 
+    /// Add `factor` times the state of lag `index`; false if there is no such lag.
+    pub fn lagged(&self, row: &mut OutputRow, index: usize, factor: f64) -> bool {
+        let Some((state, _)) = self.lags.get(index) else {
+            return false;
+        };
+        row.c[*state] += factor;
+        true
+    }
+
     /// Add `factor` times input `input`.
     pub fn input(&self, row: &mut OutputRow, input: usize, factor: f64) {
         row.d[input] += factor;
@@ -430,6 +489,35 @@ impl FirstOrder {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A cylinder on a mass: m z'' = -k z + A p, p' = (gain u - p) / tau; the lag's state
+    /// sits after the degrees of freedom and before the weightings.
+    #[test]
+    fn a_lagged_force_realises_its_equations() {
+        let (m, k, area, gain, tau) = (2.0, 50.0, 3e-4, 4e5, 0.1);
+        let mut mech = Mechanism::new(&[("z", "v", m)], 1);
+        mech.spring(&Coordinate::dof(0), k);
+        let index = mech.lag(Lag {
+            name: "p",
+            input: 0,
+            gain,
+            time_constant: tau,
+            coordinate: Coordinate::dof(0),
+            force_per_unit: area,
+        });
+        let fo = mech.realise().expect("valid");
+        assert_eq!((fo.a.nrows(), index, fo.lags[0].0), (3, 0, 2));
+        assert_eq!(fo.a[(1, 0)], -k / m);
+        assert_eq!(fo.a[(1, 2)], area / m);
+        assert_eq!(fo.a[(2, 2)], -1.0 / tau);
+        assert_eq!(fo.b[(2, 0)], gain / tau);
+        assert_eq!(fo.b[(1, 0)], 0.0);
+        let mut row = fo.row();
+        assert!(fo.lagged(&mut row, 0, area) && !fo.lagged(&mut row, 1, 1.0));
+        assert_eq!(row.c, vec![0.0, 0.0, area]);
+        mech.lags[0].time_constant = 0.0;
+        assert!(mech.realise().is_err(), "a zero time constant is refused");
+    }
 
     /// A mass on a spring and damper to ground through a "tire" on input 0, and a force
     /// on input 1: m z'' = k (u0 - z) + c (u0' - z') + u1.
