@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{7a777242-0fe1-8088-a876-72f09b7d6a07}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{2cc0cf64-b5e1-8d70-b1f9-3ec367d1c79a}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">

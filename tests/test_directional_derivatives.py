@@ -88,7 +88,10 @@ def test_output_jacobian_equals_central_differences_in_co_simulation(model):
             fmu.setReal(slave.refs(inputs), list(u0))
         scale = np.maximum(np.max(np.abs(want), axis=1, keepdims=True), 1e-12)
         assert np.all(np.abs(got - want) <= 1e-6 * scale + 1e-9), np.max(np.abs(got - want) / scale)
-        assert np.any(got != 0)
+        # A model whose structure lists no output depending on an input (the Rig: its
+        # valve acts only through the cylinder's pressure) has a zero Jacobian.
+        feedthrough = any(dep.causality == "input" for u in d.outputs for dep in u.dependencies or [])
+        assert np.any(got != 0) == feedthrough
     finally:
         slave.close()
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{7a777242-0fe1-8088-a876-72f09b7d6a07}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="Controller" instantiationToken="{2cc0cf64-b5e1-8d70-b1f9-3ec367d1c79a}" description="sampled semi-active and active suspension controller for one corner: skyhook, groundhook, hybrid, ADD, LQR state feedback" generationTool="suspension-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">

@@ -38,9 +38,11 @@ pub const RADIAN: UnitDef = angular("rad", 0, 0, 0, 1);
 pub const RADIAN_PER_SECOND: UnitDef = angular("rad/s", 0, 0, -1, 1);
 pub const RADIAN_PER_SECOND_SQUARED: UnitDef = angular("rad/s2", 0, 0, -2, 1);
 pub const NEWTON_METRE_PER_RADIAN: UnitDef = angular("N.m/rad", 1, 2, -2, -1);
+pub const PASCAL: UnitDef = unit("Pa", 1, -1, -2);
+pub const PASCAL_PER_SECOND: UnitDef = unit("Pa/s", 1, -1, -3);
 
 /// Every unit a variable may name, in the order UnitDefinitions lists them.
-pub const ALL: [UnitDef; 15] = [
+pub const ALL: [UnitDef; 17] = [
     KILOGRAM,
     KILOGRAM_METRE_SQUARED,
     METRE,
@@ -56,4 +58,6 @@ pub const ALL: [UnitDef; 15] = [
     RADIAN_PER_SECOND_SQUARED,
     SECOND,
     HERTZ,
+    PASCAL,
+    PASCAL_PER_SECOND,
 ];

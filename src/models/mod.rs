@@ -70,6 +70,7 @@ registry! {
     vehicle_road,
     controller,
     quarter_car_seat,
+    rig,
 }
 
 /// The model with this model identifier.
