@@ -1,0 +1,99 @@
+"""Issue 30: Rig.fmu, paper 2's rig as built, through fmpy with the valve held over
+each step, against an independent reference of the same equations
+(tests/rig_reference.py: scipy's solve_ivp at rtol 1e-12 with events for the seat, the
+stroke's stop and each plate's stick and slip); and in the limit of a rigid seat and no
+friction, against the linear quarter car it carries (paper 1's Zs/Zr)."""
+
+import json
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+import drive
+import nonlinear_reference
+import rig_reference
+from conftest import FMU_DIR, SUSPENSION
+
+FMU = str(FMU_DIR / "Rig.fmu")
+OUTPUTS = ["z_body", "z_wheel", "z_plate", "pressure", "seated"]
+
+
+def valve(grid, width, period):
+    """Table 1's square wave, open for the first `width` % of each period, sampled at the
+    start of each step (edges on the grid)."""
+    phase = np.round(grid / 1e-3).astype(int) % round(period / 1e-3)
+    return (phase < round(width / 100 * period / 1e-3)).astype(float)
+
+
+def compare(params, grid, command, tolerance=1e-8):
+    ours = drive.run_held(FMU, params, grid, {"valve": command}, OUTPUTS)
+    started = time.perf_counter()
+    states, switches = nonlinear_reference.simulate(rig_reference.Rig(**params), grid, command,
+                                                    y0=np.zeros(7))
+    print(f"reference: {len(switches)} switches in {time.perf_counter() - started:.1f} s")
+    for name, column in [("z_body", 0), ("z_wheel", 2), ("z_plate", 4), ("pressure", 6)]:
+        peak = np.max(np.abs(states[:, column]))
+        error = np.max(np.abs(ours[name] - states[:, column]))
+        print(f"{name}: peak {peak:.4g}, worst difference {error / peak:.2e} of it")
+        assert peak > 0, name
+        assert error <= tolerance * peak, (name, error / peak)
+    return ours, switches
+
+
+def test_table_1_experiment_a_with_friction_equals_the_reference():
+    grid = np.arange(0, 2001) * 1e-3
+    ours, switches = compare({"Ms": 4.79}, grid, valve(grid, 50, 1.0))
+    # The stack left its seat and came back twice, and the bearings stuck and slipped.
+    assert np.sum(np.diff(ours["seated"]) != 0) >= 4
+    assert len(switches) > 10
+
+
+def test_a_long_pulse_into_a_short_stroke_without_friction_equals_the_reference():
+    grid = np.arange(0, 1201) * 1e-3
+    params = {"stroke": 0.004, "F_plate": 0.0, "F_wheel": 0.0, "F_body": 0.0}
+    ours, _ = compare(params, grid, valve(grid, 75, 1.0))
+    assert np.max(ours["z_plate"]) > 0.004, "the plate reaches its stroke's stop"
+
+
+def test_the_body_on_a_rigid_seat_is_paper_1s_quarter_car_on_plate_1():
+    """Seated and without friction the rig is linear: plate 1 moves the stack below it as
+    a road moves the quarter car, so z_body / z_plate is paper 1's Zs/Zr with Ks + K_gas
+    for Ks, whatever drives plate 1."""
+    params = {"Ms": 4.59, "Ks": 700.0, "K_gas": 150.0, "Bs": 20.0, "Kt": 5000.0, "K_seat": 1e4, "B_flow": 30.0}
+    run = subprocess.run([str(SUSPENSION), "analyze", "--model", "Rig", "--json",
+                          *[a for k, v in params.items() for a in ("--param", f"{k}={v}")]],
+                         capture_output=True, text=True, check=True)
+    rig = json.loads(run.stdout)
+    a, c = (np.array(rig[k], dtype=float) for k in ("A", "C"))
+    states, out = rig["states"], {name: i for i, name in enumerate(rig["outputs"])}
+    # The stack's states (body, wheel) and the column through which plate 1 drives them.
+    stack = [states.index(n) for n in ("zs", "vs", "zu", "vu")]
+    plate = states.index("zp")
+    assert not np.any(a[np.ix_(stack, [i for i in range(len(states)) if i not in stack + [plate]])])
+    s = 2j * np.pi * np.logspace(-1, 2, 60)
+    block, drive_column = a[np.ix_(stack, stack)], a[stack, plate]
+    ratio = np.array([c[out["z_body"], stack] @ np.linalg.solve(x * np.eye(4) - block, drive_column) for x in s])
+    ms, mu, ks, bs, kt = 4.59, 1.48, 700.0 + 150.0, 20.0, 5000.0
+    paper = kt * (bs * s + ks) / (ms * mu * s ** 4 + (ms + mu) * bs * s ** 3 + (kt * ms + (ms + mu) * ks) * s ** 2
+                                  + kt * bs * s + kt * ks)
+    assert np.max(np.abs(ratio - paper) / np.abs(paper)) < 1e-11
+    # The modes of the body and the wheel are the quarter car's on a plate that cannot
+    # move (a seat ten thousand times stiffer than Kt): the same to the seat's compliance.
+    stiff_seat = dict(params, K_seat=1e10)
+    stiff = subprocess.run([str(SUSPENSION), "analyze", "--model", "Rig", "--json",
+                            *[a for k, v in stiff_seat.items() for a in ("--param", f"{k}={v}")]],
+                           capture_output=True, text=True, check=True)
+    quarter = subprocess.run([str(SUSPENSION), "analyze", "--model", "QuarterCar", "--json", "--param", "Ms=4.59",
+                              "--param", "Mu=1.48", "--param", "Ks=850", "--param", "Bs=20", "--param", "Kt=5000"],
+                             capture_output=True, text=True, check=True)
+    lowest = lambda run: sorted(m["natural_frequency_hz"] for m in json.loads(run.stdout)["modes"])[:2]
+    assert np.allclose(lowest(stiff), lowest(quarter), rtol=1e-6, atol=0), (lowest(stiff), lowest(quarter))
+
+
+@pytest.mark.parametrize("name, value", [("Ms", -4.29), ("Kt", 0.0), ("bore", 0.0), ("pneumatic_lag", 0.0),
+                                         ("F_body", -0.5), ("stroke", 0.0)])
+def test_bad_parameters_are_refused_by_name(name, value):
+    message = drive.refusal(FMU, {name: value})
+    assert name in message, message
