@@ -113,7 +113,15 @@ fn io_error(what: &str, path: &Path, e: io::Error) -> PackError {
     PackError(format!("{what} {}: {e}", path.display()))
 }
 
-/// The newest modification time among the files under `paths` (recursively).
+/// Whether the compiler reads a file of this name: Rust sources and the pages they
+/// include. A model's checks.toml is for the tests only, so editing it must not make
+/// a fresh build look stale (cargo would not rebuild for it).
+fn compiled(path: &Path) -> bool {
+    matches!(path.extension().and_then(|e| e.to_str()), Some("rs" | "md"))
+}
+
+/// The newest modification time among the files the compiler reads under `paths`
+/// (recursively), and of `paths` that are files themselves.
 pub fn newest_modification(paths: &[PathBuf]) -> Option<SystemTime> {
     let mut newest = None;
     let mut pending: Vec<PathBuf> = paths.to_vec();
@@ -126,7 +134,9 @@ pub fn newest_modification(paths: &[PathBuf]) -> Option<SystemTime> {
                 pending.extend(entries.filter_map(|e| e.ok().map(|e| e.path())));
             }
         } else if let Ok(modified) = meta.modified() {
-            newest = Some(newest.map_or(modified, |n: SystemTime| n.max(modified)));
+            if compiled(&path) || paths.contains(&path) {
+                newest = Some(newest.map_or(modified, |n: SystemTime| n.max(modified)));
+            }
         }
     }
     newest
@@ -291,5 +301,37 @@ mod tests {
             ]
         );
         assert_eq!(Standard::Fmi2.platform_folder("win64"), "win64");
+    }
+
+    /// A library built after the last Rust edit stays current when only a model's
+    /// checks.toml changes (cargo does not rebuild for it), and turns stale on an edit
+    /// of a Rust source or an included page.
+    #[test]
+    fn a_library_is_stale_only_after_an_edit_the_compiler_reads() {
+        let dir = std::env::temp_dir().join(format!("suspension-stale-{}", std::process::id()));
+        let models = dir.join("src").join("models").join("some");
+        fs::create_dir_all(&models).expect("temp dir");
+        let (source, checks, library) = (
+            models.join("mod.rs"),
+            models.join("checks.toml"),
+            dir.join("libmodel.so"),
+        );
+        let now = SystemTime::now();
+        let touch = |path: &Path, seconds_ago: u64| {
+            fs::write(path, "text").expect("write");
+            let file = fs::File::options().write(true).open(path).expect("open");
+            let time = now - std::time::Duration::from_secs(seconds_ago);
+            file.set_modified(time).expect("set the time");
+        };
+        touch(&source, 300);
+        touch(&library, 200);
+        touch(&checks, 100);
+        let sources = [dir.join("src")];
+        let current = check_library(&library, &sources);
+        touch(&models.join("documentation.md"), 0);
+        let stale = check_library(&library, &sources);
+        fs::remove_dir_all(&dir).expect("clean up");
+        assert!(current.is_ok(), "{current:?}");
+        assert!(stale.is_err());
     }
 }
