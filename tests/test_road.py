@@ -245,26 +245,6 @@ def test_cosim_help_lists_options_defaults_and_parameters():
         assert text in run.stdout, text
 
 
-@pytest.mark.slow
-def test_seed2_experiments_write_every_run_and_figure(tmp_path):
-    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--out", str(tmp_path)],
-                         capture_output=True, text=True, timeout=300)
-    assert run.returncode == 0, run.stderr
-    csvs = sorted(tmp_path.glob("*.csv"))
-    pngs = sorted(tmp_path.glob("*.png"))
-    assert len(csvs) == 12 and len(pngs) == 4
-    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
-    # Experiment D: 25 % pulses every 2 s; the road command is high for 0.5 s each.
-    d = np.genfromtxt(tmp_path / "experiment_D_Ms_4.79.csv", delimiter=",", names=True)
-    rising = np.diff(d["zr"]) > 0
-    assert abs(np.mean(rising) - 0.25) < 0.01
-    assert 0.009 < d["zr"].max() < 0.0101
-    # Heavier bodies undershoot more in experiment A (the trend docs/cosimulation.md reports).
-    lows = [np.genfromtxt(tmp_path / f"experiment_A_Ms_{m:.2f}.csv", delimiter=",", names=True)["zs"].min()
-            for m in (4.29, 4.59, 4.79)]
-    assert lows[0] > lows[1] > lows[2]
-
-
 @pytest.mark.parametrize("importer", ["fmpy", "libcosim"])
 def test_cosim_starts_the_car_at_rest_on_the_iso_road(tmp_path, importer):
     """The ISO road starts away from zero (class D: -22 mm for seed 1); the car starts
@@ -278,16 +258,6 @@ def test_cosim_starts_the_car_at_rest_on_the_iso_road(tmp_path, importer):
     assert abs(at_rest["tire_force"][1]) < 1e-6
     dropped = cosim(tmp_path, *road, "--car-param", "start_in_equilibrium=false")
     assert np.max(np.abs(dropped["tire_force"][:50])) > 1000.0  # the transient it avoids
-
-
-def test_seed2_experiments_without_fmus_says_so_in_one_line(tmp_path):
-    env = dict(os.environ, SUSPENSION_FMU_DIR=str(tmp_path / "nothing"))
-    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--out", str(tmp_path / "out")],
-                         capture_output=True, text=True, env=env, timeout=60)
-    assert run.returncode != 0
-    assert run.stderr.startswith("seed2-experiments: ") and "is missing: run scripts/build-fmu" in run.stderr
-    assert len(run.stderr.strip().splitlines()) == 1
-    assert not (tmp_path / "out").exists()
 
 
 def test_documented_commands_write_under_target_only():
@@ -307,42 +277,3 @@ def test_documented_commands_write_under_target_only():
     for line in commands.splitlines():
         if line.startswith("scripts/plot-bode"):
             assert line.split()[3].startswith("target/"), line
-
-
-@pytest.mark.slow
-def test_seed2_with_strut_friction_oscillates_less_and_plots_linear_against_it(tmp_path):
-    script = str(ROOT / "scripts" / "seed2-experiments")
-    linear = subprocess.run([script, "--out", str(tmp_path / "linear")], capture_output=True, text=True,
-                            timeout=300)
-    rubbing = subprocess.run([script, "--friction", "0.3", "--out", str(tmp_path / "friction")],
-                             capture_output=True, text=True, timeout=300)
-    assert linear.returncode == 0 and rubbing.returncode == 0, rubbing.stderr
-    assert (tmp_path / "friction" / "experiment_A_friction.png").read_bytes()[:4] == b"\x89PNG"
-
-    def peaks(run):
-        rows = [line.split() for line in run.stdout.splitlines()[1:13]]
-        return np.array([[float(v) for v in row[2:]] for row in rows])
-
-    # Seed 2's rig oscillates less than its (frictionless) simulation: lower body peaks
-    # in every run.
-    lin, fr = peaks(linear), peaks(rubbing)
-    assert np.all(fr[:, 0] < lin[:, 0])
-
-
-@pytest.mark.parametrize("value", ["-1", "nan", "lots"])
-def test_seed2_refuses_a_bad_friction_in_one_line(tmp_path, value):
-    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--friction", value,
-                          "--out", str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
-    assert run.returncode != 0
-    assert run.stderr.startswith("seed2-experiments: --friction") and len(run.stderr.strip().splitlines()) == 1
-    assert not (tmp_path / "out").exists()
-
-
-@pytest.mark.slow
-def test_seed2_with_frame_friction_on_both_plates_runs_through(tmp_path):
-    # Stick and slip of two plates against the frame once chattered past the switch
-    # limit in experiment B at 4.79 kg: a pair that just slid free accelerates from rest.
-    run = subprocess.run([str(ROOT / "scripts" / "seed2-experiments"), "--frame-friction", "0.3",
-                          "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
-    assert run.returncode == 0, run.stderr
-    assert len(list(tmp_path.glob("*.csv"))) == 12

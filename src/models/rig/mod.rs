@@ -2,11 +2,12 @@
 //! frame: plate 1 (the road) sits on a double-acting pneumatic cylinder that pushes it
 //! up, plate 2 is Mu (wheel and tire) on the stiff spring Kt, plate 3 is Ms (the body)
 //! on the coil spring Ks and the gas spring (K_gas, with its damping Bs). The valve's
-//! square wave fills the cylinder through a first-order pneumatic lag; the flow-control
-//! valves damp the piston. Gravity acts on every plate: the stack rests on the
-//! retracted cylinder (plate 1's seat) and lifts off only when the cylinder's force
-//! passes its weight, so a heavier stack rises less. Owns the variable table and the
-//! mechanism; the assumed values and why are in documentation.md.
+//! square wave fills one side of the cylinder and vents the other, each through a
+//! first-order pneumatic lag; the two flow-control valves meter the exhaust, so they
+//! damp the piston, each in its own direction. Gravity acts on every plate: the stack
+//! rests on the retracted cylinder (plate 1's seat) and lifts off only when the
+//! cylinder's force passes its weight, so a heavier stack rises less. Owns the variable
+//! table and the mechanism; the assumed values and why are in documentation.md.
 
 use super::ModelEntry;
 use crate::fmu::{ModelError, ModelSpec};
@@ -26,9 +27,11 @@ crate::variable_table! {
     Bs: parameter(12.0, "N.s/m", "damping B_s of the gas spring (assumed)").tunable(),
     Kt: parameter(4000.0, "N/m", "the stiffer spring K_t between plates 1 and 2, the tire (assumed; paper 2: stiffer than K_s)").tunable(),
     bore: parameter(0.02, "m", "piston diameter of the cylinder (assumed: 20 mm, 126 N at 0.4 MPa)").tunable(),
+    rod: parameter(0.008, "m", "piston rod diameter: the return stroke pushes on the annulus between it and the bore (assumed)").tunable(),
     supply_pressure: parameter(400000.0, "Pa", "pressure behind the open valve (paper 2: 0.4 MPa)").tunable(),
     pneumatic_lag: parameter(0.1, "s", "time constant of the cylinder's pressure after the valve switches (assumed)").tunable(),
-    B_flow: parameter(3000.0, "N.s/m", "damping of the piston by the flow-control valves (assumed: a 10 mm rise in 0.5 s)").tunable(),
+    B_up: parameter(3000.0, "N.s/m", "damping of the piston rising, by the flow-control valve on the rod side's exhaust (assumed)").tunable(),
+    B_down: parameter(3000.0, "N.s/m", "damping of the piston returning, by the flow-control valve on the piston side's exhaust (assumed)").tunable(),
     F_plate: parameter(1.0, "N", "dry friction of plate 1's bearings against the frame (assumed)").tunable(),
     F_wheel: parameter(0.5, "N", "dry friction of plate 2's bearings against the frame (assumed)").tunable(),
     F_body: parameter(0.5, "N", "dry friction of plate 3's bearings against the frame (assumed)").tunable(),
@@ -36,7 +39,7 @@ crate::variable_table! {
     K_seat: parameter(1000000.0, "N/m", "stiffness of the cylinder's end cushion that plate 1 rests on (assumed)").tunable(),
     B_seat: parameter(2000.0, "N.s/m", "damping of that cushion (assumed)").tunable(),
     stroke: parameter(0.05, "m", "cylinder stroke: plate 1 stops this far above its seat, on a cushion like the seat's (assumed)").tunable(),
-    valve: input(0.0, "", "the 5/2 valve: 1 open (pressure builds toward supply_pressure), 0 closed (the chamber vents)").without_unit(),
+    valve: input(0.0, "", "the 5/2 valve: 1 feeds the piston's side and vents the rod's (plate 1 goes up), 0 the other way round").without_unit(),
     z_plate: output("m", "IR sensor of plate 1 (the road): its displacement from the start"),
     z_wheel: output("m", "IR sensor of plate 2 (Mu): its displacement from the start"),
     z_body: output("m", "IR sensor of plate 3 (Ms): its displacement from the start"),
@@ -44,8 +47,9 @@ crate::variable_table! {
     acc_body: output("m/s2", "acceleration of plate 3"),
     susp_defl: output("m", "suspension deflection z_body - z_wheel"),
     tire_defl: output("m", "tire deflection z_wheel - z_plate"),
-    pressure: output("Pa", "the cylinder's pressure"),
-    cylinder_force: output("N", "the cylinder's force on plate 1, pressure times piston area"),
+    pressure: output("Pa", "pressure on the piston's side of the cylinder (it lifts plate 1)"),
+    pressure_rod: output("Pa", "pressure on the rod's side (it pulls plate 1 down; supply_pressure at rest, the valve closed)"),
+    cylinder_force: output("N", "the cylinder's force on plate 1: pressure times the piston's area less pressure_rod times the annulus"),
     seated: flag_output("1 while plate 1 rests on the retracted cylinder, 0 while the stack is lifted"),
     state_rows!(
         x_zs, der_x_zs, "m", "m/s", "state: plate 3's displacement";
@@ -54,7 +58,8 @@ crate::variable_table! {
         x_vu, der_x_vu, "m/s", "m/s2", "state: plate 2's velocity";
         x_zp, der_x_zp, "m", "m/s", "state: plate 1's displacement";
         x_vp, der_x_vp, "m/s", "m/s2", "state: plate 1's velocity";
-        x_p, der_x_p, "Pa", "Pa/s", "state: the cylinder's pressure";
+        x_p, der_x_p, "Pa", "Pa/s", "state: the pressure on the piston's side";
+        x_p_rod, der_x_p_rod, "Pa", "Pa/s", "state: the pressure on the rod's side less supply_pressure";
     ),
 }
 
@@ -87,9 +92,12 @@ struct Parameters {
     bs: f64,
     kt: f64,
     area: f64,
+    /// The annulus the rod side pushes on.
+    annulus: f64,
     supply: f64,
     lag: f64,
-    flow: f64,
+    /// The flow-control damping rising and returning.
+    flow: (f64, f64),
     friction: [f64; 3],
     gravity: f64,
     seat: (f64, f64),
@@ -109,6 +117,13 @@ impl Parameters {
         let damping = "a damping must be >= 0 N.s/m";
         let friction = "a friction force must be >= 0 N";
         let bore = check(vr::bore, positive, "the bore must be > 0 m")?;
+        let rod = values[vr::rod];
+        require(
+            "rod",
+            rod,
+            (0.0..bore).contains(&rod),
+            "the rod must be >= 0 m and thinner than the bore",
+        )?;
         Ok(Parameters {
             masses: [
                 check(vr::Ms, positive, mass)?,
@@ -124,6 +139,7 @@ impl Parameters {
             bs: check(vr::Bs, non_negative, damping)?,
             kt: check(vr::Kt, positive, spring)?,
             area: std::f64::consts::PI * bore * bore / 4.0,
+            annulus: std::f64::consts::PI * (bore * bore - rod * rod) / 4.0,
             supply: check(
                 vr::supply_pressure,
                 non_negative,
@@ -134,7 +150,10 @@ impl Parameters {
                 positive,
                 "the pneumatic lag must be > 0 s",
             )?,
-            flow: check(vr::B_flow, non_negative, damping)?,
+            flow: (
+                check(vr::B_up, non_negative, damping)?,
+                check(vr::B_down, non_negative, damping)?,
+            ),
             friction: [
                 check(vr::F_body, non_negative, friction)?,
                 check(vr::F_wheel, non_negative, friction)?,
@@ -153,6 +172,11 @@ impl Parameters {
     fn stack_weight(&self) -> f64 {
         self.masses.iter().sum::<f64>() * self.gravity
     }
+
+    /// The rod side's pull at rest, the valve closed.
+    fn rest_pull(&self) -> f64 {
+        self.annulus * self.supply
+    }
 }
 
 /// The plates' coordinates.
@@ -160,8 +184,8 @@ fn plate(dof: usize) -> Coordinate {
     Coordinate::dof(dof)
 }
 
-/// The mechanism without the seat, the stroke's stops and the friction: the springs,
-/// the gas spring's damping, the flow control, the cylinder. `inputs` counts the
+/// The mechanism without the seat, the stroke's stops, the flow control and the
+/// friction: the springs, the gas spring's damping, the cylinder. `inputs` counts the
 /// switched plant's constant input.
 fn mechanism(p: &Parameters, inputs: usize) -> Result<Mechanism, ModelError> {
     let dofs = [
@@ -174,14 +198,23 @@ fn mechanism(p: &Parameters, inputs: usize) -> Result<Mechanism, ModelError> {
     m.spring(&suspension, p.suspension);
     m.damper(&suspension, p.bs);
     m.spring(&plate(WHEEL).minus(&plate(PLATE)), p.kt);
-    m.damper(&plate(PLATE), p.flow);
+    let valve = Ports::of(&SPEC).input(vr::valve)?;
     m.lag(Lag {
         name: "p",
-        input: Ports::of(&SPEC).input(vr::valve)?,
+        input: valve,
         gain: p.supply,
         time_constant: p.lag,
         coordinate: plate(PLATE),
         force_per_unit: p.area,
+    });
+    // The rod side, from its rest at supply_pressure: it vents as the valve opens.
+    m.lag(Lag {
+        name: "p_rod - supply_pressure",
+        input: valve,
+        gain: -p.supply,
+        time_constant: p.lag,
+        coordinate: plate(PLATE),
+        force_per_unit: -p.annulus,
     });
     Ok(m)
 }
@@ -202,7 +235,13 @@ fn define_outputs(out: &mut MechanicalOutputs, p: &Parameters) -> Result<(), Mod
         &[Position(&wheel, 1.0), Position(&plate1, -1.0)],
     )?;
     out.define(vr::pressure, &[Lagged(0, 1.0)])?;
-    out.define(vr::cylinder_force, &[Lagged(0, p.area)])?;
+    out.define(vr::pressure_rod, &[Lagged(1, 1.0), Constant(p.supply)])?;
+    let force = [
+        Lagged(0, p.area),
+        Lagged(1, -p.annulus),
+        Constant(-p.rest_pull()),
+    ];
+    out.define(vr::cylinder_force, &force)?;
     out.define(vr::seated, &[InState(SEAT, GROUND, 1.0)])
 }
 
@@ -214,10 +253,11 @@ impl LinearPlant for Rig {
     fn realise(values: &[f64]) -> Result<Realisation, ModelError> {
         let p = Parameters::read(values)?;
         let ports = Ports::of(&SPEC);
-        // The linear plant: plate 1 on its seat, free of its stops, no friction.
+        // The linear plant: plate 1 on its seat, free of its stops, the flow control at
+        // its rising rate, no friction.
         let mut linear = mechanism(&p, ports.inputs.len())?;
         linear.spring(&plate(PLATE), p.seat.0);
-        linear.damper(&plate(PLATE), p.seat.1);
+        linear.damper(&plate(PLATE), p.seat.1 + p.flow.0);
         let mut out = MechanicalOutputs::new(&linear, ports.clone())?;
         define_outputs(&mut out, &p)?;
         let motions = ["body", "wheel", "plate"]
@@ -231,13 +271,13 @@ impl LinearPlant for Rig {
         let mut realisation = out.finish(&[], &[], values, motions)?;
         // The rig itself: the seat holds the stack up but never pulls it down, the
         // stroke ends in a cushion, each plate's bearings rub on the frame.
-        let base = mechanism(&p, ports.inputs.len() + 1)?;
+        let mut base = mechanism(&p, ports.inputs.len() + 1)?;
         let mut elements = vec![Element::Contact {
             wheel: plate(PLATE),
             road: None,
             k: p.seat.0,
             c: p.seat.1,
-            load: p.stack_weight(),
+            load: p.stack_weight() + p.rest_pull(),
         }];
         // Below the seat the cushion already pushes, so the rebound stop is out of reach.
         elements.push(Element::Stops {
@@ -247,6 +287,16 @@ impl LinearPlant for Rig {
             k: p.seat.0,
             c: p.seat.1,
         });
+        let (up, down) = p.flow;
+        if up == down {
+            base.damper(&plate(PLATE), up);
+        } else {
+            elements.push(Element::TwoRateDamper {
+                compression: Travel::within(plate(PLATE)),
+                compression_rate: up,
+                rebound_rate: down,
+            });
+        }
         for (dof, force) in p.friction.iter().enumerate() {
             if *force > 0.0 {
                 elements.push(Element::Friction {
@@ -299,9 +349,12 @@ mod tests {
             (vr::Bs, -1.0),
             (vr::Kt, 0.0),
             (vr::bore, 0.0),
+            (vr::rod, 0.02),
+            (vr::rod, -0.001),
             (vr::supply_pressure, -1.0),
             (vr::pneumatic_lag, 0.0),
-            (vr::B_flow, -1.0),
+            (vr::B_up, -1.0),
+            (vr::B_down, f64::NAN),
             (vr::F_plate, -1.0),
             (vr::F_wheel, -1.0),
             (vr::F_body, f64::INFINITY),
@@ -331,15 +384,18 @@ mod tests {
                 .expect("step");
         }
         model.update_outputs(&mut values, &slopes);
-        assert!(values[vr::z_plate..=vr::cylinder_force]
-            .iter()
-            .all(|v| *v == 0.0));
+        assert!(values[vr::z_plate..=vr::pressure].iter().all(|v| *v == 0.0));
+        // The closed valve holds the rod side at the supply pressure: plate 1 pulled down.
+        let p = Parameters::read(&values).expect("physical");
+        assert_eq!(values[vr::pressure_rod], p.supply);
+        assert_eq!(values[vr::cylinder_force], -p.annulus * p.supply);
         assert_eq!(values[vr::seated], 1.0);
     }
 
     /// The stack leaves its seat once the cylinder's force passes its weight: about
-    /// when the lagged pressure ps (1 - exp(-t / lag)) reaches W / A, and a heavier
-    /// stack later and lower.
+    /// when the piston's side has filled and the rod's side vented enough,
+    /// A ps (1 - e) - annulus ps e = W with e = exp(-t / lag); a heavier stack later
+    /// and lower.
     #[test]
     fn the_stack_lifts_when_the_cylinder_outweighs_it_and_a_heavier_one_rises_less() {
         let lift = |ms: f64| {
@@ -351,7 +407,9 @@ mod tests {
             let run = open_valve(&mut values, 300);
             let first = run.iter().position(|(_, seated)| *seated == 0.0);
             let p = Parameters::read(&values).expect("physical");
-            let expected = -p.lag * (1.0 - p.stack_weight() / (p.area * p.supply)).ln();
+            // A ps (1 - e) - annulus ps e = W, e = exp(-t / lag).
+            let vented = (p.area * p.supply - p.stack_weight()) / ((p.area + p.annulus) * p.supply);
+            let expected = -p.lag * vented.ln();
             (first.map(|k| (k + 1) as f64 * 1e-3), expected, run[299].0)
         };
         let (light_lift, light_expected, light_height) = lift(4.29);
