@@ -170,3 +170,20 @@ def test_seed2_experiments_without_fmus_say_so_in_one_line(tmp_path):
     assert run.stderr.startswith("seed2-experiments: ") and "is missing: run scripts/build-fmu" in run.stderr
     assert len(run.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_a_native_run_with_the_valve_held_is_the_fmu_through_fmpy_bit_for_bit():
+    import suspension_fmu as sf
+
+    grid = np.arange(0, 1501) * 1e-3
+    command = valve(grid, 25, 1.0)
+    ours = drive.run_held(FMU, {"Ms": 4.79}, grid, {"valve": command}, OUTPUTS)
+    native = sf.simulate("Rig", {"Ms": 4.79}, t=grid, inputs={"valve": command}, held=["valve"], outputs=OUTPUTS)
+    for name in OUTPUTS:
+        assert np.array_equal(native[name].to_numpy(), ours[name]), name
+    # Linear in between, the valve would open a step early on its way up.
+    ramped = sf.simulate("Rig", {"Ms": 4.79}, t=grid, inputs={"valve": command}, outputs=["pressure"])
+    assert not np.array_equal(ramped["pressure"].to_numpy(), ours["pressure"])
+    with pytest.raises(sf.SuspensionError, match="not among the sampled inputs") as refused:
+        sf.simulate("Rig", {}, t=grid, held=["valve"])
+    assert refused.value.parameter == "valve"

@@ -120,12 +120,14 @@ fn variables<'py>(py: Python<'py>, model: &str) -> PyResult<Bound<'py, PyList>> 
 
 /// A native run (see `suspension_fmu.simulate`).
 #[pyfunction]
+#[allow(clippy::too_many_arguments)] // Python's keyword arguments, one by one
 fn simulate(
     py: Python<'_>,
     model: String,
     parameters: Vec<(String, f64)>,
     road: Option<Vec<(String, f64)>>,
     inputs: Vec<(String, Vec<f64>)>,
+    held: Vec<String>,
     times: Vec<f64>,
     outputs: Vec<String>,
 ) -> PyResult<TableBytes> {
@@ -134,6 +136,7 @@ fn simulate(
         parameters,
         road,
         inputs,
+        held,
         times,
         outputs,
     };
@@ -157,6 +160,7 @@ fn on_road(
         inputs,
         times,
         outputs: Vec::new(),
+        ..Experiment::default()
     }
 }
 

@@ -100,6 +100,7 @@ def simulate(
     t,
     road: Parameters | str | None = None,
     inputs: Mapping[str, Sequence[float]] | None = None,
+    held: Sequence[str] = (),
     outputs: Sequence[str] | None = None,
 ) -> pd.DataFrame:
     """Run ``model`` natively and return one row per time of ``t``, the column
@@ -110,7 +111,9 @@ def simulate(
     VehicleRoad, whichever has the model's road inputs): a dict of its parameters, for
     example :func:`iso_road`, or ``"iso:C"``; each road input then gets the road's
     value and exact derivative at every time. ``inputs`` gives inputs sampled at the
-    times of ``t``, linear in between. The steps are the intervals of ``t``.
+    times of ``t``, linear in between; those named in ``held`` are held over each step
+    instead (a valve or a switch: the Rig's ``valve``). The steps are the intervals of
+    ``t``.
 
     Raises :class:`SuspensionError` naming the parameter for any bad input, before
     the run starts; a refusal during the run (too many switches in a step) names
@@ -130,6 +133,7 @@ def simulate(
         _pairs(params, "params"),
         None if road is None else _pairs(road, "road"),
         sampled,
+        [str(name) for name in held],
         times,
         list(outputs or []),
     )

@@ -13,6 +13,7 @@ def simulate(
     parameters: Pairs,
     road: Pairs | None,
     inputs: list[tuple[str, list[float]]],
+    held: list[str],
     times: list[float],
     outputs: list[str],
 ) -> TableBytes: ...

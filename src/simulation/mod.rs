@@ -58,6 +58,9 @@ pub struct Experiment {
     /// Inputs given at every communication time, linear in between (each step gets
     /// the segment's slope as the input's derivative, as FMI masters pass it).
     pub inputs: Vec<(String, Vec<f64>)>,
+    /// Which of `inputs` are held over each step instead (the value at the step's
+    /// start, derivative 0): a valve or a switch, whose edges fall on the times.
+    pub held: Vec<String>,
     /// The communication times, increasing; the first is the start time.
     pub times: Vec<f64>,
     /// The outputs to record; empty for every output.
@@ -316,6 +319,8 @@ fn couple(plant: &'static ModelEntry) -> Result<(&'static ModelEntry, Vec<Link>)
 struct Sampled {
     vr: u32,
     values: Vec<f64>,
+    /// Held over each step rather than linear.
+    held: bool,
 }
 
 /// A run in progress: the plant, its road, and where it is in the times.
@@ -413,7 +418,18 @@ impl Simulation {
             sampled.push(Sampled {
                 vr,
                 values: values.clone(),
+                held: experiment.held.contains(name),
             });
+        }
+        if let Some(name) = experiment
+            .held
+            .iter()
+            .find(|name| !experiment.inputs.iter().any(|(input, _)| input == *name))
+        {
+            return Err(RunError::named(
+                name,
+                format!("\"{name}\" is to be held but is not among the sampled inputs"),
+            ));
         }
         let outputs = output_columns(entry, &experiment.outputs)?;
         let mut columns = vec!["time".to_string()];
@@ -480,7 +496,7 @@ impl Simulation {
             self.plant.set(input.vr, VarType::Real, input.values[at])?;
             if slopes {
                 let slope = match (step, input.values.get(at + 1)) {
-                    (Some(h), Some(next)) => (next - input.values[at]) / h,
+                    (Some(h), Some(next)) if !input.held => (next - input.values[at]) / h,
                     _ => 0.0,
                 };
                 let status =
