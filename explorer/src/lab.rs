@@ -316,7 +316,7 @@ fn valve(times: &[f64], width: f64, period: f64, start: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The bump or step response: a 5 cm (1 - cos) bump 0.5 m long at 10 m/s, or a 5 cm
+/// The bump or step response: a 5 cm (1 - cos) bump 2 m long at 10 m/s, or a 5 cm
 /// step, both at 0.5 s; for the rig the valve opens at 0.5 s (for 0.25 s: "bump").
 pub fn response(model: &str, params: &[(String, f64)], kind: &str) -> Result<Value, Refusal> {
     offered(model)?;
@@ -353,7 +353,7 @@ pub fn response(model: &str, params: &[(String, f64)], kind: &str) -> Result<Val
             vec![
                 ("profile", 2.0),
                 ("bump_height", 0.05),
-                ("bump_length", 0.5),
+                ("bump_length", 2.0),
                 ("bump_start", 0.5),
                 ("speed", 10.0),
             ]

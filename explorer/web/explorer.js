@@ -188,13 +188,26 @@
     });
   }
 
+  // The mode's shape as the shares of its kinetic energy by motion (largest first).
+  function shape(m) {
+    if (m.participation) {
+      return Object.entries(m.participation).sort((a, b) => b[1] - a[1]).filter(([, v]) => v >= 0.01)
+        .map(([k, v]) => `${k} ${v.toFixed(2)}`).join(", ");
+    }
+    if (m.body_participation !== undefined) {
+      const body = m.body_participation;
+      return `body ${body.toFixed(2)}, wheel ${(1 - body).toFixed(2)}`;
+    }
+    return "";
+  }
+
   function drawModes(a) {
     const body = $("modes").tBodies[0];
     body.innerHTML = "";
     for (const m of a.modes) {
       const row = body.insertRow();
       row.dataset.mode = m.name;
-      const cells = [m.name, m.natural_frequency_hz, m.damping_ratio, m.name.split(" ")[0]];
+      const cells = [m.name, m.natural_frequency_hz, m.damping_ratio, shape(m)];
       cells.forEach((v, i) => {
         const cell = row.insertCell();
         if (typeof v === "number") {
