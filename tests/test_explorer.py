@@ -142,6 +142,14 @@ def test_the_rig_runs_table_1_and_its_peaks_fall_with_mass(page):
     page.screenshot(path=str(SHOTS / "rig.png"), full_page=True)
 
 
+def test_the_half_car_shows_every_result_and_its_front_carpet(page):
+    page.select_option("#model", "HalfCar")
+    assert page.locator("#modes tbody tr").count() == 4
+    assert "half to twice Ks_f and Bs_f" in page.inner_text("#carpet-note")
+    assert all(len(s) > 10 for s in series(page, "response-plot"))
+    assert page.inner_text("#error") == "" and page.problems == []
+
+
 def test_redraw_time_after_an_edit(page):
     """Printed, not asserted: the issue asks for an edit to redraw within 100 ms."""
     figures = {}
