@@ -22,9 +22,10 @@ PAGE = ROOT / "target" / "explorer" / "index.html"
 SHOTS = ROOT / "target" / "explorer-screenshots"
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 # Without the background-networking flags chromium tries Google's hosts at every start,
-# which this machine's closed network refuses.
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"]
+# which this machine's closed network refuses; a container's small /dev/shm and running
+# as root need the first three.
+FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
 pytestmark = pytest.mark.slow
 
