@@ -58,8 +58,9 @@ def layout_of(model):
     zero_a, zero_b = (vr[n] for n in wanted["refused_at_zero"])
     negative = vr[wanted["refused_at_minus_two"]]
     nx = sum(1 for v in description.modelVariables if v.derivative is not None)
+    mass_fixed = next(v for v in description.modelVariables if v.name == wanted["mass"]).variability == "fixed"
     layout = (f"{ms},{kt},{bs},{zr},{second},{first},{last - first + 1},{len(vr)},{zero_a},{zero_b},"
-              f"{negative},{nx}")
+              f"{negative},{nx},{int(mass_fixed)},{int(description.modelExchange is not None)}")
     return description.guid, layout
 
 

@@ -8,11 +8,13 @@
  *
  * Each mode prints one summary line and exits non-zero on any failed check. Meant to
  * run under valgrind memcheck as well as on its own. The model is QuarterCar unless
- * ROBUSTNESS_LAYOUT gives another's value references, comma-separated: a fixed mass
+ * ROBUSTNESS_LAYOUT gives another's value references, comma-separated: a mass
  * parameter, a stiffness that must be > 0, a damping (refused at -1), the road input, a
  * second input, the first of the contiguous outputs, their number, the number of
  * variables, two parameters refused at 0 and one refused at -2, and optionally the
- * number of continuous states (Model Exchange). ROBUSTNESS_SETUP, if set, gives
+ * number of continuous states (Model Exchange), then 1 if the mass is fixed (0: tunable)
+ * and 1 if the model has Model Exchange (0: Co-Simulation only, whose instantiation as
+ * Model Exchange must be refused with a message). ROBUSTNESS_SETUP, if set, gives
  * parameters that every Co-Simulation instance from ready() takes in initialization
  * mode (switched effects, say), comma-separated as r:VR=VALUE (Real) or b:VR=0|1
  * (Boolean).
@@ -92,17 +94,23 @@ enum { MAX_STATES = 64 };
 static size_t NX = 4;
 /* Three more parameters refused at 0, 0 and -2 when initialization ends. */
 static fmi2ValueReference VR_ZERO_A = 1, VR_ZERO_B = 2, VR_NEGATIVE = 5;
+/* Whether the mass is a fixed parameter, and whether the model has Model Exchange. */
+static int MASS_FIXED = 1, HAS_ME = 1;
 
 static int read_layout(const char *text) {
-    unsigned long v[12];
+    unsigned long v[14];
     v[11] = NX;
-    int n = sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2], &v[3],
-                   &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11]);
-    if (n < 11 || v[6] == 0 || v[6] > MAX_OUT || v[11] > MAX_STATES) {
-        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 11 or 12 comma-separated numbers, outputs 1..%d, "
-                        "states 0..%d\n", MAX_OUT, MAX_STATES);
+    v[12] = 1;
+    v[13] = 1;
+    int n = sscanf(text, "%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu,%lu", &v[0], &v[1], &v[2],
+                   &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11], &v[12], &v[13]);
+    if (n < 11 || n == 13 || v[6] == 0 || v[6] > MAX_OUT || v[11] > MAX_STATES || v[12] > 1 || v[13] > 1) {
+        fprintf(stderr, "ROBUSTNESS_LAYOUT must be 11, 12 or 14 comma-separated numbers, outputs 1..%d, "
+                        "states 0..%d, the last two 0 or 1\n", MAX_OUT, MAX_STATES);
         return 0;
     }
+    MASS_FIXED = (int)v[12];
+    HAS_ME = (int)v[13];
     VR_MS = v[0]; VR_KT = v[1]; VR_BS = v[2]; VR_ZR = v[3]; VR_FA = v[4]; VR_ZS = v[5];
     N_OUT = v[6]; N_VARS = v[7]; VR_ZERO_A = v[8]; VR_ZERO_B = v[9]; VR_NEGATIVE = v[10];
     NX = v[11];
@@ -240,8 +248,13 @@ static void hostile(void) {
     CHECK(Instantiate("x", fmi2CoSimulation, "{wrong}", NULL, &callbacks, 0, 0) == NULL);
     CHECK(Instantiate("x", fmi2CoSimulation, NULL, NULL, &callbacks, 0, 0) == NULL);
     {
+        int before = logged;
         fmi2Component me = Instantiate("x", fmi2ModelExchange, guid, NULL, &callbacks, 0, 0);
-        CHECK(me != NULL);
+        if (HAS_ME) {
+            CHECK(me != NULL);
+        } else {
+            CHECK(me == NULL && logged > before && strstr(last_message, "Co-Simulation only") != NULL);
+        }
         if (me) FreeInstance(me);
     }
     CHECK(Instantiate("x", (fmi2Type)7, guid, NULL, &callbacks, 0, 0) == NULL);
@@ -377,7 +390,9 @@ static void hostile(void) {
         }
         case 40: got = DoStep(r, NAN, 0.1, fmi2True); break;
         }
-        expect(refusals[i].label, __LINE__, got, fmi2Error, before);
+        /* A tunable mass takes a new value between steps. */
+        fmi2Status want = refusals[i].kind == 19 && !MASS_FIXED ? fmi2OK : fmi2Error;
+        expect(refusals[i].label, __LINE__, got, want, before);
         FreeInstance(r); /* also frees any FMU state it made */
         state = NULL;
     }
@@ -395,7 +410,7 @@ static void hostile(void) {
         {"SetContinuousStates in event mode", 16}, {"NewDiscreteStates NULL", 17},
         {"SetContinuousStates +inf", 18},
     };
-    for (size_t i = 0; i < sizeof me_refusals / sizeof me_refusals[0]; i++) {
+    for (size_t i = 0; HAS_ME && i < sizeof me_refusals / sizeof me_refusals[0]; i++) {
         fmi2Component r = ready_me();
         fmi2Real x[MAX_STATES + 1] = {0}, dx[MAX_STATES + 1];
         fmi2Boolean enter = fmi2False, stop = fmi2False;
@@ -430,7 +445,7 @@ static void hostile(void) {
         FreeInstance(r);
     }
     /* The Model Exchange cycle itself works and keeps its numbers finite. */
-    {
+    if (HAS_ME) {
         fmi2Component m = ready_me();
         fmi2Real x[MAX_STATES], dx[MAX_STATES], nominal[MAX_STATES];
         fmi2Boolean enter = fmi2True, stop = fmi2True;
