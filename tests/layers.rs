@@ -12,7 +12,7 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 /// Each top-level module of src/ and the crate modules (and root macros) it may use,
 /// bottom up.
 const LAYERS: &[(&str, &[&str])] = &[
-    // The numbers: linear algebra, the matrix exponential, quadratures.
+    // The numbers: linear algebra, the matrix exponential, root finding.
     ("numerics", &[]),
     // Exact steps and event location over the numbers.
     ("solver", &["numerics"]),

@@ -164,7 +164,9 @@ def test_a_decoupled_half_car_is_two_quarter_cars_in_the_frequency_domain():
 def test_the_coupled_half_car_with_its_rear_delay_against_the_frequency_domain():
     """The default half car (coupled pitch and heave), its rear road the front's
     delayed by (a + b)/V: the variance integral written again here from the half
-    car's equations and taken by scipy's quad."""
+    car's equations, taken by 40-point Gauss-Legendre on pieces of a quarter of the
+    delay's period up to 2 kHz (the delay makes the integrand oscillate), then on log f
+    to 1 MHz. The project's figures are exact (Lyapunov equations along the delay)."""
     ms, iyy, a, b = 1200.0, 1800.0, 1.2, 1.4
     mu, ks_f, bs_f, ks_r, bs_r, kt = 70.0, 36000.0, 3000.0, 40000.0, 2800.0, 320000.0
     gd, speed = 256e-6, 20.0
@@ -176,21 +178,30 @@ def test_the_coupled_half_car_with_its_rear_delay_against_the_frequency_domain()
     c = bs_f * np.outer(g_f, g_f) + bs_r * np.outer(g_r, g_r)
     inputs = np.array([[0, 0, kt, 0], [0, 0, 0, kt]], dtype=float).T
     delay = (a + b) / speed
-    outputs = {"pitch": lambda x, w: x[1], "acc_s": lambda x, w: -w * w * x[0],
-               "susp_defl_f": lambda x, w: -g_f @ x, "susp_defl_r": lambda x, w: -g_r @ x}
+    # Each output as a row over q, and the power of j w it is multiplied by.
+    outputs = {"pitch": (np.array([0.0, 1.0, 0.0, 0.0]), 0), "acc_s": (np.array([1.0, 0.0, 0.0, 0.0]), 2),
+               "susp_defl_f": (-g_f, 0), "susp_defl_r": (-g_r, 0)}
 
-    def integrand(log_f, name):
-        f = np.exp(log_f)
+    def density(f):
         w = 2 * np.pi * f
-        x = np.linalg.solve(-w * w * m + 1j * w * c + k, inputs)
-        h = outputs[name](x[:, 0], w) + outputs[name](x[:, 1], w) * np.exp(-1j * w * delay)
-        return abs(h) ** 2 * gd * N0 ** 2 * speed / f ** 2 * f
+        x = np.linalg.solve((-w * w)[:, None, None] * m + (1j * w)[:, None, None] * c + k, inputs)
+        for name, (row, power) in outputs.items():
+            h = (1j * w)[:, None] ** power * (row @ x)
+            yield name, abs(h[:, 0] + h[:, 1] * np.exp(-1j * w * delay)) ** 2 * gd * N0 ** 2 * speed / f ** 2
 
+    nodes, weights = np.polynomial.legendre.leggauss(40)
+
+    def rule(edges):
+        lo, hi = edges[:-1, None], edges[1:, None]
+        return ((lo + hi) / 2 + (hi - lo) / 2 * nodes).ravel(), ((hi - lo) / 2 * weights).ravel()
+
+    f, wf = rule(np.arange(0, 2000 * 4 * delay + 1) / (4 * delay))
+    log_f, wl = rule(np.linspace(np.log(f[-1]), np.log(1e6), 2001))
+    linear, logarithmic = dict(density(f)), dict(density(np.exp(log_f)))
     for name in outputs:
-        variance = quad(integrand, np.log(1e-8), np.log(1e4), args=(name,), limit=5000,
-                        epsabs=0, epsrel=1e-11)[0]
-        assert out["rms"][name] == pytest.approx(np.sqrt(variance), rel=1e-7), name
-    assert out["method"] == {"name": "frequency domain", "tracks": 1, "rear_delay": pytest.approx(delay)}
+        variance = linear[name] @ wf + logarithmic[name] @ (wl * np.exp(log_f))
+        assert out["rms"][name] == pytest.approx(np.sqrt(variance), rel=1e-10), name
+    assert out["method"] == {"name": "lyapunov with delays", "tracks": 1, "rear_delay": pytest.approx(delay)}
 
 
 @pytest.mark.slow

@@ -15,14 +15,12 @@
 //! A P + P A^T + q b b^T = 0.
 //!
 //! A car's rear wheels run in the front wheels' track, wheelbase / V later, and its
-//! left and right tracks are independent. A delay has no finite state space, but it is
-//! exact in the frequency domain: per track, the output's response is
-//! H(f) = sum over the track's wheels of H_k(j w) e^(-j w tau_k), and its variance is
-//! the integral over f of |H(f)|^2 G(f), G(f) = Gd(n0) n0^2 V / f^2 the road height's
-//! one-sided density, summed over the tracks ([`statistics_in_tracks`]). The integral
-//! is taken by adaptive Gauss-Kronrod quadrature over log f from 1e-8 to 1e6 Hz, to a
-//! relative 1e-10, with both tails in closed form (below, the integrand falls like f;
-//! above, only the feedthrough D is left).
+//! left and right tracks are independent. A delay has no finite state space, but an
+//! output is still the white velocity through a kernel that is an exponential of A
+//! between the delays, plus a constant there when a wheel's static gain is not zero
+//! (a pitch follows the road's slope). Its variance is then a Lyapunov equation per
+//! stretch between delays, a finite Gramian and one exponential: exact, in closed form
+//! ([`statistics_in_tracks`]). The tracks add.
 
 #![forbid(unsafe_code)]
 
@@ -343,57 +341,138 @@ pub fn statistics_in_tracks(
             }
         }
     }
-    // The road height's one-sided density is 2 q / (2 pi f)^2 (q from the velocity).
-    let variance = |row: usize, filter: Option<&Filter>| -> f64 {
-        let integrand = |log_f: f64| {
-            let f = log_f.exp();
-            let w = 2.0 * PI * f;
-            let Some(response) = responses(a, b, c, d, e, w, row) else {
-                return f64::NAN;
-            };
-            let weight = filter.map_or(C64::new(1.0, 0.0), |filter| {
-                let (re, im) = filter.response(f);
-                C64::new(re, im)
-            });
-            let mut power = 0.0;
-            for track in tracks {
-                let mut sum = C64::new(0.0, 0.0);
-                for &(k, delay) in &track.wheels {
-                    sum += response[k] * C64::from_polar(1.0, -w * delay);
-                }
-                power += (sum * weight).norm_sqr();
+    let rms = |variance: f64| Statistic::Rms(variance.max(0.0).sqrt());
+    let plain = delayed_variances(a, b, c, d, tracks, q)?;
+    let outputs = (0..c.nrows())
+        .map(|i| blocked[i].unwrap_or_else(|| rms(plain[i])))
+        .collect();
+    let weighted = weighted
+        .iter()
+        .map(|&(row, filter)| match blocked[row] {
+            Some(s) => Some(s),
+            None => {
+                let (a, b, c, d) = filtered(a, b, c, d, row, filter);
+                Some(rms(delayed_variances(&a, &b, &c, &d, tracks, q)?[0]))
             }
-            power * 2.0 * q / (w * w) * f
-        };
-        let (bottom, top): (f64, f64) = (1e-8, 1e6);
-        let body = crate::numerics::quadrature::integrate(&integrand, bottom.ln(), top.ln(), 1e-10);
-        // Below `bottom` a stationary output answers the road's velocity with a constant
-        // gain, so the integrand over log f falls like f: its tail is its value there.
-        let low = integrand(bottom.ln());
-        // Above `top` only the feedthrough D is left: |sum D e^(-j w tau)|^2 averages to
-        // the sum of the squares, and the density integrates to 2 q / (4 pi^2 top).
-        let weight_at_top = filter.map_or(1.0, |filter| {
-            let (re, im) = filter.response(top);
-            re * re + im * im
-        });
-        let feedthrough: f64 = tracks
+        })
+        .collect::<Option<Vec<_>>>()?;
+    Some(RoadStatistics { outputs, weighted })
+}
+
+/// The variance of each output of x' = A x + B zr, y = C x + D zr (A stable), whose road
+/// inputs lie in `tracks`, in closed form. Per track, with its wheels k in the order of
+/// their delays tau_k and v_k = A^-1 b_k, the deviation x~ = x + sum v_k zr(t - tau_k)
+/// obeys x~' = A x~ + sum v_k w(t - tau_k), and with static gains g_k = D_k - C v_k
+/// that sum to zero (a stationary output) y(t) = C x~ - sum g_k (zr(t) - zr(t - tau_k)):
+/// y is the white velocity w through the kernel y(t) = int_0^inf h(s) w(t - s) ds,
+/// h(s) = C e^(A (s - tau_i)) z_i + c_i between the delays tau_i and tau_i+1, where
+/// z_i = sum over the wheels already reached of e^(A (tau_i - tau_k)) v_k and
+/// c_i = -sum over the wheels not yet reached of g_k. Its variance q int h^2 ds is, per
+/// stretch of length L, C G C' + 2 c_i C int_0^L e^(A u) du z_i + c_i^2 L with the
+/// Gramian G = P - e^(A L) P e^(A' L), A P + P A' + z_i z_i' = 0, and for the last,
+/// endless stretch C P C' (c = 0 there). The tracks are independent: they add.
+fn delayed_variances(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    tracks: &[Track],
+    q: f64,
+) -> Option<DVector<f64>> {
+    let (n, rows) = (a.nrows(), c.nrows());
+    let lu = a.clone().lu();
+    let quadratic = |p: &DMatrix<f64>| DVector::from_fn(rows, |r, _| (c.row(r) * p).dot(&c.row(r)));
+    let mut total = DVector::zeros(rows);
+    for track in tracks {
+        let mut wheels = track.wheels.clone();
+        wheels.sort_by(|x, y| x.1.total_cmp(&y.1));
+        let v = wheels
             .iter()
-            .flat_map(|t| t.wheels.iter())
-            .map(|&(k, _)| d[(row, k)] * d[(row, k)])
-            .sum();
-        low + body + feedthrough * weight_at_top * 2.0 * q / (4.0 * PI * PI * top)
-    };
-    let statistic = |row: usize, filter: Option<&Filter>| match blocked[row] {
-        Some(s) => s,
-        None => Statistic::Rms(variance(row, filter).max(0.0).sqrt()),
-    };
-    Some(RoadStatistics {
-        outputs: (0..c.nrows()).map(|i| statistic(i, None)).collect(),
-        weighted: weighted
+            .map(|&(k, _)| lu.solve(&b.column(k).into_owned()))
+            .collect::<Option<Vec<_>>>()?;
+        let gains: Vec<DVector<f64>> = wheels
             .iter()
-            .map(|(row, filter)| statistic(*row, Some(filter)))
-            .collect(),
-    })
+            .zip(&v)
+            .map(|(&(k, _), v)| d.column(k) - c * v)
+            .collect();
+        let mut z = DVector::zeros(n);
+        for (i, &(_, reached)) in wheels.iter().enumerate() {
+            z += &v[i];
+            let length = wheels.get(i + 1).map(|&(_, next)| next - reached);
+            if length == Some(0.0) {
+                continue;
+            }
+            let p = lyapunov(a, &(&z * z.transpose()))?;
+            let Some(length) = length else {
+                total += quadratic(&p);
+                continue;
+            };
+            let (phi, integral) = stretch(a, &z, length)?;
+            let held: DVector<f64> = -gains[i + 1..]
+                .iter()
+                .fold(DVector::zeros(rows), |s, g| s + g);
+            let cross = c * &integral;
+            total += quadratic(&(&p - &phi * &p * phi.transpose()))
+                + DVector::from_fn(rows, |r, _| held[r] * (2.0 * cross[r] + held[r] * length));
+            z = &phi * &z;
+        }
+    }
+    Some(total * q)
+}
+
+/// e^(A L) and int_0^L e^(A u) du z, from one exponential of [[A, z], [0, 0]] L.
+fn stretch(
+    a: &DMatrix<f64>,
+    z: &DVector<f64>,
+    length: f64,
+) -> Option<(DMatrix<f64>, DVector<f64>)> {
+    let n = a.nrows();
+    let mut block = DMatrix::zeros(n + 1, n + 1);
+    block.view_mut((0, 0), (n, n)).copy_from(&(a * length));
+    block.view_mut((0, n), (n, 1)).copy_from(&(z * length));
+    let e = crate::numerics::expm::expm(&block)?;
+    Some((
+        e.view((0, 0), (n, n)).into_owned(),
+        e.view((0, n), (n, 1)).column(0).into_owned(),
+    ))
+}
+
+/// Output `row` passed through `filter`, as one system over the plant's inputs: the
+/// filter's states after the plant's, fed by y = c x + d zr.
+fn filtered(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    row: usize,
+    filter: &Filter,
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let (n, m, inputs) = (a.nrows(), filter.order(), b.ncols());
+    let mut big_a = DMatrix::zeros(n + m, n + m);
+    big_a.view_mut((0, 0), (n, n)).copy_from(a);
+    big_a.view_mut((n, n), (m, m)).copy_from(&filter.a);
+    big_a
+        .view_mut((n, 0), (m, n))
+        .copy_from(&(&filter.b * c.row(row)));
+    let mut big_b = DMatrix::zeros(n + m, inputs);
+    big_b.view_mut((0, 0), (n, inputs)).copy_from(b);
+    big_b
+        .view_mut((n, 0), (m, inputs))
+        .copy_from(&(&filter.b * d.row(row)));
+    let mut big_c = DMatrix::zeros(1, n + m);
+    big_c
+        .view_mut((0, 0), (1, n))
+        .copy_from(&(c.row(row) * filter.d));
+    big_c
+        .view_mut((0, n), (1, m))
+        .copy_from(&filter.c.transpose());
+    let big_d = d.row(row) * filter.d;
+    (
+        big_a,
+        big_b,
+        big_c,
+        DMatrix::from_row_slice(1, inputs, big_d.as_slice()),
+    )
 }
 
 /// The road tracks a model's road inputs form at `speed`: `zr` one track; `zr_f` and
@@ -433,37 +512,6 @@ pub fn road_tracks(spec: &ModelSpec, values: &[f64], speed: f64) -> Vec<Track> {
         }
     }
     tracks.into_iter().map(|(_, t)| t).collect()
-}
-
-type C64 = nalgebra::Complex<f64>;
-
-/// Output `row`'s response to each input at `w` rad/s: C (j w - A)^-1 B + D + j w E.
-fn responses(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    c: &DMatrix<f64>,
-    d: &DMatrix<f64>,
-    e: &DMatrix<f64>,
-    w: f64,
-    row: usize,
-) -> Option<Vec<C64>> {
-    let n = a.nrows();
-    let m = DMatrix::from_fn(n, n, |i, j| {
-        C64::new(-a[(i, j)], if i == j { w } else { 0.0 })
-    });
-    let rhs = DMatrix::from_fn(n, b.ncols(), |i, j| C64::new(b[(i, j)], 0.0));
-    let x = m.lu().solve(&rhs)?;
-    Some(
-        (0..b.ncols())
-            .map(|k| {
-                let mut h = C64::new(d[(row, k)], w * e[(row, k)]);
-                for i in 0..n {
-                    h += x[(i, k)] * c[(row, i)];
-                }
-                h
-            })
-            .collect(),
-    )
 }
 
 #[cfg(test)]

@@ -86,8 +86,8 @@ fn only_rows(r: &Realisation, rows: &[usize]) -> Realisation {
 }
 
 /// One design's figures (the RMS of each of `rows`), for a white road velocity of
-/// intensity `q` at `speed`: exact by the Lyapunov equation for one wheel, by the
-/// frequency domain with the wheels' delays otherwise. An unbounded figure (a tire
+/// intensity `q` at `speed`: exact, by the Lyapunov equation for one wheel and by
+/// Lyapunov equations along the wheels' delays otherwise. An unbounded figure (a tire
 /// damper passing white noise) is infinite.
 pub fn evaluate(
     spec: &ModelSpec,

@@ -176,7 +176,7 @@ pub(super) fn analyze(
             "road": {"class": road.class.to_string(), "Gd_n0": road.density, "n0": N0,
                      "waviness": 2.0, "speed": road.speed, "velocity_intensity": q},
             "method": {"name": if tracks.len() == 1 && tracks[0].wheels.len() == 1 {
-                "lyapunov" } else { "frequency domain" },
+                "lyapunov" } else { "lyapunov with delays" },
                 "tracks": tracks.len(), "rear_delay": delay},
             "rms": rms,
             "mean": means,
@@ -203,7 +203,7 @@ pub(super) fn analyze(
         } else {
             format!(
                 "{} independent track(s), rear wheels {delay:.4} s behind the front \
-                 (frequency domain, quadrature to 1e-10)",
+                 (exact: Lyapunov equations along the delays)",
                 tracks.len()
             )
         }

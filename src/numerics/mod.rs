@@ -6,5 +6,4 @@
 
 pub mod expm;
 pub mod linear;
-pub mod quadrature;
 pub mod roots;
