@@ -94,16 +94,20 @@ def test_moving_a_slider_changes_the_plotted_response(page):
     assert page.problems == []
 
 
-def test_the_modes_and_rms_shown_equal_suspension_analyze(page):
-    chosen = {"Ms": 310.0, "Ks": 21000.0, "Bs": 1800.0, "Kt": 150000.0}
+@pytest.mark.parametrize("model, chosen", [
+    ("QuarterCar", {"Ms": 310.0, "Ks": 21000.0, "Bs": 1800.0, "Kt": 150000.0}),
+    ("HalfCar", {"Ms": 1350.0, "Iyy": 2100.0, "Ks_f": 33000.0, "Bs_r": 3100.0, "Kt_r": 300000.0}),
+])
+def test_the_modes_and_rms_shown_equal_suspension_analyze(page, model, chosen):
+    page.select_option("#model", model)
     for name, value in chosen.items():
         set_field(page, name, value)
     page.select_option("#class", "D")
     page.fill("#speed", "25")
     page.dispatch_event("#speed", "change")
     args = [a for k, v in chosen.items() for a in ("--param", f"{k}={v}")]
-    modes = analyze("--model", "QuarterCar", *args)["modes"]
-    road = analyze("--model", "QuarterCar", *args, "--road", "iso:D", "--speed", "25")
+    modes = analyze("--model", model, *args)["modes"]
+    road = analyze("--model", model, *args, "--road", "iso:D", "--speed", "25")
     shown = page.eval_on_selector_all("#modes tbody tr", """rows => rows.map(r => ({
         name: r.dataset.mode,
         frequency: Number(r.querySelector('.frequency').dataset.value),
@@ -114,9 +118,11 @@ def test_the_modes_and_rms_shown_equal_suspension_analyze(page):
         assert abs(got["damping"] - want["damping_ratio"]) <= 1e-12 * want["damping_ratio"]
     rms = dict(page.eval_on_selector_all("#rms tbody tr", "rows => rows.map(r => [r.dataset.key, "
                                          "Number(r.cells[1].dataset.value)])"))
-    assert abs(rms["comfort"] - road["comfort"]["rms"]) <= 1e-12 * road["comfort"]["rms"]
-    for name in ("tire_force", "susp_defl", "acc_s"):
-        assert abs(rms[name] - road["rms"][name]) <= 1e-12 * road["rms"][name], name
+    assert abs(rms.pop("comfort") - road["comfort"]["rms"]) <= 1e-12 * road["comfort"]["rms"]
+    assert sorted(rms) == sorted(road["rms"]) and len(rms) > 5
+    for name, value in rms.items():
+        assert abs(value - road["rms"][name]) <= 1e-12 * abs(road["rms"][name]), name
+    assert page.problems == []
 
 
 @pytest.mark.parametrize("name, value, says", [("Ms", -250, "Ms = -250 is not physical"),
@@ -154,7 +160,7 @@ def test_the_half_car_shows_every_result_and_its_front_carpet(page):
 def test_redraw_time_after_an_edit(page):
     """Printed, not asserted: the issue asks for an edit to redraw within 100 ms."""
     figures = {}
-    for model, name in (("QuarterCar", "Bs"), ("Rig", "Bs")):
+    for model, name in (("QuarterCar", "Bs"), ("HalfCar", "Bs_f"), ("Rig", "Bs")):
         page.select_option("#model", model)
         times = []
         for k in range(12):
