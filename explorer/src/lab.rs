@@ -333,7 +333,7 @@ pub fn response(model: &str, params: &[(String, f64)], kind: &str) -> Result<Val
     let times = grid(3.0, 2e-3);
     let mut experiment = Experiment {
         model: model.to_string(),
-        parameters: params.to_vec(),
+        parameters: without_running_figures(model, params)?,
         times: times.clone(),
         ..Experiment::default()
     };
@@ -403,6 +403,24 @@ pub fn response(model: &str, params: &[(String, f64)], kind: &str) -> Result<Val
         .map(|(i, (label, name, _))| json!({"label": label, "name": name, "values": column(i + 1)}))
         .collect();
     Ok(json!({"time": column(0), "series": out}))
+}
+
+/// `params` with the running statistics and the comfort filter off, unless given: the
+/// responses plot the plant's own outputs, the same bits either way, and a run without
+/// them costs a fraction.
+fn without_running_figures(
+    model: &str,
+    params: &[(String, f64)],
+) -> Result<Vec<(String, f64)>, Refusal> {
+    let spec = simulation::model(model)?.spec;
+    let mut params = params.to_vec();
+    for switch in ["statistics", "comfort_filter"] {
+        let offered = spec.variables.iter().any(|v| v.name == switch);
+        if offered && !params.iter().any(|(name, _)| name == switch) {
+            params.push((switch.to_string(), 0.0));
+        }
+    }
+    Ok(params)
 }
 
 /// Comfort (the Wk RMS) and RMS tire force on a 5 x 5 grid of parameters `x` and `y`,

@@ -45,6 +45,16 @@ fn the_carpets_middle_cell_is_the_design() {
 }
 
 #[test]
+fn the_responses_are_the_same_bits_with_the_running_figures_on() {
+    for model in ["QuarterCar", "HalfCar"] {
+        let on = params(&[("statistics", 1.0), ("comfort_filter", 1.0)]);
+        let with = lab::response(model, &on, "bump").expect("with the figures");
+        let without = lab::response(model, &[], "bump").expect("without them");
+        assert_eq!(with, without, "{model}");
+    }
+}
+
+#[test]
 fn the_body_follows_the_road_at_low_frequency_and_settles_after_the_bump() {
     let gain = lab::frequency_response("QuarterCar", &[], 0.001, 50.0, 50).expect("gain");
     let zs = gain["transfer_functions"]
