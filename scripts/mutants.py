@@ -101,18 +101,23 @@ def first_failure(output, pattern):
 
 
 def suite(python, with_valgrind):
-    """The fast suite; returns (caught, first failing test)."""
+    """The suite on the quick build, without the cross platforms, the browser and (unless
+    the mutant asks) valgrind; returns (caught, first failing test)."""
     # The copy packs linux64 only (no cross build per mutant): skip the Windows and arm64 tests.
     env = dict(os.environ, SUSPENSION_SKIP_CROSS="1", SUSPENSION_BUILD="quick")
     selection = [] if with_valgrind else ["-k", "not valgrind"]
     # The catalogue's own check fails under every mutant (its find text is gone), so it
     # would "catch" them all: leave it out, it tests the catalogue, not the code.
+    # The browser test needs the page's WebAssembly build (minutes a mutant); the same
+    # computations run natively in the explorer crate's tests.
     tests = run([python, "-m", "pytest", "tests", "-x", "-q", "-p", "no:cacheprovider", "-n", "auto",
-                 "--ignore", "tests/test_mutant_catalogue.py", *selection], env=env)
+                 "--ignore", "tests/test_mutant_catalogue.py", "--ignore", "tests/test_explorer.py",
+                 *selection], env=env)
     if tests.returncode != 0:
         return True, first_failure(tests.stdout, r"^FAILED (\S+)") if "FAILED" in tests.stdout \
             else first_failure(tests.stdout + tests.stderr, r"^(ERROR \S+)")
-    unit = run(["cargo", "test", "--profile", "quick", "--locked", "--quiet"])
+    unit = run(["cargo", "test", "--profile", "quick", "--locked", "--quiet",
+                "-p", "suspension-fmu", "-p", "suspension-fmu-explorer"])
     if unit.returncode != 0:
         return True, "cargo test: " + first_failure(unit.stdout + unit.stderr, r"^---- (\S+) stdout ----")
     return False, ""
